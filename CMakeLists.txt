@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(flexcond VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only flexible multibody dynamics with two-step dynamic condensation")
+
+set(FLEXCOND_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(FLEXCOND_TOP_LEVEL ON)
+endif()
+option(FLEXCOND_BUILD_TESTS "Build the doctest suite" ${FLEXCOND_TOP_LEVEL})
+option(FLEXCOND_BUILD_EXAMPLES "Build the examples" ${FLEXCOND_TOP_LEVEL})
+option(FLEXCOND_BUILD_BENCH "Build the Google Benchmark programs" ${FLEXCOND_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # Hana is header-only
+# Spectra ships no CMake package on Debian; it is header-only, so a path is enough.
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
+
+add_library(flexcond INTERFACE)
+add_library(flexcond::flexcond ALIAS flexcond)
+target_compile_features(flexcond INTERFACE cxx_std_20)
+file(GLOB_RECURSE FLEXCOND_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/flexcond/*.hpp)
+target_sources(flexcond INTERFACE
+  FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include FILES ${FLEXCOND_HEADERS})
+target_include_directories(flexcond SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(flexcond INTERFACE Eigen3::Eigen Boost::headers)
+
+# Flags for the project's own targets only; never put on the INTERFACE target.
+add_library(flexcond_warnings INTERFACE)
+target_compile_options(flexcond_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+if(FLEXCOND_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FLEXCOND_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(FLEXCOND_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "flexcond: Google Benchmark not found, bench/ skipped")
+  endif()
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS flexcond EXPORT flexcondTargets FILE_SET HEADERS)
+install(EXPORT flexcondTargets NAMESPACE flexcond:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)
+configure_package_config_file(cmake/flexcondConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/flexcondConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/flexcondConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/flexcondConfig.cmake ${PROJECT_BINARY_DIR}/flexcondConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)

@@ -1,0 +1,2 @@
+add_executable(reduction_accuracy reduction_accuracy.cpp)
+target_link_libraries(reduction_accuracy PRIVATE flexcond::flexcond flexcond_warnings)

@@ -1,0 +1,27 @@
+#pragma once
+// Status values of the run-time path. The step never throws; it returns one of these and leaves
+// the caller's state either advanced or untouched.
+#include <string_view>
+
+namespace flexcond {
+
+enum class Status {
+  ok,
+  singular_matrix,  ///< a factorisation met a zero or negative pivot (dependent constraints, bad mass)
+  not_converged,    ///< an iterative step (Newton) did not meet its tolerance
+  non_finite,       ///< NaN or Inf in the input state or produced by the step
+  step_too_small,   ///< adaptive control asked for a step below its lower bound
+};
+
+constexpr std::string_view to_string(Status s) noexcept {
+  switch (s) {
+    case Status::ok: return "ok";
+    case Status::singular_matrix: return "singular_matrix";
+    case Status::not_converged: return "not_converged";
+    case Status::non_finite: return "non_finite";
+    case Status::step_too_small: return "step_too_small";
+  }
+  return "unknown";
+}
+
+}  // namespace flexcond

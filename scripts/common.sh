@@ -1,0 +1,33 @@
+# Shared by run.sh and test.sh: install missing Debian packages when root, pick ccache and a
+# parallel level that fits a 2-core machine.
+set -euo pipefail
+FLEXCOND_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+FLEXCOND_PACKAGES=(cmake g++ make libeigen3-dev libboost-dev doctest-dev libbenchmark-dev libspectra-dev ccache gnuplot-nox)
+
+flexcond_install_deps() {
+  local missing=()
+  for p in "${FLEXCOND_PACKAGES[@]}"; do
+    dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    if [ "$(id -u)" = 0 ]; then
+      echo "flexcond: installing ${missing[*]}"
+      apt-get update -qq || true
+      DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+    else
+      echo "flexcond: missing Debian packages: ${missing[*]} (run as root to install them)" >&2
+      exit 1
+    fi
+  fi
+}
+
+flexcond_cmake_args() {
+  local args=(-DCMAKE_EXPORT_COMPILE_COMMANDS=ON)
+  if command -v ccache >/dev/null 2>&1; then
+    export CCACHE_DIR="${CCACHE_DIR:-$FLEXCOND_ROOT/.ccache}"
+    args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
+  echo "${args[@]}"
+}
+
+FLEXCOND_JOBS="${FLEXCOND_JOBS:-$(nproc 2>/dev/null || echo 2)}"

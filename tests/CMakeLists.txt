@@ -1,0 +1,25 @@
+find_package(doctest REQUIRED)
+
+add_library(flexcond_doctest_main OBJECT doctest_main.cpp)
+target_link_libraries(flexcond_doctest_main PUBLIC doctest::doctest flexcond::flexcond flexcond_warnings)
+
+# flexcond_test(<name> <source> [LABELS l...]): one focused executable per test file, so the
+# Eigen-heavy translation units build in parallel and a failure names its layer.
+function(flexcond_test name source)
+  cmake_parse_arguments(FT "" "" "LABELS" ${ARGN})
+  add_executable(${name} ${source} $<TARGET_OBJECTS:flexcond_doctest_main>)
+  target_link_libraries(${name} PRIVATE doctest::doctest flexcond::flexcond flexcond_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT FT_LABELS)
+    set(FT_LABELS unit)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${FT_LABELS}")
+endfunction()
+
+flexcond_test(test_fem_element fem/test_beam_element.cpp)
+flexcond_test(test_fem_analytic fem/test_beam_analytic.cpp)
+flexcond_test(test_fem_input fem/test_fem_input.cpp)
+flexcond_test(test_reduction reduction/test_reduction.cpp)
+flexcond_test(test_reduction_input reduction/test_reduction_input.cpp)
+flexcond_test(test_reduction_sparse reduction/test_reduction_sparse.cpp)

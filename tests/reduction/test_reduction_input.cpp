@@ -1,0 +1,111 @@
+// Bad input to the reduction: each case throws with a message naming the problem, no result.
+#include <doctest/doctest.h>
+
+#include <limits>
+
+#include "flexcond/reduction/modal_basis.hpp"
+#include "support/steel_link.hpp"
+
+using namespace flexcond;
+using namespace flexcond::reduction;
+
+namespace {
+ReductionSpec spec_for(std::vector<int> boundary, int k = 4, int ref = 0) {
+  ReductionSpec s;
+  s.reference_node = ref;
+  s.boundary_nodes = std::move(boundary);
+  s.kept_modes = k;
+  return s;
+}
+fem::SparseMatrix from_dense(const Eigen::MatrixXd& A) { return A.sparseView(); }
+}  // namespace
+
+TEST_CASE("interface definition errors") {
+  const fem::FEModel fe = test::steel_link(4);
+  CHECK_THROWS_WITH_AS(reduce(fe, spec_for({0})), doctest::Contains("also the reference node"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4, 4})), doctest::Contains("listed twice"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reduce(fe, spec_for({9})), doctest::Contains("boundary node 9 is unknown"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reduce(fe, spec_for({-1})), doctest::Contains("unknown"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4}, 4, 5)), doctest::Contains("reference node 5"), std::invalid_argument);
+  // 5 nodes: 6 reference + 6 boundary DOFs leave 18 interior DOFs.
+  CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4}, 19)), doctest::Contains("exceeds the 18 interior DOFs"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4}, -1)), doctest::Contains("kept_modes"), std::invalid_argument);
+  CHECK_NOTHROW(reduce(fe, spec_for({4}, 18)));
+}
+
+TEST_CASE("matrix errors: non-square, non-symmetric, indefinite, NaN") {
+  const fem::FEModel good = test::steel_link(4);
+  const Eigen::MatrixXd M(good.M), K(good.K);
+  {
+    fem::FEModel fe = good;
+    fe.M = from_dense(M.leftCols(M.cols() - 1));
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("mass matrix M is not square"), std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    fe.K = from_dense(K.topLeftCorner(12, 12));
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("stiffness matrix K has 12 rows"),
+                         std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    Eigen::MatrixXd Kb = K;
+    Kb(7, 13) += 1e3 * K.cwiseAbs().maxCoeff() * 1e-6;
+    fe.K = from_dense(Kb);
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("stiffness matrix K is not symmetric"),
+                         std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    Eigen::MatrixXd Mb = M;
+    Mb(8, 8) = -Mb(8, 8);
+    fe.M = from_dense(Mb);
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("mass matrix M is not positive definite"),
+                         std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    Eigen::MatrixXd Kb = K;
+    Kb(9, 9) = -Kb(9, 9);  // an interior DOF with negative stiffness
+    fe.K = from_dense(Kb);
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("stiffness matrix K is indefinite"),
+                         std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    Eigen::MatrixXd Kb = K;
+    Kb(25, 25) = -Kb(25, 25);  // a boundary DOF: caught on the boundary stiffness, not only K_ss
+    fe.K = from_dense(Kb);
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("stiffness matrix K is indefinite"),
+                         std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    Eigen::MatrixXd Kb = K;
+    Kb(2, 2) = -Kb(2, 2);  // a reference DOF: only the condensed rigid-motion energy sees it
+    fe.K = from_dense(Kb);
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("stiffness matrix K is indefinite"),
+                         std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    Eigen::MatrixXd Mb = M;
+    Mb(3, 3) = std::numeric_limits<double>::quiet_NaN();
+    fe.M = from_dense(Mb);
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("mass matrix M contains NaN"), std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    Eigen::MatrixXd Kb = K;
+    Kb(20, 21) = Kb(21, 20) = std::numeric_limits<double>::infinity();
+    fe.K = from_dense(Kb);
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("stiffness matrix K contains NaN or Inf"),
+                         std::invalid_argument);
+  }
+  {
+    fem::FEModel fe = good;
+    fe.nodes[2].y() = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("node coordinates"), std::invalid_argument);
+  }
+}
