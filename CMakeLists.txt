@@ -27,6 +27,18 @@ target_link_libraries(flexcond INTERFACE Eigen3::Eigen Boost::headers)
 # Flags for the project's own targets only; never put on the INTERFACE target.
 add_library(flexcond_warnings INTERFACE)
 target_compile_options(flexcond_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# GCC 12 at -O3 reports a false -Wuse-after-free inside Eigen's aligned_free (inlined from a
+# PermutationMatrix copy in reduction/orthonormalize.hpp); the same known false positive as
+# yixuan/spectra#141. Kept as a warning, not an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  target_compile_options(flexcond_warnings INTERFACE -Wno-error=use-after-free)
+endif()
+
+# Set-up code for the links of the examples and tests, compiled once (see support/link_models.cpp).
+if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES OR FLEXCOND_BUILD_BENCH)
+  add_library(flexcond_link_models OBJECT support/link_models.cpp)
+  target_link_libraries(flexcond_link_models PUBLIC flexcond::flexcond PRIVATE flexcond_warnings)
+endif()
 
 if(FLEXCOND_BUILD_TESTS)
   enable_testing()

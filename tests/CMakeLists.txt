@@ -23,3 +23,12 @@ flexcond_test(test_fem_input fem/test_fem_input.cpp)
 flexcond_test(test_reduction reduction/test_reduction.cpp)
 flexcond_test(test_reduction_input reduction/test_reduction_input.cpp)
 flexcond_test(test_reduction_sparse reduction/test_reduction_sparse.cpp)
+
+# Run-time tests: they get link models from the precompiled set-up unit and include no FE or
+# reduction code themselves.
+function(flexcond_dynamics_test name source)
+  flexcond_test(${name} ${source} ${ARGN})
+  target_sources(${name} PRIVATE $<TARGET_OBJECTS:flexcond_link_models>)
+endfunction()
+
+flexcond_dynamics_test(test_solvers_agree system/test_solvers_agree.cpp)

@@ -6,20 +6,12 @@
 #include <stdexcept>
 
 #include "flexcond/core/types.hpp"
+#include "flexcond/fem/beam_options.hpp"
 #include "flexcond/fem/material.hpp"
 
 namespace flexcond::fem {
 
 using ElementMatrix = Eigen::Matrix<double, 12, 12>;
-
-enum class BeamTheory { euler_bernoulli, timoshenko };
-
-struct BeamOptions {
-  BeamTheory theory = BeamTheory::euler_bernoulli;
-  /// Rotary inertia of the bending rotations (Rayleigh beam). The polar inertia of torsion is
-  /// always present: without it the twist DOFs would carry no mass at all.
-  bool rotary_inertia = true;
-};
 
 namespace detail {
 // Bending in one principal plane on the DOFs (w1, th1, w2, th2). `sign` is +1 for the x-y plane

@@ -5,20 +5,10 @@
 #include <vector>
 
 #include "flexcond/reduction/craig_bampton.hpp"
+#include "flexcond/reduction/method.hpp"
 #include "flexcond/reduction/orthonormalize.hpp"
 
 namespace flexcond::reduction {
-
-enum class Method { normal_modes, craig_bampton, enhanced_craig_bampton };
-
-inline const char* to_string(Method m) {
-  switch (m) {
-    case Method::normal_modes: return "normal";
-    case Method::craig_bampton: return "CB";
-    case Method::enhanced_craig_bampton: return "ECB";
-  }
-  return "?";
-}
 
 struct ReductionSpec {
   Method method = Method::enhanced_craig_bampton;

@@ -1,0 +1,117 @@
+#pragma once
+// Mass blocks and velocity-dependent forces of one FFR body (theory brief section 5).
+// Generalized velocities v = [r_dot (global); omega' (body); a_dot], u = A^T r_dot.
+// The equations are the Boltzmann-Hamel form of T = 1/2 v^T M(a) v, so they conserve energy
+// exactly with a consistent (non-lumped) FE mass matrix:
+//   d/dt (A p_u) = F_R,   p_w_dot + w x p_w + u x p_u = F_w,   p_a_dot - dT/da = F_a.
+#include "flexcond/body/flexible_body_data.hpp"
+
+namespace flexcond::body {
+
+/// Rotation matrix of a unit quaternion stored as (w, x, y, z).
+template <class Derived>
+Matrix3<typename Derived::Scalar> rotation_from_quaternion(const Eigen::MatrixBase<Derived>& p) noexcept {
+  using S = typename Derived::Scalar;
+  return Eigen::Quaternion<S>(p[0], p[1], p[2], p[3]).toRotationMatrix();
+}
+
+/// Configuration-dependent inertia blocks in body-frame velocities [u; omega; a_dot]:
+/// M_uw(a) = C0 + sum a_j C_j, M_ww(a) = J0 + sum a_j (J1_j + J1_j^T) + sum a_i a_j J2_ij,
+/// M_wa(a) = H0 + sum a_j H_j. Cost O(NM^2).
+template <int NM, class S>
+struct InertiaBlocks {
+  Matrix3<S> M_uw;
+  Matrix3<S> M_ww;
+  Eigen::Matrix<S, 3, NM> M_wa;
+};
+
+template <int NM, class S, class DA>
+void inertia_blocks(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a,
+                    InertiaBlocks<NM, S>& out) noexcept {
+  out.M_uw = model.C0;
+  out.M_ww = model.J0;
+  out.M_wa = model.H0;
+  for (int j = 0; j < NM; ++j) {
+    out.M_uw.noalias() += a[j] * model.C[j];
+    out.M_ww.noalias() += a[j] * (model.J1[j] + model.J1[j].transpose());
+    out.M_wa.noalias() += a[j] * model.H[j];
+    Matrix3<S> row = Matrix3<S>::Zero();
+    for (int i = 0; i < NM; ++i) row.noalias() += a[i] * model.J2[i * NM + j];
+    out.M_ww.noalias() += a[j] * row;
+  }
+}
+
+/// Fills data.A, M_yy, M_ya and the intrinsic forces: quadratic velocity vector, elastic
+/// -K_aa a and damping -D_aa a_dot. Applied loads (gravity, point forces) are added on top
+/// by the effects layer. q = [r; p (w,x,y,z); a], v = [r_dot; omega'; a_dot].
+template <int NM, class S, class DQ, class DV>
+void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S>& data,
+                   const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& v) noexcept {
+  using ModalVector = Eigen::Matrix<S, NM, 1>;
+  data.rdot = v.template segment<3>(0);
+  const Vector3<S>& rdot = data.rdot;
+  data.r = q.template segment<3>(0);
+  data.w = v.template segment<3>(3);
+  data.a = q.template segment<NM>(7);
+  data.adot = v.template segment<NM>(6);
+  data.A = rotation_from_quaternion(q.template segment<4>(3));
+  const Vector3<S>& w = data.w;
+  const ModalVector& a = data.a;
+  const ModalVector& adot = data.adot;
+  const Matrix3<S>& A = data.A;
+  const Vector3<S> u = A.transpose() * rdot;
+
+  InertiaBlocks<NM, S> ib;
+  inertia_blocks(model, a, ib);
+  data.M_yy.template topLeftCorner<3, 3>() = model.mass * Matrix3<S>::Identity();
+  data.M_yy.template topRightCorner<3, 3>().noalias() = A * ib.M_uw;
+  data.M_yy.template bottomLeftCorner<3, 3>() = data.M_yy.template topRightCorner<3, 3>().transpose();
+  data.M_yy.template bottomRightCorner<3, 3>() = ib.M_ww;
+  data.M_ya.template topRows<3>().noalias() = A * model.M_ua;
+  data.M_ya.template bottomRows<3>() = ib.M_wa;
+
+  // Time derivatives of the a-dependent blocks along a_dot, and dT/da.
+  Matrix3<S> dM_uw = Matrix3<S>::Zero(), dM_ww = Matrix3<S>::Zero();
+  Eigen::Matrix<S, 3, NM> dM_wa = Eigen::Matrix<S, 3, NM>::Zero();
+  ModalVector dT_da = ModalVector::Zero();
+  for (int j = 0; j < NM; ++j) {
+    // dM_ww/da_j = J1_j + J1_j^T + sum_i a_i (J2_ij + J2_ji)
+    Matrix3<S> dMww_j = model.J1[j] + model.J1[j].transpose();
+    for (int i = 0; i < NM; ++i) dMww_j.noalias() += a[i] * (model.J2[i * NM + j] + model.J2[j * NM + i]);
+    dM_uw.noalias() += adot[j] * model.C[j];
+    dM_ww.noalias() += adot[j] * dMww_j;
+    dM_wa.noalias() += adot[j] * model.H[j];
+    dT_da[j] = u.dot(model.C[j] * w) + S(0.5) * w.dot(dMww_j * w) + w.dot(model.H[j] * adot);
+  }
+  const Matrix3<S> W = skew(w);
+  const Vector3<S> Muw_w = ib.M_uw * w;
+  const Vector3<S> Mua_adot = model.M_ua * adot;
+  const Vector3<S> p_w = ib.M_uw.transpose() * u + ib.M_ww * w + ib.M_wa * adot;
+
+  // Quadratic velocity vector: everything in the equations above except M v_dot.
+  const Vector3<S> qv_r = -(A * (dM_uw * w + W * (Muw_w + Mua_adot)));
+  const Vector3<S> qv_w = -(dM_uw.transpose() * u - ib.M_uw.transpose() * (W * u) + dM_ww * w + dM_wa * adot +
+                            W * p_w + u.cross(Muw_w + Mua_adot));
+  const ModalVector qv_a = -(-model.M_ua.transpose() * (W * u) + dM_wa.transpose() * w - dT_da);
+
+  data.f_y.template head<3>() = qv_r;
+  data.f_y.template tail<3>() = qv_w;
+  data.f_a = qv_a - model.omega2.cwiseProduct(a) - model.damping.cwiseProduct(adot);
+}
+
+/// Kinetic energy 1/2 v^T M v of the body (uses the blocks body_dynamics() left in data).
+template <int NM, class S, class DV>
+S kinetic_energy(const FlexibleBodyData<NM, S>& data, const Eigen::MatrixBase<DV>& v) noexcept {
+  const Vector6<S> y = v.template segment<6>(0);
+  const Eigen::Matrix<S, NM, 1> ad = v.template segment<NM>(6);
+  return S(0.5) * (y.dot(data.M_yy * y) + S(2) * y.dot(data.M_ya * ad) + ad.squaredNorm());
+}
+
+/// Elastic strain energy 1/2 a^T K_aa a.
+template <int NM, class S, class DQ>
+S strain_energy(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DQ>& q) noexcept {
+  const Eigen::Matrix<S, NM, 1> a = q.template segment<NM>(7);
+  return S(0.5) * a.dot(model.omega2.cwiseProduct(a));
+}
+
+}  // namespace flexcond::body

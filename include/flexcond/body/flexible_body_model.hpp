@@ -1,0 +1,52 @@
+#pragma once
+// Immutable description of one flexible body in the floating frame of reference: its inertia
+// invariants (precomputed from the FE mass matrix so every evaluation is O(NM^2), independent
+// of the FE size), the diagonal modal stiffness and damping, and its attachment nodes.
+// NM = 0 is a rigid body on the same code path. Produced by the set-up wing
+// (reduction/inertia_invariants.hpp); the run-time wing only reads it.
+#include <vector>
+
+#include "flexcond/core/types.hpp"
+
+namespace flexcond::body {
+
+/// A node of the body where joints and loads attach (theory brief section 6).
+template <int NM, class S = double>
+struct AttachmentNode {
+  using ModalRows = Eigen::Matrix<S, 3, NM>;
+  Vector3<S> s = Vector3<S>::Zero();           ///< undeformed position in the body frame
+  ModalRows Phi = ModalRows::Zero();            ///< translational rows Phi_k of the mode matrix
+  ModalRows Psi = ModalRows::Zero();            ///< rotational rows Psi_k (small rotations)
+  Matrix3<S> frame = Matrix3<S>::Identity();    ///< node frame C_k in the undeformed body
+};
+
+template <int NM, class S = double>
+struct FlexibleBodyModel {
+  static constexpr int nm = NM;
+  static constexpr int nq = 7 + NM;  ///< r (3), unit quaternion (w, x, y, z), a (NM)
+  static constexpr int nv = 6 + NM;  ///< r_dot (global), omega' (body), a_dot
+  using Scalar = S;
+  using ModalVector = Eigen::Matrix<S, NM, 1>;
+  using CouplingRows = Eigen::Matrix<S, 3, NM>;  ///< 3 x NM blocks (M_ua, M_omega_a)
+  using Node = AttachmentNode<NM, S>;
+
+  // With w = Gamma_t u + Gamma_r(a) omega + Phi a_dot the body-frame FE DOF velocities
+  // (u = A^T r_dot) and Gamma_r(a) = Gamma_r0 + sum_j a_j Gamma_rj, T = 1/2 w^T M_FE w expands into:
+  S mass = S(0);                                 ///< Gamma_t^T M Gamma_t = m I
+  Vector3<S> first_moment = Vector3<S>::Zero();  ///< S0 = Gamma_t^T M X0 (undeformed m c)
+  Matrix3<S> C0 = Matrix3<S>::Zero();            ///< Gamma_t^T M Gamma_r0
+  std::vector<Matrix3<S>> C;                     ///< Gamma_t^T M Gamma_rj, j < NM
+  CouplingRows M_ua = CouplingRows::Zero();      ///< Gamma_t^T M Phi
+  Matrix3<S> J0 = Matrix3<S>::Zero();            ///< Gamma_r0^T M Gamma_r0
+  std::vector<Matrix3<S>> J1;                    ///< Gamma_r0^T M Gamma_rj
+  std::vector<Matrix3<S>> J2;                    ///< Gamma_ri^T M Gamma_rj at [i * NM + j]
+  CouplingRows H0 = CouplingRows::Zero();        ///< Gamma_r0^T M Phi
+  std::vector<CouplingRows> H;                   ///< Gamma_rj^T M Phi
+  ModalVector omega2 = ModalVector::Zero();      ///< K_aa = diag(omega2) (orthonormal modes, M_aa = I)
+  ModalVector damping = ModalVector::Zero();     ///< D_aa = diag(damping), e.g. 2 zeta omega
+  std::vector<Node> nodes;                       ///< attachment nodes, indexed by joints
+
+  int num_nodes() const noexcept { return static_cast<int>(nodes.size()); }
+};
+
+}  // namespace flexcond::body

@@ -1,0 +1,15 @@
+#pragma once
+// Beam theory choice for the element matrices (a light header: no Eigen algorithms).
+
+namespace flexcond::fem {
+
+enum class BeamTheory { euler_bernoulli, timoshenko };
+
+struct BeamOptions {
+  BeamTheory theory = BeamTheory::euler_bernoulli;
+  /// Rotary inertia of the bending rotations (Rayleigh beam). The polar inertia of torsion is
+  /// always present: without it the twist DOFs would carry no mass at all.
+  bool rotary_inertia = true;
+};
+
+}  // namespace flexcond::fem

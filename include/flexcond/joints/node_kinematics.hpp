@@ -1,0 +1,73 @@
+#pragma once
+// Kinematics of attachment nodes on deformable bodies (theory brief section 6): the position
+// of a node and a direction fixed in its node frame, their Jacobians w.r.t. the body's
+// [delta r, delta pi', delta a] and the velocity-product terms of their accelerations, so that
+// r_ddot = J v_dot + bias. The ground is a side with NM = 0 that never moves.
+#include "flexcond/body/flexible_body_data.hpp"
+
+namespace flexcond::joints {
+
+/// A vector quantity x of one side: value, x_dot = J v, x_ddot = J v_dot + bias.
+template <int NM, class S>
+struct NodeVector {
+  Vector3<S> value = Vector3<S>::Zero();
+  Eigen::Matrix<S, 3, 6> J_y = Eigen::Matrix<S, 3, 6>::Zero();
+  Eigen::Matrix<S, 3, NM> J_a = Eigen::Matrix<S, 3, NM>::Zero();
+  Vector3<S> rate = Vector3<S>::Zero();
+  Vector3<S> bias = Vector3<S>::Zero();
+};
+
+/// Node k of a flexible body: x_k = s_k + Phi_k a, r_k = r + A x_k,
+/// J = [I, -A x~_k, A Phi_k], bias = A (W W x_k + 2 W Phi_k a_dot), W = omega'~.
+template <int NM, class S>
+NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d) noexcept {
+  NodeVector<NM, S> out;
+  const Vector3<S> x = node.s + node.Phi * d.a;
+  const Vector3<S> phi_adot = node.Phi * d.adot;
+  out.value = d.r + d.A * x;
+  out.J_y.template leftCols<3>().setIdentity();
+  out.J_y.template rightCols<3>().noalias() = -d.A * skew(x);
+  out.J_a.noalias() = d.A * node.Phi;
+  out.rate = d.rdot + d.A * (d.w.cross(x) + phi_adot);
+  out.bias = d.A * (d.w.cross(d.w.cross(x)) + S(2) * d.w.cross(phi_adot));
+  return out;
+}
+
+/// Direction h0 (node frame) of node k: h_b = (I + (Psi_k a)~) C_k h0, h = A h_b,
+/// J = [0, -A h_b~, -A (C_k h0)~ Psi_k], bias = A (W W h_b + 2 W h_b_dot), h_b_dot = -(C_k h0)~ Psi_k a_dot.
+template <int NM, class S>
+NodeVector<NM, S> node_direction(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d,
+                                 const Vector3<S>& h0) noexcept {
+  NodeVector<NM, S> out;
+  const Vector3<S> c = node.frame * h0;
+  const Vector3<S> h_b = c + (node.Psi * d.a).cross(c);
+  const Vector3<S> hb_dot = (node.Psi * d.adot).cross(c);
+  out.value = d.A * h_b;
+  out.J_y.template rightCols<3>().noalias() = -d.A * skew(h_b);
+  out.J_a.noalias() = -d.A * skew(c) * node.Psi;
+  out.rate = d.A * (d.w.cross(h_b) + hb_dot);
+  out.bias = d.A * (d.w.cross(d.w.cross(h_b)) + S(2) * d.w.cross(hb_dot));
+  return out;
+}
+
+/// The ground as a joint side: a point and a frame fixed in the world.
+template <class S>
+struct GroundAnchor {
+  Vector3<S> point = Vector3<S>::Zero();
+  Matrix3<S> frame = Matrix3<S>::Identity();
+};
+
+template <class S>
+NodeVector<0, S> ground_point(const GroundAnchor<S>& g) noexcept {
+  NodeVector<0, S> out;
+  out.value = g.point;
+  return out;
+}
+template <class S>
+NodeVector<0, S> ground_direction(const GroundAnchor<S>& g, const Vector3<S>& h0) noexcept {
+  NodeVector<0, S> out;
+  out.value = g.frame * h0;
+  return out;
+}
+
+}  // namespace flexcond::joints

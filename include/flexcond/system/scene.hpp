@@ -1,0 +1,101 @@
+#pragma once
+// A scene: bodies, joints and effects in boost::hana tuples, with every size and offset
+// computed at compile time from the types, and the topology checked at compile time.
+#include <array>
+#include <boost/hana/tuple.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "flexcond/body/flexible_body_model.hpp"
+#include "flexcond/core/static_for.hpp"
+#include "flexcond/joints/joint.hpp"
+
+namespace flexcond::system {
+
+namespace hana = boost::hana;
+
+template <class Bodies, class Joints, class Effects>
+struct Scene;
+
+template <class... B, class... J, class... E>
+struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
+  static constexpr int num_bodies = sizeof...(B);
+  static constexpr int num_joints = sizeof...(J);
+  static constexpr int num_effects = sizeof...(E);
+  static_assert(num_bodies > 0, "flexcond: a scene needs at least one body");
+  static_assert(((J::body_i < num_bodies) && ...), "flexcond: a joint's body_i names a body the scene does not have");
+  static_assert(((J::body_j < num_bodies) && ...), "flexcond: a joint's body_j names a body the scene does not have");
+
+  static constexpr std::array<int, num_bodies> nm{B::nm...};
+  static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> rows{J::rows...};
+  static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> side_i{J::body_i...};
+  static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> side_j{J::body_j...};
+
+  static constexpr int nm_of(int b) { return b < 0 ? 0 : nm[b]; }
+  static constexpr int q_offset(int b) {
+    int o = 0;
+    for (int i = 0; i < b; ++i) o += 7 + nm[i];
+    return o;
+  }
+  static constexpr int v_offset(int b) {
+    int o = 0;
+    for (int i = 0; i < b; ++i) o += 6 + nm[i];
+    return o;
+  }
+  static constexpr int row_offset(int j) {
+    int o = 0;
+    for (int i = 0; i < j; ++i) o += rows[i];
+    return o;
+  }
+  /// Offset of joint j's rows inside the stacked constraint rows of body b (side i first).
+  static constexpr int local_offset(int j, int b) {
+    int o = 0;
+    for (int i = 0; i < j; ++i)
+      if (side_i[i] == b || side_j[i] == b) o += rows[i];
+    return o;
+  }
+  static constexpr int body_rows(int b) { return local_offset(num_joints, b); }
+
+  static constexpr int nq = q_offset(num_bodies);
+  static constexpr int nv = v_offset(num_bodies);
+  static constexpr int nc = row_offset(num_joints);
+
+  hana::tuple<B...> bodies;
+  hana::tuple<J...> joints;
+  hana::tuple<E...> effects;
+
+  Scene(hana::tuple<B...> b, hana::tuple<J...> j, hana::tuple<E...> e)
+      : bodies(std::move(b)), joints(std::move(j)), effects(std::move(e)) {
+    static_for<num_joints>([&](auto jc) {
+      constexpr int jj = decltype(jc)::value;
+      const auto& joint = hana::at_c<jj>(joints);
+      check_node<jj>(joint.node_i, side_i[jj]);
+      check_node<jj>(joint.node_j, side_j[jj]);
+    });
+  }
+
+ private:
+  template <int JJ>
+  void check_node(int node, int b) const {
+    if (b < 0) return;
+    int count = -1;
+    static_for<num_bodies>([&](auto bc) {
+      if (decltype(bc)::value == b) count = hana::at_c<decltype(bc)::value>(bodies).num_nodes();
+    });
+    if (node < 0 || node >= count)
+      throw std::invalid_argument("flexcond: joint " + std::to_string(JJ) + " uses attachment node " +
+                                  std::to_string(node) + " of body " + std::to_string(b) + ", which has " +
+                                  std::to_string(count) + " nodes");
+  }
+};
+
+template <class... B, class... J, class... E>
+Scene(hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>)
+    -> Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>>;
+
+template <class BodiesT, class JointsT, class EffectsT>
+auto make_scene(BodiesT bodies, JointsT joints, EffectsT effects) {
+  return Scene<BodiesT, JointsT, EffectsT>(std::move(bodies), std::move(joints), std::move(effects));
+}
+
+}  // namespace flexcond::system

@@ -1,0 +1,12 @@
+// The one translation unit of the examples and tests that compiles the set-up wing for links:
+// make_link<NM> for every mode count they use. Everything else includes only link_spec.hpp.
+#include "flexcond/scenes/flexible_link.hpp"
+
+namespace flexcond::scenes {
+template body::FlexibleBodyModel<0, double> make_link<0>(const LinkSpec&);
+template body::FlexibleBodyModel<1, double> make_link<1>(const LinkSpec&);
+template body::FlexibleBodyModel<2, double> make_link<2>(const LinkSpec&);
+template body::FlexibleBodyModel<4, double> make_link<4>(const LinkSpec&);
+template body::FlexibleBodyModel<8, double> make_link<8>(const LinkSpec&);
+template body::FlexibleBodyModel<16, double> make_link<16>(const LinkSpec&);
+}  // namespace flexcond::scenes
