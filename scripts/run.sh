@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
-# Build in Release and run the main job. Extra arguments go to the example.
+# Build in Release and run the main job: the ten-body flexible pendulum (2 s, 8 modes per link
+# by default), conventional and condensed solves side by side, then plot the tip path.
+# Extra arguments go to the example, e.g. scripts/run.sh --modes 16 --step 1e-4
 source "$(dirname "$0")/common.sh"
 flexcond_install_deps
 cd "$FLEXCOND_ROOT"
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXCOND_BUILD_TESTS=OFF $(flexcond_cmake_args) >/dev/null
-cmake --build build/release -j "$FLEXCOND_JOBS" --target reduction_accuracy
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXCOND_BUILD_TESTS=OFF -DFLEXCOND_BUILD_BENCH=OFF \
+  $(flexcond_cmake_args) >/dev/null
+cmake --build build/release -j "$FLEXCOND_JOBS" --target ten_body_pendulum
 mkdir -p results
-./build/release/examples/reduction_accuracy "$@"
+./build/release/examples/ten_body_pendulum "$@"
+if command -v gnuplot >/dev/null 2>&1; then
+  gnuplot scripts/plot_pendulum.gp && echo "  wrote results/ten_body_pendulum.png"
+fi

@@ -32,3 +32,10 @@ function(flexcond_dynamics_test name source)
 endfunction()
 
 flexcond_dynamics_test(test_solvers_agree system/test_solvers_agree.cpp)
+flexcond_dynamics_test(test_conservation system/test_conservation.cpp)
+flexcond_dynamics_test(test_limits system/test_limits.cpp)
+flexcond_dynamics_test(test_no_allocation system/test_no_allocation.cpp)
+# The counting operator new/delete pair malloc/free on purpose.
+target_compile_options(test_no_allocation PRIVATE -Wno-mismatched-new-delete)
+flexcond_dynamics_test(test_joint_jacobians joints/test_joint_jacobians.cpp)
+flexcond_test(test_body_dynamics body/test_body_dynamics.cpp)

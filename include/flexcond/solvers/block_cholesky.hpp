@@ -110,7 +110,8 @@ class BlockCholesky {
         blocks_.push_back(Block::Zero(rows_at(i), rows_at(k)));
       }
     }
-    llt_.assign(m, Eigen::LLT<Block>(6));
+    llt_.clear();
+    llt_.resize(m);  // constructed in place: copying an unfactored LLT reads its unset fields
     work_.assign(m, BlockVector::Zero(6));
   }
 

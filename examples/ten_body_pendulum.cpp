@@ -1,0 +1,144 @@
+// The seed's validation model: a ten-link flexible pendulum (20 beam elements per link, ECB
+// modes), released from horizontal. Runs the conventional solve and the condensed solves
+// (seed Eq. 1-2, dense and structured) side by side on the same state and step, writes the
+// tip path of link 10 for each (results/ten_body_pendulum.csv) and prints the largest tip
+// difference and the wall time of each.
+//
+//   ten_body_pendulum [--modes 0|2|4|8|16] [--t-end 2] [--step 2e-4] [--every 10]
+//
+// The link models come from the set-up unit (support/link_models.cpp); this file compiles
+// only the run-time wing, as an embedded target would.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+
+using namespace flexcond;
+
+namespace {
+constexpr int kBodies = 10;
+
+struct Options {
+  int modes = 8;
+  double t_end = 2.0, step = 2e-4;
+  int every = 10;
+};
+
+struct Run {
+  std::vector<Vector3d> tip;
+  double seconds = 0.0;
+  Status status = Status::ok;
+  double max_violation = 0.0;
+};
+
+template <class SceneT, int NM>
+Vector3d tip_position(const SceneT& scene, const Eigen::VectorXd& q) {
+  constexpr int b = kBodies - 1;
+  const body::FlexibleBodyModel<NM, double>& link = boost::hana::at_c<b>(scene.bodies);
+  const int o = SceneT::q_offset(b);
+  const Eigen::Matrix<double, NM, 1> a = q.segment<NM>(o + 7);
+  const Matrix3d A = body::rotation_from_quaternion(q.segment<4>(o + 3));
+  return q.segment<3>(o) + A * (link.nodes[1].s + link.nodes[1].Phi * a);
+}
+
+template <int NM>
+int run(const Options& opt) {
+  const auto scene = scenes::make_pendulum_chain<kBodies, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  const int steps = static_cast<int>(opt.t_end / opt.step + 0.5);
+  const solvers::Solver methods[3] = {solvers::Solver::conventional, solvers::Solver::condensed_dense,
+                                      solvers::Solver::condensed_structured};
+  Run runs[3];
+  for (int m = 0; m < 3; ++m) {
+    system::SceneData<SceneT> data(scene);
+    system::State state = scenes::chain_initial_state(scene);
+    typename integrators::RK4<SceneT>::Options ro;
+    ro.solver = methods[m];
+    integrators::RK4<SceneT> rk4(scene, ro);
+    runs[m].tip.push_back(tip_position<SceneT, NM>(scene, state.q));
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 1; i <= steps; ++i) {
+      const integrators::StepReport rep = rk4.step(scene, data, state, opt.step);
+      if (rep.status != Status::ok) {
+        runs[m].status = rep.status;
+        std::fprintf(stderr, "%s: step %d failed: %s\n", solvers::to_string(methods[m]), i,
+                     std::string(to_string(rep.status)).c_str());
+        break;
+      }
+      runs[m].max_violation = std::max(runs[m].max_violation, rep.constraint_violation);
+      if (i % opt.every == 0) runs[m].tip.push_back(tip_position<SceneT, NM>(scene, state.q));
+    }
+    runs[m].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  std::filesystem::create_directories("results");
+  std::ofstream csv("results/ten_body_pendulum.csv");
+  csv << "t,tip_x_conventional,tip_y_conventional,tip_z_conventional,tip_x_condensed_dense,tip_y_condensed_dense,"
+         "tip_z_condensed_dense,tip_x_condensed,tip_y_condensed,tip_z_condensed\n";
+  csv.precision(12);
+  double max_diff[3] = {0, 0, 0}, max_diff_1s[3] = {0, 0, 0};
+  const std::size_t n = std::min({runs[0].tip.size(), runs[1].tip.size(), runs[2].tip.size()});
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) * opt.every * opt.step;
+    csv << t;
+    for (int m = 0; m < 3; ++m) {
+      csv << ',' << runs[m].tip[i].x() << ',' << runs[m].tip[i].y() << ',' << runs[m].tip[i].z();
+      const double d = (runs[m].tip[i] - runs[0].tip[i]).norm();
+      max_diff[m] = std::max(max_diff[m], d);
+      if (t <= 1.0 + 1e-12) max_diff_1s[m] = std::max(max_diff_1s[m], d);
+    }
+    csv << '\n';
+  }
+  std::printf("ten-body flexible pendulum: %d modes per link, RK4, h = %g s, %g s simulated (%d steps)\n", NM,
+              opt.step, opt.t_end, steps);
+  std::printf("  final tip of link 10: (%.6f, %.6f, %.6f) m\n", runs[2].tip.back().x(), runs[2].tip.back().y(),
+              runs[2].tip.back().z());
+  std::printf("  %-22s %10s %14s %16s %16s\n", "method", "wall [s]", "speedup", "max |dtip| [m]", "dtip <= 1 s [m]");
+  for (int m = 0; m < 3; ++m)
+    std::printf("  %-22s %10.3f %13.1fx %16.3e %16.3e\n", solvers::to_string(methods[m]), runs[m].seconds,
+                runs[0].seconds / runs[m].seconds, max_diff[m], max_diff_1s[m]);
+  std::printf("  wall time per simulated second: conventional %.3f s, condensed %.3f s\n",
+              runs[0].seconds / opt.t_end, runs[2].seconds / opt.t_end);
+  std::printf("  max constraint violation after projection: %.2e\n", runs[2].max_violation);
+  std::printf("  wrote results/ten_body_pendulum.csv\n");
+  for (const Run& r : runs)
+    if (r.status != Status::ok) return 1;
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    if (key == "--modes") opt.modes = std::atoi(argv[i + 1]);
+    else if (key == "--t-end") opt.t_end = std::atof(argv[i + 1]);
+    else if (key == "--step") opt.step = std::atof(argv[i + 1]);
+    else if (key == "--every") opt.every = std::max(1, std::atoi(argv[i + 1]));
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (!(opt.step > 0.0) || !(opt.t_end > 0.0)) {
+    std::fprintf(stderr, "--step and --t-end must be > 0\n");
+    return 2;
+  }
+  // The mode count is a template parameter: each supported value is compiled in once.
+  switch (opt.modes) {
+    case 0: return run<0>(opt);
+    case 2: return run<2>(opt);
+    case 4: return run<4>(opt);
+    case 8: return run<8>(opt);
+    case 16: return run<16>(opt);
+    default:
+      std::fprintf(stderr, "--modes must be one of 0, 2, 4, 8, 16 (got %d)\n", opt.modes);
+      return 2;
+  }
+}
