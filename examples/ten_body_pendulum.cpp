@@ -5,6 +5,9 @@
 // difference and the wall time of each.
 //
 //   ten_body_pendulum [--modes 0|2|4|8|16] [--t-end 2] [--step 2e-4] [--every 10]
+//                     [--integrator rk4|dopri5] [--rtol 1e-8]
+// rk4: fixed step --step with constraint projection every step. dopri5: adaptive, --step is the
+// output interval and the first trial step, --rtol the relative tolerance (atol = rtol / 100).
 //
 // The link models come from the set-up unit (support/link_models.cpp); this file compiles
 // only the run-time wing, as an embedded target would.
@@ -16,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "flexcond/integrators/dopri5.hpp"
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
@@ -29,6 +33,8 @@ struct Options {
   int modes = 8;
   double t_end = 2.0, step = 2e-4;
   int every = 10;
+  bool adaptive = false;
+  double rtol = 1e-8;
 };
 
 struct Run {
@@ -62,17 +68,34 @@ int run(const Options& opt) {
     typename integrators::RK4<SceneT>::Options ro;
     ro.solver = methods[m];
     integrators::RK4<SceneT> rk4(scene, ro);
+    typename integrators::DormandPrince45<SceneT>::Options po;
+    po.solver = methods[m];
+    po.rtol = opt.rtol;
+    po.atol = opt.rtol / 100;
+    integrators::DormandPrince45<SceneT> dp(scene, po);
+    double h_trial = opt.step;
     runs[m].tip.push_back(tip_position<SceneT, NM>(scene, state.q));
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 1; i <= steps; ++i) {
-      const integrators::StepReport rep = rk4.step(scene, data, state, opt.step);
+      integrators::StepReport rep;
+      if (!opt.adaptive) {
+        rep = rk4.step(scene, data, state, opt.step);
+      } else {  // adaptive steps up to the next output time i * step
+        const double t_out = i * opt.step;
+        while (rep.status == Status::ok && state.t < t_out - 1e-15) {
+          const auto r = dp.step(scene, data, state, std::min(h_trial, t_out - state.t));
+          rep.status = r.status;
+          h_trial = r.h_next;
+        }
+      }
       if (rep.status != Status::ok) {
         runs[m].status = rep.status;
         std::fprintf(stderr, "%s: step %d failed: %s\n", solvers::to_string(methods[m]), i,
                      std::string(to_string(rep.status)).c_str());
         break;
       }
-      runs[m].max_violation = std::max(runs[m].max_violation, rep.constraint_violation);
+      if (rep.constraint_violation == rep.constraint_violation)  // NaN: not projected
+        runs[m].max_violation = std::max(runs[m].max_violation, rep.constraint_violation);
       if (i % opt.every == 0) runs[m].tip.push_back(tip_position<SceneT, NM>(scene, state.q));
     }
     runs[m].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -81,7 +104,7 @@ int run(const Options& opt) {
   std::ofstream csv("results/ten_body_pendulum.csv");
   csv << "t,tip_x_conventional,tip_y_conventional,tip_z_conventional,tip_x_condensed_dense,tip_y_condensed_dense,"
          "tip_z_condensed_dense,tip_x_condensed,tip_y_condensed,tip_z_condensed\n";
-  csv.precision(12);
+  csv.precision(17);
   double max_diff[3] = {0, 0, 0}, max_diff_1s[3] = {0, 0, 0};
   const std::size_t n = std::min({runs[0].tip.size(), runs[1].tip.size(), runs[2].tip.size()});
   for (std::size_t i = 0; i < n; ++i) {
@@ -95,8 +118,9 @@ int run(const Options& opt) {
     }
     csv << '\n';
   }
-  std::printf("ten-body flexible pendulum: %d modes per link, RK4, h = %g s, %g s simulated (%d steps)\n", NM,
-              opt.step, opt.t_end, steps);
+  std::printf("ten-body flexible pendulum: %d modes per link, %s, %s = %g s, %g s simulated\n", NM,
+              opt.adaptive ? "adaptive Dormand-Prince 5(4)" : "RK4 + projection", opt.adaptive ? "output every" : "h",
+              opt.step, opt.t_end);
   std::printf("  final tip of link 10: (%.6f, %.6f, %.6f) m\n", runs[2].tip.back().x(), runs[2].tip.back().y(),
               runs[2].tip.back().z());
   std::printf("  %-22s %10s %14s %16s %16s\n", "method", "wall [s]", "speedup", "max |dtip| [m]", "dtip <= 1 s [m]");
@@ -121,6 +145,15 @@ int main(int argc, char** argv) {
     else if (key == "--t-end") opt.t_end = std::atof(argv[i + 1]);
     else if (key == "--step") opt.step = std::atof(argv[i + 1]);
     else if (key == "--every") opt.every = std::max(1, std::atoi(argv[i + 1]));
+    else if (key == "--integrator") {
+      const std::string name = argv[i + 1];
+      if (name != "rk4" && name != "dopri5") {
+        std::fprintf(stderr, "--integrator must be rk4 or dopri5 (got %s)\n", argv[i + 1]);
+        return 2;
+      }
+      opt.adaptive = name == "dopri5";
+    }
+    else if (key == "--rtol") opt.rtol = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;

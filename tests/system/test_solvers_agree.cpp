@@ -102,7 +102,7 @@ TEST_CASE("solvers agree: closed loop (flexible RSSR four-bar)") {
 }
 
 TEST_CASE("dependent constraints are reported, not solved into garbage") {
-  // A planar revolute four-bar is overconstrained in 3D (two out-of-plane rows are redundant):
+  // A planar revolute four-bar is overconstrained in 3D (three out-of-plane rows are redundant):
   // every solver must say singular_matrix.
   const body::FlexibleBodyModel<0, double> rigid = scenes::make_link<0>({});
   namespace hana = boost::hana;
@@ -115,14 +115,23 @@ TEST_CASE("dependent constraints are reported, not solved into garbage") {
                        joints::Revolute<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
       hana::make_tuple(effects::Gravity{}));
   system::SceneData<decltype(planar)> data(planar);
+  // A parallelogram at a generic crank angle, tilted out of the xy plane, so round-off leaves
+  // tiny nonzero pivots instead of exact zeros. The tilted ground anchors move with it.
+  const double th = 0.737;
+  const Matrix3d Q = Eigen::AngleAxisd(0.41, Vector3d(0.3, -0.8, 0.5).normalized()).toRotationMatrix();
+  hana::at_c<3>(planar.joints).anchor = joints::GroundAnchor<double>{Q * Vector3d(1.0, 0.0, 0.0), Q};
+  hana::at_c<0>(planar.joints).anchor = joints::GroundAnchor<double>{Vector3d::Zero(), Q};
   system::State s = system::initial_state(planar);
-  const Matrix3d R[3] = {rot_z(M_PI / 2), Matrix3d::Identity(), rot_z(-M_PI / 2)};
-  const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
+  const Matrix3d R[3] = {Q * rot_z(th), Q, Q * rot_z(th + M_PI)};
+  const Vector3d origin[3] = {Vector3d::Zero(), Q * Vector3d(std::cos(th), std::sin(th), 0),
+                              Q * Vector3d(1 + std::cos(th), std::sin(th), 0)};
   for (int b = 0; b < 3; ++b) {
     s.q.segment<3>(b * 7) = origin[b];
     const Eigen::Quaterniond p(R[b]);
     s.q.segment<4>(b * 7 + 3) << p.w(), p.x(), p.y(), p.z();
   }
+  REQUIRE(system::evaluate(planar, data, s.q, s.v) == Status::ok);
+  CHECK(data.value.cwiseAbs().maxCoeff() < 1e-12);  // assembled
   for (Solver sv : {Solver::conventional, Solver::condensed_dense, Solver::condensed_structured}) {
     REQUIRE(system::evaluate(planar, data, s.q, s.v) == Status::ok);
     CHECK(solvers::solve(planar, data, sv) == Status::singular_matrix);

@@ -2,13 +2,16 @@
 // Classical fixed-step RK4 on (q, v) with the chosen acceleration solver, quaternion
 // normalisation and optional constraint projection after the step. Allocation-free and
 // noexcept per step; on any failure the caller's state is left exactly as it was.
+#include <limits>
+
 #include "flexcond/system/projection.hpp"
 
 namespace flexcond::integrators {
 
 struct StepReport {
   Status status = Status::ok;
-  double constraint_violation = 0.0;  ///< max |c(q)| after the step
+  /// max |c(q)| after the projection; NaN when the step did not project (not measured).
+  double constraint_violation = std::numeric_limits<double>::quiet_NaN();
 };
 
 template <class SceneT>

@@ -35,6 +35,10 @@ body::FlexibleBodyModel<NM, double> make_body_model(const fem::FEModel& fe, cons
     throw std::invalid_argument("flexcond: damping_ratio must be >= 0");
   const int n = fe.num_dofs(), nn = fe.num_nodes();
   const MatrixXd Phi = NM > 0 ? MatrixXd(basis.Phi.leftCols(NM)) : MatrixXd::Zero(n, 0);
+  // Every solver relies on M_aa = I: refuse a basis that is not mass-orthonormal.
+  if (NM > 0 && (Phi.transpose() * (fe.M * Phi) - MatrixXd::Identity(NM, NM)).norm() > 1e-8)
+    throw std::invalid_argument("flexcond: modal basis is not mass-orthonormal (Phi^T M Phi != I); "
+                                "orthonormalise it first (reduction::reduce does)");
 
   MatrixXd Gt = MatrixXd::Zero(n, 3), Gr0 = MatrixXd::Zero(n, 3);
   Eigen::VectorXd X0 = Eigen::VectorXd::Zero(n);

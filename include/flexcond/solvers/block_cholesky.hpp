@@ -132,8 +132,12 @@ class BlockCholesky {
   bool factor() noexcept {
     for (int k = 0; k < m_; ++k) {
       Block& Skk = at(k, k);
+      const double dmax = Skk.diagonal().cwiseAbs().maxCoeff();
       llt_[k].compute(Skk);
       if (llt_[k].info() != Eigen::Success) return false;
+      // Near-dependent rows leave a tiny positive pivot: reject it relative to the block's scale,
+      // as the dense solvers do with their LU pivots.
+      if (!(llt_[k].matrixLLT().diagonal().array().square().minCoeff() > 1e-14 * dmax)) return false;
       // L_ik = S_ik L_kk^-T, i.e. X U = S_ik with U = L_kk^T.
       for (int i : later_[k]) llt_[k].matrixU().template solveInPlace<Eigen::OnTheRight>(at(i, k));
       for (int i : later_[k])

@@ -132,6 +132,7 @@ Status solve_condensed_structured(const SceneT&, system::SceneData<SceneT>& data
     d.alpha.noalias() -= d.Minv_Phi_bar_T * d.lambda_local;
   });
   modal_recovery(data);
+  if (!data.v_dot.allFinite()) return Status::non_finite;
   return Status::ok;
 }
 

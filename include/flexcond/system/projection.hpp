@@ -33,7 +33,8 @@ void constraint_rate(SceneData<SceneT>& data, const Eigen::Ref<const Eigen::Vect
 }
 
 struct ProjectionOptions {
-  double tolerance = 1e-12;  ///< max |c| (m or rad-equivalent) to stop position iterations
+  double tolerance = 1e-12;      ///< max |c| (m or rad-equivalent) to stop position iterations
+  double max_violation = 1e-8;   ///< above this after max_iterations the projection fails
   int max_iterations = 4;
 };
 
@@ -50,7 +51,11 @@ Status project(const SceneT& scene, SceneData<SceneT>& data, Eigen::Ref<Eigen::V
     for (int it = 0; it <= opt.max_iterations; ++it) {
       if (const Status s = evaluate(scene, data, q, v); s != Status::ok) return s;
       violation = data.value.cwiseAbs().maxCoeff();
-      if (violation <= opt.tolerance || it == opt.max_iterations) break;
+      if (violation <= opt.tolerance) break;
+      if (it == opt.max_iterations) {
+        if (violation > opt.max_violation) return Status::not_converged;
+        break;
+      }
       clear_forces(data);
       data.gamma = -data.value;
       if (const Status s = solvers::solve(scene, data, solver); s != Status::ok) return s;

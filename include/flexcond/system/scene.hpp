@@ -47,7 +47,7 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
     for (int i = 0; i < j; ++i) o += rows[i];
     return o;
   }
-  /// Offset of joint j's rows inside the stacked constraint rows of body b (side i first).
+  /// Offset of joint j's rows inside the stacked constraint rows of body b (joint order).
   static constexpr int local_offset(int j, int b) {
     int o = 0;
     for (int i = 0; i < j; ++i)

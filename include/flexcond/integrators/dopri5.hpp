@@ -1,0 +1,145 @@
+#pragma once
+// Adaptive embedded Runge-Kutta, Dormand-Prince 5(4), on (q, v) with the chosen acceleration
+// solver. The local error of the 4th-order solution is estimated per component against
+// atol + rtol |y|; a rejected step is retried with a smaller h. Quaternions are renormalised at
+// every stage; projection after an accepted step is optional (off by default, since it is not
+// part of the error-controlled solution). Allocation-free and noexcept per step; on failure the
+// caller's state is untouched.
+#include <algorithm>
+#include <cmath>
+
+#include "flexcond/integrators/rk4.hpp"
+
+namespace flexcond::integrators {
+
+template <class SceneT>
+class DormandPrince45 {
+ public:
+  struct Options {
+    solvers::Solver solver = solvers::Solver::condensed_structured;
+    double rtol = 1e-8, atol = 1e-10;
+    double h_min = 1e-12;   ///< below this the step reports step_too_small
+    double h_max = 1e-2;
+    int max_rejections = 30;
+    bool project = false;
+    system::ProjectionOptions projection{};
+  };
+  struct Report {
+    Status status = Status::ok;
+    double h_used = 0.0;       ///< accepted step
+    double h_next = 0.0;       ///< suggested next step
+    int rejected = 0;
+    double error_norm = 0.0;   ///< scaled RMS error of the accepted step (<= 1)
+    double constraint_violation = 0.0;
+  };
+
+  explicit DormandPrince45(const SceneT&, Options opt = {}) : opt_(opt) {
+    for (Eigen::VectorXd& k : kq_) k.setZero(SceneT::nq);
+    for (Eigen::VectorXd& k : kv_) k.setZero(SceneT::nv);
+    for (Eigen::VectorXd* x : {&q_stage_, &q_new_, &eq_}) x->setZero(SceneT::nq);
+    for (Eigen::VectorXd* x : {&v_stage_, &v_new_, &ev_}) x->setZero(SceneT::nv);
+  }
+
+  /// One accepted step starting with the trial step h (use the previous report's h_next).
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, system::State& state, double h) noexcept {
+    Report rep;
+    if (!state.q.allFinite() || !state.v.allFinite()) {  // no step size can fix the input
+      rep.status = Status::non_finite;
+      return rep;
+    }
+    h = std::min(h, opt_.h_max);
+    for (;;) {
+      if (!(h >= opt_.h_min) || !std::isfinite(h)) {
+        rep.status = Status::step_too_small;
+        return rep;
+      }
+      const Status s = attempt(scene, data, state, h, rep.error_norm);
+      const bool ok = s == Status::ok && rep.error_norm <= 1.0;
+      // Standard controller: safety 0.9, growth limited to [0.2, 5]; non-finite trial -> shrink.
+      const double factor = (s == Status::ok && rep.error_norm > 0.0)
+                                ? std::clamp(0.9 * std::pow(rep.error_norm, -0.2), 0.2, 5.0)
+                                : (s == Status::ok ? 5.0 : 0.2);
+      if (ok) {
+        if (opt_.project) {
+          rep.status = system::project(scene, data, q_new_, v_new_, opt_.solver, rep.constraint_violation, opt_.projection);
+          if (rep.status != Status::ok) return rep;
+        }
+        state.q = q_new_;
+        state.v = v_new_;
+        state.t += h;
+        rep.h_used = h;
+        rep.h_next = std::min(h * factor, opt_.h_max);
+        return rep;
+      }
+      if (s == Status::singular_matrix) {  // a smaller step will not fix a singular system
+        rep.status = s;
+        return rep;
+      }
+      if (++rep.rejected > opt_.max_rejections) {
+        rep.status = s == Status::ok ? Status::not_converged : s;
+        return rep;
+      }
+      h *= factor;
+    }
+  }
+
+ private:
+  // Dormand-Prince coefficients (Hairer, Norsett & Wanner, Table II.5.2).
+  static constexpr double c_[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
+  static constexpr double a_[7][6] = {
+      {0, 0, 0, 0, 0, 0},
+      {1.0 / 5, 0, 0, 0, 0, 0},
+      {3.0 / 40, 9.0 / 40, 0, 0, 0, 0},
+      {44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0},
+      {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0},
+      {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0},
+      {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
+  // b (5th order, = last row of a) minus b* (4th order).
+  static constexpr double e_[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525,
+                                   -1.0 / 40};
+
+  Status attempt(const SceneT& scene, system::SceneData<SceneT>& data, const system::State& state, double h,
+                 double& err) noexcept {
+    for (int s = 0; s < 7; ++s) {
+      q_stage_ = state.q;
+      v_stage_ = state.v;
+      for (int j = 0; j < s; ++j) {
+        if (a_[s][j] == 0.0) continue;
+        q_stage_.noalias() += (h * a_[s][j]) * kq_[j];
+        v_stage_.noalias() += (h * a_[s][j]) * kv_[j];
+      }
+      if (s > 0) system::normalize_quaternions<SceneT>(q_stage_);
+      if (s == 6) {  // the 7th stage is evaluated at the 5th-order solution
+        q_new_ = q_stage_;
+        v_new_ = v_stage_;
+      }
+      if (const Status st = system::evaluate(scene, data, q_stage_, v_stage_); st != Status::ok) return st;
+      if (const Status st = solvers::solve(scene, data, opt_.solver); st != Status::ok) return st;
+      system::position_rate<SceneT>(q_stage_, v_stage_, kq_[s]);
+      kv_[s] = data.v_dot;
+    }
+    eq_.setZero();
+    ev_.setZero();
+    for (int s = 0; s < 7; ++s) {
+      eq_.noalias() += (h * e_[s]) * kq_[s];
+      ev_.noalias() += (h * e_[s]) * kv_[s];
+    }
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < eq_.size(); ++i) {
+      const double sc = opt_.atol + opt_.rtol * std::max(std::abs(state.q[i]), std::abs(q_new_[i]));
+      sum += (eq_[i] / sc) * (eq_[i] / sc);
+    }
+    for (Eigen::Index i = 0; i < ev_.size(); ++i) {
+      const double sc = opt_.atol + opt_.rtol * std::max(std::abs(state.v[i]), std::abs(v_new_[i]));
+      sum += (ev_[i] / sc) * (ev_[i] / sc);
+    }
+    err = std::sqrt(sum / static_cast<double>(eq_.size() + ev_.size()));
+    if (!std::isfinite(err) || !q_new_.allFinite() || !v_new_.allFinite()) return Status::non_finite;
+    return Status::ok;
+  }
+
+  Options opt_;
+  Eigen::VectorXd kq_[7], kv_[7], q_stage_, v_stage_, q_new_, v_new_, eq_, ev_;
+};
+
+}  // namespace flexcond::integrators
