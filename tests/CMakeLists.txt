@@ -41,3 +41,14 @@ flexcond_dynamics_test(test_joint_jacobians joints/test_joint_jacobians.cpp)
 flexcond_test(test_body_dynamics body/test_body_dynamics.cpp)
 flexcond_test(test_full_order body/test_full_order.cpp)
 flexcond_dynamics_test(test_hard_cases integrators/test_hard_cases.cpp)
+
+# Compile-time topology check: this must fail to compile with a readable message.
+set(FLEXCOND_FAILTEST_INCLUDES -I${PROJECT_SOURCE_DIR}/include -isystem ${EIGEN3_INCLUDE_DIR})
+if(NOT Boost_INCLUDE_DIRS STREQUAL "/usr/include")  # a system dir as -isystem breaks include_next
+  list(APPEND FLEXCOND_FAILTEST_INCLUDES -isystem ${Boost_INCLUDE_DIRS})
+endif()
+add_test(NAME failtest_joint_missing_body
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only ${FLEXCOND_FAILTEST_INCLUDES}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/failtest/joint_missing_body.cpp)
+set_tests_properties(failtest_joint_missing_body PROPERTIES LABELS failtest
+  PASS_REGULAR_EXPRESSION "names a body the scene does not have")

@@ -1,0 +1,15 @@
+// Must NOT compile: a joint names body 2 in a scene of two bodies. tests/CMakeLists.txt runs
+// the compiler on this file and expects the scene's static_assert message.
+#include <boost/hana/tuple.hpp>
+
+#include "flexcond/system/scene.hpp"
+
+int main() {
+  using namespace flexcond;
+  body::FlexibleBodyModel<0, double> rigid;
+  auto scene = system::make_scene(boost::hana::make_tuple(rigid, rigid),
+                                  boost::hana::make_tuple(joints::Revolute<joints::ground, 0>{},
+                                                          joints::Revolute<0, 2>{}),
+                                  boost::hana::make_tuple());
+  return scene.num_bodies;
+}
