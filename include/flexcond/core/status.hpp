@@ -10,7 +10,7 @@ enum class Status {
   singular_matrix,  ///< a factorisation met a zero or negative pivot (dependent constraints, bad mass)
   not_converged,    ///< an iterative step (Newton) did not meet its tolerance
   non_finite,       ///< NaN or Inf in the input state or produced by the step
-  step_too_small,   ///< adaptive control asked for a step below its lower bound
+  step_too_small,   ///< the step size is not positive and finite, or adaptive control went below h_min
 };
 
 constexpr std::string_view to_string(Status s) noexcept {

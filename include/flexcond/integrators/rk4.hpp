@@ -30,6 +30,9 @@ class RK4 {
 
   const Options& options() const noexcept { return opt_; }
 
+  /// Advances state by h. `data` is scratch for the step: afterwards it holds the last stage's
+  /// or the projection's quantities, not those of the new state; call system::evaluate() before
+  /// reading energies or accelerations of the new state.
   StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, system::State& state, double h) noexcept {
     StepReport rep;
     if (!(h > 0.0) || !std::isfinite(h)) {

@@ -25,6 +25,7 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   static_assert(num_bodies > 0, "flexcond: a scene needs at least one body");
   static_assert(((J::body_i < num_bodies) && ...), "flexcond: a joint's body_i names a body the scene does not have");
   static_assert(((J::body_j < num_bodies) && ...), "flexcond: a joint's body_j names a body the scene does not have");
+  static_assert(((J::rows <= 6) && ...), "flexcond: joint blocks are at most 6 rows (solvers::BlockCholesky::Block)");
 
   static constexpr std::array<int, num_bodies> nm{B::nm...};
   static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> rows{J::rows...};
