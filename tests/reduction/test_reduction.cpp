@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <iostream>
+#include <random>
 
 #include "support/reduction_metrics.hpp"
 #include "support/steel_link.hpp"
@@ -135,4 +136,33 @@ TEST_CASE("repeated eigenvalues: square section keeps both modes of every bendin
       CHECK((again.omega2 - mb.omega2).cwiseAbs().maxCoeff() == 0.0);
     }
   }
+}
+
+TEST_CASE("near-dependent basis vectors are reported and removed (or rejected), not returned as garbage") {
+  // A reduced basis whose third vector repeats the first up to 1e-9: M_bar is singular to
+  // ~1e-18 relative, far below the 1e-10 dependence tolerance.
+  std::mt19937 gen(3);
+  std::normal_distribution<double> n01;
+  const int n = 12;
+  Eigen::MatrixXd B(n, n), T(n, 4);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) B(i, j) = n01(gen);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 4; ++j) T(i, j) = n01(gen);
+  for (int i = 0; i < n; ++i) T(i, 2) = T(i, 0) + 1e-9 * n01(gen);
+  const Eigen::MatrixXd M = B * B.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd K = 1e4 * (B.transpose() * B + Eigen::MatrixXd::Identity(n, n));
+  const Eigen::MatrixXd M_bar = T.transpose() * M * T, K_bar = T.transpose() * K * T;
+  const OrthonormalBasis ob = orthonormalize(M_bar, K_bar);
+  CHECK(ob.report.removed == 1);
+  CHECK(ob.report.mass_condition > 1e12);
+  REQUIRE(ob.X.cols() == 3);
+  CHECK((ob.X.transpose() * M_bar * ob.X - Eigen::Matrix3d::Identity()).norm() < 1e-10);
+  CHECK(ob.X.row(2).norm() == 0.0);  // the later duplicate column is the one dropped
+  OrthonormalizationOptions reject;
+  reject.policy = DependencePolicy::reject;
+  CHECK_THROWS_WITH_AS(orthonormalize(M_bar, K_bar, reject), doctest::Contains("near-dependent"), std::invalid_argument);
+  // A well-conditioned basis loses nothing.
+  CHECK(orthonormalize(T.leftCols(2).transpose() * M * T.leftCols(2), T.leftCols(2).transpose() * K * T.leftCols(2))
+            .report.removed == 0);
 }

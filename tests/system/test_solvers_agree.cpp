@@ -8,6 +8,7 @@
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/solvers/condensed.hpp"
 #include "flexcond/system/evaluate.hpp"
+#include "support/placement.hpp"
 #include "support/random_state.hpp"
 
 using namespace flexcond;
@@ -85,11 +86,7 @@ TEST_CASE("solvers agree: closed loop (flexible RSSR four-bar)") {
   system::State s = system::initial_state(loop);
   const Matrix3d R[3] = {rot_z(M_PI / 2), Matrix3d::Identity(), rot_z(-M_PI / 2)};
   const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
-  for (int b = 0; b < 3; ++b) {
-    s.q.segment<3>(b * (7 + NM)) = origin[b];
-    const Eigen::Quaterniond p(R[b]);
-    s.q.segment<4>(b * (7 + NM) + 3) << p.w(), p.x(), p.y(), p.z();
-  }
+  test::place_bodies<decltype(loop)>(s, R, origin);
   REQUIRE(system::evaluate(loop, data, s.q, s.v) == Status::ok);
   CHECK(data.value.cwiseAbs().maxCoeff() < 1e-12);
   Eigen::VectorXd ref;
@@ -125,11 +122,7 @@ TEST_CASE("dependent constraints are reported, not solved into garbage") {
   const Matrix3d R[3] = {Q * rot_z(th), Q, Q * rot_z(th + M_PI)};
   const Vector3d origin[3] = {Vector3d::Zero(), Q * Vector3d(std::cos(th), std::sin(th), 0),
                               Q * Vector3d(1 + std::cos(th), std::sin(th), 0)};
-  for (int b = 0; b < 3; ++b) {
-    s.q.segment<3>(b * 7) = origin[b];
-    const Eigen::Quaterniond p(R[b]);
-    s.q.segment<4>(b * 7 + 3) << p.w(), p.x(), p.y(), p.z();
-  }
+  test::place_bodies<decltype(planar)>(s, R, origin);
   REQUIRE(system::evaluate(planar, data, s.q, s.v) == Status::ok);
   CHECK(data.value.cwiseAbs().maxCoeff() < 1e-12);  // assembled
   for (Solver sv : {Solver::conventional, Solver::condensed_dense, Solver::condensed_structured}) {

@@ -56,8 +56,10 @@ inline OrthonormalBasis orthonormalize(const Eigen::MatrixXd& M_bar, const Eigen
 
   // Pivoted LDL^T: pivot i of P M_hat P^T is original column perm[i].
   const Eigen::LDLT<MatrixXd> ldlt(M_hat);
-  const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(ldlt.transpositionsP());
-  const Eigen::VectorXi perm = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>(P.transpose()).indices();
+  // Applying the transpositions to 0..n-1 gives perm[i] = original index of pivot i (no
+  // PermutationMatrix copy: GCC 12 -O3 reports a false use-after-free inside that one).
+  Eigen::VectorXi perm = Eigen::VectorXi::LinSpaced(n, 0, static_cast<int>(n) - 1);
+  perm = ldlt.transpositionsP() * perm;
   std::vector<int> kept;
   for (Eigen::Index i = 0; i < n; ++i)
     if (ldlt.vectorD()[i] > opt.dependence_tol) kept.push_back(perm[i]);
