@@ -5,9 +5,11 @@
 // difference and the wall time of each.
 //
 //   ten_body_pendulum [--modes 0|2|4|8|16] [--t-end 2] [--step 2e-4] [--every 10]
-//                     [--integrator rk4|dopri5] [--rtol 1e-8]
-// rk4: fixed step --step with constraint projection every step. dopri5: adaptive, --step is the
-// output interval and the first trial step, --rtol the relative tolerance (atol = rtol / 100).
+//                     [--integrator rk4|dopri5|genalpha] [--rtol 1e-8] [--rho 0.8]
+// rk4: fixed step --step with constraint projection every step (refused with step_unstable
+// beyond its stability limit). dopri5: adaptive, --step is the output interval and the first
+// trial step, --rtol the relative tolerance (atol = rtol / 100). genalpha: implicit, fixed step
+// --step (1e-3 is its design point) with projection, --rho the spectral radius rho_inf.
 //
 // The link models come from the set-up unit (support/link_models.cpp); this file compiles
 // only the run-time wing, as an embedded target would.
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "flexcond/integrators/dopri5.hpp"
+#include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
@@ -33,9 +36,18 @@ struct Options {
   int modes = 8;
   double t_end = 2.0, step = 2e-4;
   int every = 10;
-  bool adaptive = false;
-  double rtol = 1e-8;
+  enum class Integrator { rk4, dopri5, genalpha } integrator = Integrator::rk4;
+  double rtol = 1e-8, rho = 0.8;
 };
+
+const char* describe(const Options& o) {
+  switch (o.integrator) {
+    case Options::Integrator::rk4: return "RK4 + projection";
+    case Options::Integrator::dopri5: return "adaptive Dormand-Prince 5(4)";
+    case Options::Integrator::genalpha: return "generalized-alpha + projection";
+  }
+  return "?";
+}
 
 struct Run {
   std::vector<Vector3d> tip;
@@ -73,13 +85,19 @@ int run(const Options& opt) {
     po.rtol = opt.rtol;
     po.atol = opt.rtol / 100;
     integrators::DormandPrince45<SceneT> dp(scene, po);
+    typename integrators::GeneralizedAlpha<SceneT>::Options go;
+    go.solver = methods[m];
+    go.rho_inf = opt.rho;
+    integrators::GeneralizedAlpha<SceneT> ga(scene, go);
     double h_trial = opt.step;
     runs[m].tip.push_back(tip_position<SceneT, NM>(scene, state.q));
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 1; i <= steps; ++i) {
       integrators::StepReport rep;
-      if (!opt.adaptive) {
+      if (opt.integrator == Options::Integrator::rk4) {
         rep = rk4.step(scene, data, state, opt.step);
+      } else if (opt.integrator == Options::Integrator::genalpha) {
+        rep = ga.step(scene, data, state, opt.step);
       } else {  // adaptive steps up to the next output time i * step
         const double t_out = i * opt.step;
         while (rep.status == Status::ok && state.t < t_out - 1e-15) {
@@ -118,9 +136,9 @@ int run(const Options& opt) {
     }
     csv << '\n';
   }
-  std::printf("ten-body flexible pendulum: %d modes per link, %s, %s = %g s, %g s simulated\n", NM,
-              opt.adaptive ? "adaptive Dormand-Prince 5(4)" : "RK4 + projection", opt.adaptive ? "output every" : "h",
-              opt.step, opt.t_end);
+  const bool adaptive = opt.integrator == Options::Integrator::dopri5;
+  std::printf("ten-body flexible pendulum: %d modes per link, %s, %s = %g s, %g s simulated\n", NM, describe(opt),
+              adaptive ? "output every" : "h", opt.step, opt.t_end);
   std::printf("  final tip of link 10: (%.6f, %.6f, %.6f) m\n", runs[2].tip.back().x(), runs[2].tip.back().y(),
               runs[2].tip.back().z());
   std::printf("  %-22s %10s %14s %16s %16s\n", "method", "wall [s]", "speedup", "max |dtip| [m]", "dtip <= 1 s [m]");
@@ -147,13 +165,16 @@ int main(int argc, char** argv) {
     else if (key == "--every") opt.every = std::max(1, std::atoi(argv[i + 1]));
     else if (key == "--integrator") {
       const std::string name = argv[i + 1];
-      if (name != "rk4" && name != "dopri5") {
-        std::fprintf(stderr, "--integrator must be rk4 or dopri5 (got %s)\n", argv[i + 1]);
+      if (name == "rk4") opt.integrator = Options::Integrator::rk4;
+      else if (name == "dopri5") opt.integrator = Options::Integrator::dopri5;
+      else if (name == "genalpha") opt.integrator = Options::Integrator::genalpha;
+      else {
+        std::fprintf(stderr, "--integrator must be rk4, dopri5 or genalpha (got %s)\n", argv[i + 1]);
         return 2;
       }
-      opt.adaptive = name == "dopri5";
     }
     else if (key == "--rtol") opt.rtol = std::atof(argv[i + 1]);
+    else if (key == "--rho") opt.rho = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
@@ -161,6 +182,10 @@ int main(int argc, char** argv) {
   }
   if (!(opt.step > 0.0) || !(opt.t_end > 0.0)) {
     std::fprintf(stderr, "--step and --t-end must be > 0\n");
+    return 2;
+  }
+  if (!(opt.rho >= 0.0 && opt.rho <= 1.0)) {
+    std::fprintf(stderr, "--rho must lie in [0, 1]\n");
     return 2;
   }
   // The mode count is a template parameter: each supported value is compiled in once.

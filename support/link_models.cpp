@@ -9,4 +9,5 @@ template body::FlexibleBodyModel<2, double> make_link<2>(const LinkSpec&);
 template body::FlexibleBodyModel<4, double> make_link<4>(const LinkSpec&);
 template body::FlexibleBodyModel<8, double> make_link<8>(const LinkSpec&);
 template body::FlexibleBodyModel<16, double> make_link<16>(const LinkSpec&);
+template body::FlexibleBodyModel<64, double> make_link<64>(const LinkSpec&);
 }  // namespace flexcond::scenes

@@ -41,6 +41,9 @@ flexcond_dynamics_test(test_joint_jacobians joints/test_joint_jacobians.cpp)
 flexcond_test(test_body_dynamics body/test_body_dynamics.cpp)
 flexcond_test(test_full_order body/test_full_order.cpp)
 flexcond_dynamics_test(test_hard_cases integrators/test_hard_cases.cpp)
+flexcond_dynamics_test(test_generalized_alpha integrators/test_generalized_alpha.cpp)
+flexcond_dynamics_test(test_hard_cases_implicit integrators/test_hard_cases_implicit.cpp LABELS long)
+flexcond_dynamics_test(test_template_extremes integrators/test_template_extremes.cpp)
 
 # Compile-time topology check: this must fail to compile with a readable message.
 set(FLEXCOND_FAILTEST_INCLUDES -I${PROJECT_SOURCE_DIR}/include -isystem ${EIGEN3_INCLUDE_DIR})

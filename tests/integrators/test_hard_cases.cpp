@@ -145,3 +145,31 @@ TEST_CASE("hard case 8: non-finite input state returns a status and leaves the s
     CHECK(s.v.cwiseEqual(before.v).count() + s.v.array().isNaN().count() == s.v.size());
   }
 }
+
+TEST_CASE("drift control: Baumgarte keeps the violation of an unprojected RK4 run bounded and small") {
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  auto worst_violation = [&](system::Baumgarte bg) {
+    system::SceneData<SceneT> data(scene);
+    system::State s = scenes::chain_initial_state(scene);
+    typename integrators::RK4<SceneT>::Options opt;
+    opt.project = false;
+    opt.baumgarte = bg;
+    integrators::RK4<SceneT> rk4(scene, opt);
+    double worst = 0.0;
+    for (int i = 0; i < 10000; ++i) {
+      REQUIRE(rk4.step(scene, data, s, 2e-4).status == Status::ok);
+      if (i % 100 == 99) {
+        REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+        worst = std::max(worst, data.value.cwiseAbs().maxCoeff());
+      }
+    }
+    return worst;
+  };
+  const double plain = worst_violation({}), stabilised = worst_violation({20.0, 20.0});
+  MESSAGE("RK4 h = 2e-4, 2 s, no projection: max violation " << plain << " m plain, " << stabilised
+                                                             << " m with Baumgarte alpha = beta = 20/s");
+  CHECK(stabilised < 0.1 * plain);
+  CHECK(stabilised < 1e-8);
+}

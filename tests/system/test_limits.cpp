@@ -7,21 +7,11 @@
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
+#include "support/elliptic.hpp"
 
 using namespace flexcond;
 
-namespace {
-/// Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean.
-double elliptic_k(double k) {
-  double a = 1.0, b = std::sqrt(1.0 - k * k);
-  for (int i = 0; i < 40; ++i) {
-    const double an = 0.5 * (a + b);
-    b = std::sqrt(a * b);
-    a = an;
-  }
-  return M_PI / (2.0 * a);
-}
-}  // namespace
+using test::elliptic_k;
 
 TEST_CASE("rigid limit: NM = 0 pendulum released from horizontal has the elliptic-integral period") {
   const body::FlexibleBodyModel<0, double> link = scenes::make_link<0>({});

@@ -11,6 +11,7 @@ enum class Status {
   not_converged,    ///< an iterative step (Newton) did not meet its tolerance
   non_finite,       ///< NaN or Inf in the input state or produced by the step
   step_too_small,   ///< the step size is not positive and finite, or adaptive control went below h_min
+  step_unstable,    ///< an explicit method's step exceeds its stability limit h omega_max
 };
 
 constexpr std::string_view to_string(Status s) noexcept {
@@ -20,6 +21,7 @@ constexpr std::string_view to_string(Status s) noexcept {
     case Status::not_converged: return "not_converged";
     case Status::non_finite: return "non_finite";
     case Status::step_too_small: return "step_too_small";
+    case Status::step_unstable: return "step_unstable";
   }
   return "unknown";
 }

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/integrators/common.hpp"
 
 namespace flexcond::integrators {
 
@@ -23,6 +23,7 @@ class DormandPrince45 {
     int max_rejections = 30;
     bool project = false;
     system::ProjectionOptions projection{};
+    system::Baumgarte baumgarte{};
   };
   struct Report {
     Status status = Status::ok;
@@ -38,6 +39,7 @@ class DormandPrince45 {
     for (Eigen::VectorXd& k : kv_) k.setZero(SceneT::nv);
     for (Eigen::VectorXd* x : {&q_stage_, &q_new_, &eq_}) x->setZero(SceneT::nq);
     for (Eigen::VectorXd* x : {&v_stage_, &v_new_, &ev_}) x->setZero(SceneT::nv);
+    c_dot_.setZero(SceneT::nc);
   }
 
   /// One accepted step starting with the trial step h (use the previous report's h_next).
@@ -113,8 +115,9 @@ class DormandPrince45 {
         q_new_ = q_stage_;
         v_new_ = v_stage_;
       }
-      if (const Status st = system::evaluate(scene, data, q_stage_, v_stage_); st != Status::ok) return st;
-      if (const Status st = solvers::solve(scene, data, opt_.solver); st != Status::ok) return st;
+      if (const Status st = accelerations(scene, data, q_stage_, v_stage_, opt_.solver, opt_.baumgarte, c_dot_);
+          st != Status::ok)
+        return st;
       system::position_rate<SceneT>(q_stage_, v_stage_, kq_[s]);
       kv_[s] = data.v_dot;
     }
@@ -139,7 +142,7 @@ class DormandPrince45 {
   }
 
   Options opt_;
-  Eigen::VectorXd kq_[7], kv_[7], q_stage_, v_stage_, q_new_, v_new_, eq_, ev_;
+  Eigen::VectorXd kq_[7], kv_[7], q_stage_, v_stage_, q_new_, v_new_, eq_, ev_, c_dot_;
 };
 
 }  // namespace flexcond::integrators

@@ -2,6 +2,9 @@
 // Set-up wing -> run-time wing: turns an FE model and its orthonormal modal basis into a
 // FlexibleBodyModel<NM>. The inertia invariants are the coefficients of T = 1/2 w^T M_FE w
 // expanded in the modal coordinates (theory brief section 5), computed once here.
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -78,6 +81,17 @@ body::FlexibleBodyModel<NM, double> make_body_model(const fem::FEModel& fe, cons
   if constexpr (NM > 0) {
     m.omega2 = basis.omega2.head(NM);
     m.damping = 2.0 * opt.damping_ratio * basis.omega().head(NM);
+    // Free-reference modal mass: Schur complement of the undeformed [u; omega] block.
+    Matrix6d Myy;
+    Myy << mI, m.C0, m.C0.transpose(), m.J0;
+    Eigen::Matrix<double, 6, NM> Mya;
+    Mya << m.M_ua, m.H0;
+    const MatrixXd S = MatrixXd::Identity(NM, NM) - Mya.transpose() * Myy.ldlt().solve(Mya);
+    Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> free_modes(MatrixXd(m.omega2.asDiagonal()), S,
+                                                                   Eigen::EigenvaluesOnly);
+    if (free_modes.info() != Eigen::Success)
+      throw std::invalid_argument("flexcond: free-reference modal mass is not positive definite");
+    m.max_frequency = std::sqrt(std::max(0.0, free_modes.eigenvalues().maxCoeff()));
   }
   for (const AttachmentSpec& a : nodes) {
     if (a.fe_node < 0 || a.fe_node >= nn)

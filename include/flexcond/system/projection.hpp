@@ -1,7 +1,9 @@
 #pragma once
-// Constraint drift control: mass-weighted projection of positions and velocities onto the
-// constraint manifold, reusing the chosen solver on Eq. 1 with zero forces:
+// Constraint drift control. Projection: mass-weighted projection of positions and velocities
+// onto the constraint manifold, reusing the chosen solver on Eq. 1 with zero forces:
 //   M delta + Phi_q^T mu = 0,  Phi_q delta = -c   =>   delta = -M^-1 Phi_q^T S^-1 c.
+// Baumgarte (1972): solve c_ddot + 2 alpha c_dot + beta^2 c = 0 instead of c_ddot = 0, so the
+// drift of an acceleration-level solve decays instead of growing.
 #include "flexcond/solvers/condensed.hpp"
 #include "flexcond/system/evaluate.hpp"
 #include "flexcond/system/state.hpp"
@@ -30,6 +32,22 @@ void constraint_rate(SceneData<SceneT>& data, const Eigen::Ref<const Eigen::Vect
       c_dot.segment(at.global, at.rows).noalias() += d.Phi_a.middleRows(at.local, at.rows) * v.template segment<NM>(o + 6);
     }
   });
+}
+
+struct Baumgarte {
+  double alpha = 0.0;  ///< 1/s, damping of the violation; 0 with beta = 0: off
+  double beta = 0.0;   ///< 1/s, its stiffness (rad/s)
+  bool enabled() const noexcept { return alpha != 0.0 || beta != 0.0; }
+};
+
+/// gamma <- gamma - 2 alpha c_dot - beta^2 c at the state evaluated last; c_dot is scratch (nc).
+template <class SceneT>
+void apply_baumgarte(SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& v, const Baumgarte& bg,
+                     Eigen::Ref<Eigen::VectorXd> c_dot) noexcept {
+  if (!bg.enabled()) return;
+  constraint_rate(data, v, c_dot);
+  data.gamma.noalias() -= (2.0 * bg.alpha) * c_dot;
+  data.gamma.noalias() -= (bg.beta * bg.beta) * data.value;
 }
 
 struct ProjectionOptions {

@@ -1,0 +1,169 @@
+// Generalized-alpha against independent references: the published linear recurrence (its
+// amplification matrix) on the modal oscillators of a clamped link, the exact large-amplitude
+// pendulum period with its second-order convergence, and the status/state contract.
+#include <doctest/doctest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/system/energy.hpp"
+#include "support/elliptic.hpp"
+
+using namespace flexcond;
+namespace hana = boost::hana;
+
+namespace {
+/// One step of the scheme on x_dd = -w^2 x as a matrix on (x, v, a), from its three equations.
+Eigen::Matrix3d amplification(double w, double h, double am, double af, double g, double b) {
+  Eigen::Matrix3d L, R;
+  L << 1, 0, -h * h * b, 0, 1, -h * g, (1 - af) * w * w, 0, 1 - am;
+  R << 1, h, h * h * (0.5 - b), 0, 1, h * (1 - g), -af * w * w, 0, -am;
+  return L.inverse() * R;
+}
+}  // namespace
+
+TEST_CASE("modal oscillators of a clamped link follow the generalized-alpha recurrence exactly") {
+  // With the root frame fixed (CB/ECB modes vanish at the reference node), no gravity and no
+  // rotation, the modal equations are a_dd + diag(omega2) a = 0: the integrator must reproduce
+  // the linear recurrence to round-off, for every mode at once (h omega from ~0.1 to ~60).
+  constexpr int NM = 4;
+  const auto link = scenes::make_link<NM>({});
+  const auto scene = system::make_scene(hana::make_tuple(link), hana::make_tuple(joints::Fixed<joints::ground, 0>{0, 0, {}}),
+                                        hana::make_tuple());
+  using SceneT = std::decay_t<decltype(scene)>;
+  const double h = 1e-2;
+  for (double rho : {0.0, 0.5, 0.8, 1.0}) {
+    CAPTURE(rho);
+    system::SceneData<SceneT> data(scene);
+    system::State s = system::initial_state(scene);
+    for (int i = 0; i < NM; ++i) s.q[7 + i] = 1e-3 / (i + 1);
+    typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+    opt.rho_inf = rho;
+    integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+    std::vector<Eigen::Vector3d> ref(NM);
+    std::vector<Eigen::Matrix3d> A(NM);
+    for (int i = 0; i < NM; ++i) {
+      const double w = std::sqrt(link.omega2[i]);
+      ref[i] = Eigen::Vector3d(s.q[7 + i], 0.0, -link.omega2[i] * s.q[7 + i]);
+      A[i] = amplification(w, h, ga.alpha_m(), ga.alpha_f(), ga.gamma(), ga.beta());
+    }
+    double worst = 0.0;
+    for (int n = 0; n < 500; ++n) {
+      const integrators::StepReport rep = ga.step(scene, data, s, h);
+      REQUIRE(rep.status == Status::ok);
+      CHECK(rep.iterations <= 3);  // the iteration matrix is exact for this linear system
+      for (int i = 0; i < NM; ++i) {
+        ref[i] = A[i] * ref[i];
+        worst = std::max(worst, std::abs(s.q[7 + i] - ref[i][0]) / (1e-3 / (i + 1)));
+      }
+    }
+    MESSAGE("rho_inf = " << rho << ": max |a - recurrence| / amplitude over 500 steps = " << worst);
+    CHECK(worst < 1e-9);
+    CHECK(s.q.head<7>().isApprox(system::initial_state(scene).q.head<7>(), 1e-12));
+  }
+}
+
+TEST_CASE("generalized-alpha coefficients: spectral radius rho_inf at infinite frequency, 1 at low frequency") {
+  const auto scene = scenes::make_pendulum_chain<1, 0>(scenes::make_link<0>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  for (double rho : {0.0, 0.3, 0.8, 1.0}) {
+    typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+    opt.rho_inf = rho;
+    const integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+    auto radius = [&](double hw) {
+      return amplification(hw, 1.0, ga.alpha_m(), ga.alpha_f(), ga.gamma(), ga.beta()).eigenvalues().cwiseAbs().maxCoeff();
+    };
+    CAPTURE(rho);
+    CHECK(std::abs(radius(1e6) - rho) < 2e-4);  // rho(h omega) = rho_inf + O(1 / (h omega))
+    CHECK(radius(1e-2) == doctest::Approx(1.0).epsilon(1e-6));
+  }
+  typename integrators::GeneralizedAlpha<SceneT>::Options bad;
+  bad.rho_inf = 1.5;
+  CHECK_THROWS_WITH_AS(integrators::GeneralizedAlpha<SceneT>(scene, bad), doctest::Contains("rho_inf"), std::invalid_argument);
+}
+
+TEST_CASE("rigid pendulum at a 1 ms step: period error is second order and below 1e-5") {
+  const body::FlexibleBodyModel<0, double> link = scenes::make_link<0>({});
+  const auto scene = scenes::make_pendulum_chain<1, 0>(link);
+  using SceneT = std::decay_t<decltype(scene)>;
+  const double I_O = link.J0(2, 2), m_d = link.first_moment.norm();
+  const double T = 4.0 * std::sqrt(I_O / (m_d * 9.81)) * test::elliptic_k(std::sin(M_PI / 4));
+  for (double rho : {1.0, 0.8}) {
+    double err[2];
+    for (int k = 0; k < 2; ++k) {
+      const double h = k == 0 ? 1e-3 : 5e-4;
+      system::SceneData<SceneT> data(scene);
+      system::State s = scenes::chain_initial_state(scene);
+      typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+      opt.rho_inf = rho;
+      integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+      // Three swings, ends interpolated from omega crossing zero (cubic Hermite on omega, omega_dot).
+      double w_prev = 0.0, wd_prev = 0.0, t_first = -1.0, t_last = -1.0;
+      int ends = 0;
+      while (ends < 7 && s.t < 10.0) {
+        REQUIRE(ga.step(scene, data, s, h).status == Status::ok);
+        const double w = s.v[5], wd = ga.accelerations_at_end()[5];
+        if (s.t > 2 * h && (w_prev < 0.0) != (w < 0.0)) {
+          // Newton on the Hermite interpolant of omega over the step.
+          double x = w_prev / (w_prev - w);
+          for (int it = 0; it < 20; ++it) {
+            const double h00 = 2 * x * x * x - 3 * x * x + 1, h10 = x * x * x - 2 * x * x + x;
+            const double h01 = -2 * x * x * x + 3 * x * x, h11 = x * x * x - x * x;
+            const double d00 = 6 * x * x - 6 * x, d10 = 3 * x * x - 4 * x + 1, d01 = -d00, d11 = 3 * x * x - 2 * x;
+            const double f = h00 * w_prev + h10 * h * wd_prev + h01 * w + h11 * h * wd;
+            const double df = d00 * w_prev + d10 * h * wd_prev + d01 * w + d11 * h * wd;
+            x -= f / df;
+          }
+          const double tc = s.t - h + x * h;
+          if (ends == 0) t_first = tc;
+          t_last = tc;
+          ++ends;
+        }
+        w_prev = w;
+        wd_prev = wd;
+      }
+      REQUIRE(ends == 7);
+      err[k] = std::abs((t_last - t_first) / 3.0 / T - 1.0);
+    }
+    MESSAGE("rho_inf = " << rho << ": period error " << err[0] << " (h = 1 ms), " << err[1] << " (0.5 ms), ratio "
+                         << err[0] / err[1]);
+    CHECK(err[0] < 1e-5);
+    CHECK(err[0] / err[1] == doctest::Approx(4.0).epsilon(0.25));  // order 2
+  }
+}
+
+TEST_CASE("generalized-alpha status contract: failures leave the state untouched") {
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<3, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  system::State s = scenes::chain_initial_state(scene);
+  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  opt.max_iterations = 1;  // cannot meet the tolerance in one iteration from the predictor
+  integrators::GeneralizedAlpha<SceneT> one(scene, opt);
+  const system::State before = s;
+  const integrators::StepReport rep = one.step(scene, data, s, 1e-3);
+  CHECK(rep.status == Status::not_converged);
+  CHECK(rep.iterations == 1);
+  CHECK(s.t == before.t);
+  CHECK(s.q == before.q);
+  CHECK(s.v == before.v);
+  integrators::GeneralizedAlpha<SceneT> ga(scene);
+  CHECK(ga.step(scene, data, s, 0.0).status == Status::step_too_small);
+  s.v[3] = std::nan("");
+  CHECK(ga.step(scene, data, s, 1e-3).status == Status::non_finite);
+  s = before;
+  // A state changed behind the integrator's back restarts it from a consistent acceleration.
+  for (int i = 0; i < 10; ++i) REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
+  system::State fresh_run = s, restarted = s;
+  restarted.v *= 0.5;
+  fresh_run.v *= 0.5;
+  integrators::GeneralizedAlpha<SceneT> fresh(scene);
+  REQUIRE(ga.step(scene, data, restarted, 1e-3).status == Status::ok);
+  REQUIRE(fresh.step(scene, data, fresh_run, 1e-3).status == Status::ok);
+  CHECK(restarted.q == fresh_run.q);
+  CHECK(restarted.v == fresh_run.v);
+}

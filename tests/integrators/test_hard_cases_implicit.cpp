@@ -1,0 +1,317 @@
+// Hard cases for the implicit generalized-alpha integrator at the real-time step of 1 ms:
+// long conservative runs (energy), a stiff chain (E x 1000, modes far above 5 kHz) against a
+// small-step explicit reference, the explicit method refusing a step beyond its stability
+// limit, extreme mass and stiffness ratios, and a 1e6-step run.
+#include <doctest/doctest.h>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/system/energy.hpp"
+#include "support/solver_agreement.hpp"
+
+using namespace flexcond;
+namespace hana = boost::hana;
+
+namespace {
+template <class SceneT>
+double total_energy(const SceneT& scene, system::SceneData<SceneT>& data, const system::State& s,
+                    double* kinetic = nullptr) {
+  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+  const system::Energy e = system::energy(scene, data, s.q, s.v);
+  if (kinetic) *kinetic = e.kinetic;
+  return e.total();
+}
+
+/// Chain straight along the direction phi (rad, from +x about z), at rest.
+template <class SceneT>
+system::State chain_at_angle(const SceneT& scene, double phi) {
+  system::State s = system::initial_state(scene);
+  const Eigen::Quaterniond p(Eigen::AngleAxisd(phi, Vector3d::UnitZ()));
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    s.q.template segment<3>(SceneT::q_offset(b)) = b * Vector3d(std::cos(phi), std::sin(phi), 0.0);
+    s.q.template segment<4>(SceneT::q_offset(b) + 3) << p.w(), p.x(), p.y(), p.z();
+  }
+  return s;
+}
+
+/// Undeformed tip of body b's frame: the rigid-body part of its motion.
+template <class SceneT>
+Vector3d frame_tip(const system::State& s, int b, double length = 1.0) {
+  const int o = SceneT::q_offset(b);
+  const Eigen::Quaterniond p(s.q[o + 3], s.q[o + 4], s.q[o + 5], s.q[o + 6]);
+  return s.q.template segment<3>(o) + p.toRotationMatrix() * Vector3d(length, 0.0, 0.0);
+}
+
+struct EnergyRun {
+  double drift_first = 0.0, drift_second = 0.0, kin_max = 0.0, violation = 0.0, mean_iterations = 0.0;
+  long steps = 0;
+};
+
+/// Runs generalized-alpha at step h to t_end; energy sampled every `every` steps.
+template <class SceneT>
+EnergyRun run_energy(const SceneT& scene, system::State s, double h, double t_end, double rho, int every = 10) {
+  system::SceneData<SceneT> data(scene);
+  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  opt.rho_inf = rho;
+  integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+  const double e0 = total_energy(scene, data, s);
+  EnergyRun r;
+  const long n = std::lround(t_end / h);
+  long iterations = 0;
+  for (long i = 0; i < n; ++i) {
+    const integrators::StepReport rep = ga.step(scene, data, s, h);
+    REQUIRE(rep.status == Status::ok);
+    iterations += rep.iterations;
+    r.violation = std::max(r.violation, rep.constraint_violation);
+    if (i % every == every - 1) {
+      double kin = 0.0;
+      const double de = std::abs(total_energy(scene, data, s, &kin) - e0);
+      r.kin_max = std::max(r.kin_max, kin);
+      (i < n / 2 ? r.drift_first : r.drift_second) = std::max(i < n / 2 ? r.drift_first : r.drift_second, de);
+    }
+  }
+  r.steps = n;
+  r.mean_iterations = static_cast<double>(iterations) / static_cast<double>(n);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("hard case 1c: generalized-alpha, 1 ms, rho_inf = 1: ten-link chain over 10 s keeps its energy" *
+          doctest::test_suite("long")) {
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  // Released 30 deg below the horizontal: the links stay below ~12 rad/s, well inside the range
+  // where linear FFR holds (its first bending mode is 103 rad/s; theory brief section 8).
+  const EnergyRun r = run_energy(scene, chain_at_angle(scene, -M_PI / 6), 1e-3, 10.0, 1.0);
+  MESSAGE("GA 1 ms, rho 1, 10 s (30 deg release): energy drift / peak T " << r.drift_first / r.kin_max
+                                                                          << " (0-5 s), " << r.drift_second / r.kin_max
+                                                                          << " (5-10 s); max violation "
+                                                                          << r.violation << " m; Newton "
+                                                                          << r.mean_iterations << " it/step");
+  CHECK(r.drift_first / r.kin_max <= 1e-3);
+  CHECK(r.drift_second / r.kin_max <= 1e-3);
+  // No secular growth: the second half drifts no more than the first (to within a factor 2 for
+  // the different motion in each half).
+  CHECK(r.drift_second <= 2.0 * r.drift_first);
+  CHECK(r.violation <= 1e-9);
+}
+
+TEST_CASE("hard case 1d: the seed's horizontal release, 1 ms, rho_inf = 1, 10 s: every step succeeds" *
+          doctest::test_suite("long")) {
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  const EnergyRun r = run_energy(scene, scenes::chain_initial_state(scene), 1e-3, 10.0, 1.0);
+  MESSAGE("GA 1 ms, rho 1, 10 s (horizontal release): energy drift / peak T " << r.drift_first / r.kin_max
+                                                                              << " (0-5 s), "
+                                                                              << r.drift_second / r.kin_max
+                                                                              << " (5-10 s); max violation "
+                                                                              << r.violation << " m");
+  // After ~4.4 s the whipping tip links exceed the first bending frequency (103 rad/s): linear
+  // FFR without geometric stiffening softens there and fast coupled modes (3.4e3 rad/s, h omega
+  // = 3.4) take up energy no 1 ms step resolves (RK4 at 0.1 ms loses energy the same way;
+  // DOPRI5 at ~2e-5 s keeps it). Required here: the step never fails and energy stays bounded.
+  CHECK(r.drift_first / r.kin_max <= 3e-3);
+  CHECK(r.drift_second / r.kin_max <= 5e-2);
+  CHECK(r.violation <= 1e-9);
+}
+
+TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-alpha at 1 ms matches a 10 us "
+          "reference" * doctest::test_suite("long")) {
+  constexpr int NM = 4;
+  scenes::LinkSpec spec;
+  spec.material = fem::Material::from_poisson(2.0e14, 0.3, 7800.0);
+  const auto link = scenes::make_link<NM>(spec);
+  const auto scene = scenes::make_pendulum_chain<10, NM>(link);
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  MESSAGE("stiff link: lowest mode " << std::sqrt(link.omega2[0]) / (2 * M_PI) << " Hz, max coupled frequency "
+                                     << link.max_frequency / (2 * M_PI) << " Hz");
+  CHECK(link.max_frequency / (2 * M_PI) > 5e3);
+
+  // Explicit beyond its limit: refused with a status, the state untouched.
+  integrators::RK4<SceneT> rk4(scene);
+  const double h_limit = rk4.step_limit();
+  system::State s = scenes::chain_initial_state(scene);
+  const system::State s0 = s;
+  CHECK(rk4.step(scene, data, s, 1e-3).status == Status::step_unstable);
+  CHECK(s.q == s0.q);
+  CHECK(s.v == s0.v);
+  CHECK(s.t == s0.t);
+  // The limit is real: with the check off, 1.5 x the limit explodes within 400 steps, while
+  // 0.9 x the limit stays bounded.
+  typename integrators::RK4<SceneT>::Options unchecked;
+  unchecked.check_stability = false;
+  unchecked.project = false;
+  auto grows = [&](double factor) {
+    integrators::RK4<SceneT> rk(scene, unchecked);
+    system::State x = s0;
+    double amax = 0.0;
+    for (int i = 0; i < 400; ++i) {
+      if (rk.step(scene, data, x, factor * h_limit).status != Status::ok) return 1e300;
+      amax = std::max(amax, x.q.cwiseAbs().maxCoeff());
+    }
+    return amax;
+  };
+  const double stable = grows(0.9), unstable = grows(1.5);
+  MESSAGE("RK4 limit " << h_limit << " s: max |q| over 400 steps " << stable << " at 0.9 x, " << unstable
+                       << " at 1.5 x");
+  CHECK(stable < 20.0);      // the chain is 10 m long
+  CHECK(unstable > 1e3);
+
+  // Reference: RK4 at 10 us (h omega_max = 1.1). Implicit: 1 ms, rho_inf = 0.8 (the unresolved
+  // modes need some numerical damping; rho_inf = 1 stops converging after ~470 steps here).
+  const double t_end = 1.0;
+  system::State ref = s0, ga_state = s0;
+  for (long i = 0; i < std::lround(t_end / 1e-5); ++i) REQUIRE(rk4.step(scene, data, ref, 1e-5).status == Status::ok);
+  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  opt.rho_inf = 0.8;
+  integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+  for (int i = 0; i < 1000; ++i) REQUIRE(ga.step(scene, data, ga_state, 1e-3).status == Status::ok);
+  double worst = 0.0;
+  for (int b = 0; b < 10; ++b)
+    worst = std::max(worst, (frame_tip<SceneT>(ga_state, b) - frame_tip<SceneT>(ref, b)).norm());
+  MESSAGE("stiff chain, 1 s: generalized-alpha 1 ms vs RK4 10 us, max frame-tip distance " << worst << " m");
+  CHECK(worst < 1e-3);
+}
+
+TEST_CASE("hard case 4: masses differing by 1e4 and first modes from 0.8 Hz to 1.6 kHz in one chain" *
+          doctest::test_suite("long")) {
+  constexpr int NM = 4;
+  scenes::LinkSpec soft, steel, light;
+  soft.material = fem::Material::from_poisson(4.8e8, 0.3, 7800.0);    // first mode ~0.8 Hz
+  light.material = fem::Material::from_poisson(2.0e11, 0.3, 0.78);    // 1e-4 of the mass, ~1.6 kHz
+  const auto l_soft = scenes::make_link<NM>(soft), l_steel = scenes::make_link<NM>(steel),
+             l_light = scenes::make_link<NM>(light);
+  MESSAGE("first modes: " << std::sqrt(l_soft.omega2[0]) / (2 * M_PI) << ", " << std::sqrt(l_steel.omega2[0]) / (2 * M_PI)
+                          << ", " << std::sqrt(l_light.omega2[0]) / (2 * M_PI) << " Hz; masses " << l_soft.mass << ", "
+                          << l_steel.mass << ", " << l_light.mass << " kg");
+  CHECK(std::sqrt(l_soft.omega2[0]) / (2 * M_PI) < 1.0);
+  CHECK(l_steel.mass / l_light.mass == doctest::Approx(1e4));
+  // Heavy soft link, feather-light stiff link, steel link, light link: spinning in the plane
+  // without gravity (a soft link under gravity would sag far beyond small deformation).
+  const auto scene = system::make_scene(
+      hana::make_tuple(l_soft, l_light, l_steel, l_light),
+      hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}}, joints::Revolute<0, 1>{1, 0, {}},
+                       joints::Revolute<1, 2>{1, 0, {}}, joints::Revolute<2, 3>{1, 0, {}}),
+      hana::make_tuple());
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::State s0 = system::initial_state(scene);
+  const double spin = 1.0;  // rad/s about z: centripetal loads deform the soft link
+  for (int b = 0; b < 4; ++b) {
+    s0.q[SceneT::q_offset(b)] = b;
+    s0.v[SceneT::v_offset(b) + 1] = spin * b;
+    s0.v[SceneT::v_offset(b) + 5] = spin;
+  }
+  // The three solvers agree on the accelerations at this extreme state.
+  const double disagreement = test::solver_disagreement(scene, s0);
+  MESSAGE("solver disagreement at the start: " << disagreement);
+  CHECK(disagreement <= 1e-8);
+  // Conservative scene: rho_inf = 1 keeps the energy over 5 s at 1 ms.
+  const EnergyRun r = run_energy(scene, s0, 1e-3, 5.0, 1.0);
+  MESSAGE("mass/stiffness ratios, GA 1 ms rho 1, 5 s: energy drift / peak T " << std::max(r.drift_first, r.drift_second) / r.kin_max
+                                                                              << ", violation " << r.violation
+                                                                              << " m, Newton " << r.mean_iterations
+                                                                              << " it/step");
+  CHECK(std::max(r.drift_first, r.drift_second) / r.kin_max <= 1e-3);
+  CHECK(r.violation <= 1e-9);
+}
+
+TEST_CASE("hard case 5: 1e6 steps of the single flexible pendulum, no NaN, energy bounded" *
+          doctest::test_suite("long")) {
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<1, NM>(scenes::make_link<NM>({}));
+  const EnergyRun r = run_energy(scene, scenes::chain_initial_state(scene), 1e-3, 1000.0, 1.0, 1000);
+  MESSAGE("single pendulum, 1e6 steps of 1 ms (1000 s): energy drift / peak T " << r.drift_first / r.kin_max
+                                                                                << " (first half), "
+                                                                                << r.drift_second / r.kin_max
+                                                                                << " (second half), violation "
+                                                                                << r.violation << " m");
+  CHECK(r.steps == 1000000);
+  CHECK(r.drift_first / r.kin_max <= 1e-3);
+  CHECK(r.drift_second / r.kin_max <= 1e-3);
+  CHECK(r.drift_second <= 2.0 * r.drift_first + 1e-9 * r.kin_max);
+}
+
+TEST_CASE("hard case 3b: a flexible four-bar passing close to its singular (folded) positions" *
+          doctest::test_suite("long")) {
+  // Spatial RSSR four-bar with all links 1 m and ground pivots 1 - eps apart: near crank angle 0
+  // the crank tip almost meets the far pivot and coupler and rocker nearly fold onto each other
+  // (angle ~eps), the parallelogram's change point; exactly at eps = 0 the loop Jacobian loses
+  // rank there. Spinning without gravity, so energy is conserved. (At 2 pi rad/s the passage
+  // through the fold drives the links past 25 rad/s and Newton at 1 ms stops converging; 2 rad/s
+  // is what a 1 ms step resolves.)
+  constexpr int NM = 4;
+  const double eps = 1e-2;
+  const auto link = scenes::make_link<NM>({});
+  joints::GroundAnchor<double> far_pivot;
+  far_pivot.point = Vector3d(1.0 - eps, 0.0, 0.0);
+  const auto scene = system::make_scene(
+      hana::make_tuple(link, link, link),
+      hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
+                       joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, joints::ground>{1, 0, far_pivot}),
+      hana::make_tuple());
+  using SceneT = std::decay_t<decltype(scene)>;
+  // Assemble at crank angle 90 deg: B on the crank, C on both circles (upper branch).
+  const Vector3d A = Vector3d::Zero(), B(0.0, 1.0, 0.0), D = far_pivot.point;
+  const Vector3d mid = 0.5 * (B + D), across = Vector3d::UnitZ().cross(D - B).normalized();
+  const Vector3d C = mid + std::sqrt(1.0 - 0.25 * (D - B).squaredNorm()) * across * (across.y() > 0 ? 1.0 : -1.0);
+  system::State s = system::initial_state(scene);
+  auto place = [&](int b, const Vector3d& from, const Vector3d& to) {
+    const Eigen::Quaterniond p(Eigen::AngleAxisd(std::atan2((to - from).y(), (to - from).x()), Vector3d::UnitZ()));
+    s.q.segment<3>(SceneT::q_offset(b)) = from;
+    s.q.segment<4>(SceneT::q_offset(b) + 3) << p.w(), p.x(), p.y(), p.z();
+  };
+  place(0, A, B);
+  place(1, B, C);
+  place(2, C, D);
+  // Rigid-body velocities of the loop for a crank rate w0 (planar velocity closure
+  // v_B + w1 ez x (C - B) = w2 ez x (C - D)), modes at rest: no impulsive start.
+  const double w0 = 2.0;
+  const Vector3d ez = Vector3d::UnitZ(), vB = w0 * ez.cross(B - A);
+  Eigen::Matrix2d K;
+  K.col(0) = ez.cross(C - B).head<2>();
+  K.col(1) = -ez.cross(C - D).head<2>();
+  const Eigen::Vector2d w12 = K.lu().solve(-vB.head<2>());
+  const double w[3] = {w0, w12[0], w12[1]};
+  const Vector3d v_origin[3] = {Vector3d::Zero(), vB, vB + w12[0] * ez.cross(C - B)};
+  for (int b = 0; b < 3; ++b) {
+    s.v.segment<3>(SceneT::v_offset(b)) = v_origin[b];
+    s.v[SceneT::v_offset(b) + 5] = w[b];
+  }
+  system::SceneData<SceneT> data(scene);
+  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+  REQUIRE(data.value.cwiseAbs().maxCoeff() < 1e-12);
+  Eigen::VectorXd c_dot(SceneT::nc);
+  system::constraint_rate(data, s.v, c_dot);
+  REQUIRE(c_dot.cwiseAbs().maxCoeff() < 1e-12);
+
+  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  opt.rho_inf = 1.0;
+  integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+  const double e0 = total_energy(scene, data, s);
+  double min_sin = 1.0, worst_violation = 0.0, drift = 0.0;
+  int passages = 0;
+  bool near = false;
+  for (int i = 0; i < 6000; ++i) {
+    const integrators::StepReport rep = ga.step(scene, data, s, 1e-3);
+    REQUIRE(rep.status == Status::ok);
+    worst_violation = std::max(worst_violation, rep.constraint_violation);
+    // Angle between coupler and rocker axes: sin -> 0 at the folded position.
+    const Vector3d x1 = frame_tip<SceneT>(s, 1) - s.q.segment<3>(SceneT::q_offset(1));
+    const Vector3d x2 = frame_tip<SceneT>(s, 2) - s.q.segment<3>(SceneT::q_offset(2));
+    const double sin_angle = x1.cross(x2).norm();
+    min_sin = std::min(min_sin, sin_angle);
+    if (!near && sin_angle < 3.0 * eps) ++passages;
+    near = sin_angle < 3.0 * eps;
+    if (i % 10 == 9) drift = std::max(drift, std::abs(total_energy(scene, data, s) - e0));
+  }
+  MESSAGE("four-bar, eps = " << eps << ", 6 s at 1 ms: " << passages << " passages with sin(coupler, rocker) < 3 eps, min "
+                             << min_sin << "; energy drift / E " << drift / e0 << "; max violation " << worst_violation
+                             << " m");
+  CHECK(passages >= 2);
+  CHECK(min_sin < 1.5 * eps);
+  CHECK(drift / e0 <= 1e-3);
+  CHECK(worst_violation <= 1e-9);
+}
