@@ -44,6 +44,7 @@ flexcond_dynamics_test(test_hard_cases integrators/test_hard_cases.cpp)
 flexcond_dynamics_test(test_generalized_alpha integrators/test_generalized_alpha.cpp)
 flexcond_dynamics_test(test_hard_cases_implicit integrators/test_hard_cases_implicit.cpp LABELS long)
 flexcond_dynamics_test(test_template_extremes integrators/test_template_extremes.cpp)
+flexcond_test(test_dependent_basis integrators/test_dependent_basis.cpp)
 
 # Compile-time topology check: this must fail to compile with a readable message.
 set(FLEXCOND_FAILTEST_INCLUDES -I${PROJECT_SOURCE_DIR}/include -isystem ${EIGEN3_INCLUDE_DIR})

@@ -1,5 +1,5 @@
 // The per-step path allocates nothing: every operator new in this program is counted, and
-// Eigen's own allocations are forbidden while a step of each solver runs.
+// Eigen's own allocations are forbidden while steps of each integrator and solver run.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <doctest/doctest.h>
 
@@ -7,9 +7,12 @@
 #include <cstdlib>
 #include <new>
 
+#include "flexcond/integrators/dopri5.hpp"
+#include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
+#include "support/placement.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -24,28 +27,72 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace flexcond;
 
-TEST_CASE("no heap allocation in a step, for every solver, with projection") {
+namespace {
+/// Heap allocations during 10 steps after one warm-up step (0 expected); st: the last status.
+template <class SceneT, class Integrator>
+long step_allocations(const SceneT& scene, Integrator& integrator, system::State s, double h, Status& st) {
+  system::SceneData<SceneT> data(scene);
+  REQUIRE(integrator.step(scene, data, s, h).status == Status::ok);  // warm-up outside the check
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  st = Status::ok;
+  for (int i = 0; i < 10 && st == Status::ok; ++i) st = integrator.step(scene, data, s, h).status;
+  const long allocated = g_allocations.load() - before;  // read before doctest itself allocates
+  Eigen::internal::set_is_malloc_allowed(true);
+  return allocated;
+}
+}  // namespace
+
+TEST_CASE("no heap allocation in a step: every integrator and solver, projection and Baumgarte on") {
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
+  const system::State s0 = scenes::chain_initial_state(scene);
   for (solvers::Solver sv : {solvers::Solver::conventional, solvers::Solver::condensed_dense,
                              solvers::Solver::condensed_structured}) {
-    system::SceneData<SceneT> data(scene);
-    system::State s = scenes::chain_initial_state(scene);
-    typename integrators::RK4<SceneT>::Options opt;
-    opt.solver = sv;
-    integrators::RK4<SceneT> rk4(scene, opt);
-    REQUIRE(rk4.step(scene, data, s, 1e-4).status == Status::ok);  // warm-up outside the check
-    const long before = g_allocations.load();
-    Eigen::internal::set_is_malloc_allowed(false);
-    Status st = Status::ok;
-    for (int i = 0; i < 10 && st == Status::ok; ++i) st = rk4.step(scene, data, s, 1e-4).status;
-    const long allocated = g_allocations.load() - before;  // read before doctest itself allocates
-    Eigen::internal::set_is_malloc_allowed(true);
     INFO("solver " << std::string(solvers::to_string(sv)));
+    Status st = Status::ok;
+    typename integrators::RK4<SceneT>::Options ro;
+    ro.solver = sv;
+    ro.baumgarte = {10.0, 10.0};
+    integrators::RK4<SceneT> rk4(scene, ro);
+    CHECK(step_allocations(scene, rk4, s0, 1e-4, st) == 0);
     CHECK(st == Status::ok);
-    CHECK(allocated == 0);
+    typename integrators::GeneralizedAlpha<SceneT>::Options go;
+    go.solver = sv;
+    integrators::GeneralizedAlpha<SceneT> ga(scene, go);
+    CHECK(step_allocations(scene, ga, s0, 1e-3, st) == 0);
+    CHECK(st == Status::ok);
+    typename integrators::DormandPrince45<SceneT>::Options po;
+    po.solver = sv;
+    po.project = true;
+    integrators::DormandPrince45<SceneT> dp(scene, po);
+    CHECK(step_allocations(scene, dp, s0, 1e-4, st) == 0);
+    CHECK(st == Status::ok);
   }
+}
+
+TEST_CASE("no heap allocation in a step: closed loop with spherical joints (loop closure eliminated last)") {
+  constexpr int NM = 4;
+  const auto link = scenes::make_link<NM>({});
+  joints::GroundAnchor<double> far_pivot;
+  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
+  const auto loop = system::make_scene(
+      boost::hana::make_tuple(link, link, link),
+      boost::hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
+                              joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, joints::ground>{1, 0, far_pivot}),
+      boost::hana::make_tuple(effects::Gravity{}));
+  using SceneT = std::decay_t<decltype(loop)>;
+  // Square configuration: links up, across, down.
+  system::State s = system::initial_state(loop);
+  const Matrix3d R[3] = {Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Matrix3d::Identity(),
+                         Eigen::AngleAxisd(-M_PI / 2, Vector3d::UnitZ()).toRotationMatrix()};
+  const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
+  test::place_bodies<SceneT>(s, R, origin);
+  integrators::GeneralizedAlpha<SceneT> ga(loop);
+  Status st = Status::ok;
+  CHECK(step_allocations(loop, ga, s, 1e-3, st) == 0);
+  CHECK(st == Status::ok);
 }
 
 TEST_CASE("a failed step leaves the caller's state untouched") {
