@@ -46,6 +46,8 @@ Vector3d frame_tip(const system::State& s, int b, double length = 1.0) {
 
 struct EnergyRun {
   double drift_first = 0.0, drift_second = 0.0, kin_max = 0.0, violation = 0.0, mean_iterations = 0.0;
+  double omega_max = 0.0;  ///< largest body angular speed seen (rad/s)
+  int max_iterations = 0;
   long steps = 0;
 };
 
@@ -64,7 +66,10 @@ EnergyRun run_energy(const SceneT& scene, system::State s, double h, double t_en
     const integrators::StepReport rep = ga.step(scene, data, s, h);
     REQUIRE(rep.status == Status::ok);
     iterations += rep.iterations;
+    r.max_iterations = std::max(r.max_iterations, rep.iterations);
     r.violation = std::max(r.violation, rep.constraint_violation);
+    for (int b = 0; b < SceneT::num_bodies; ++b)
+      r.omega_max = std::max(r.omega_max, s.v.template segment<3>(SceneT::v_offset(b) + 3).norm());
     if (i % every == every - 1) {
       double kin = 0.0;
       const double de = std::abs(total_energy(scene, data, s, &kin) - e0);
@@ -82,14 +87,15 @@ TEST_CASE("hard case 1c: generalized-alpha, 1 ms, rho_inf = 1: ten-link chain ov
           doctest::test_suite("long")) {
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
-  // Released 30 deg below the horizontal: the links stay below ~12 rad/s, well inside the range
-  // where linear FFR holds (its first bending mode is 103 rad/s; theory brief section 8).
+  // Released 30 deg below the horizontal: a gentler motion than the horizontal release (1d),
+  // whose whip excites the fast coupled modes.
   const EnergyRun r = run_energy(scene, chain_at_angle(scene, -M_PI / 6), 1e-3, 10.0, 1.0);
   MESSAGE("GA 1 ms, rho 1, 10 s (30 deg release): energy drift / peak T " << r.drift_first / r.kin_max
                                                                           << " (0-5 s), " << r.drift_second / r.kin_max
                                                                           << " (5-10 s); max violation "
                                                                           << r.violation << " m; Newton "
-                                                                          << r.mean_iterations << " it/step");
+                                                                          << r.mean_iterations << " it/step; fastest link "
+                                                                          << r.omega_max << " rad/s");
   CHECK(r.drift_first / r.kin_max <= 1e-3);
   CHECK(r.drift_second / r.kin_max <= 1e-3);
   // No secular growth: the second half drifts no more than the first (to within a factor 2 for
@@ -101,20 +107,34 @@ TEST_CASE("hard case 1c: generalized-alpha, 1 ms, rho_inf = 1: ten-link chain ov
 TEST_CASE("hard case 1d: the seed's horizontal release, 1 ms, rho_inf = 1, 10 s: every step succeeds" *
           doctest::test_suite("long")) {
   constexpr int NM = 4;
-  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  const auto link = scenes::make_link<NM>({});
+  const auto scene = scenes::make_pendulum_chain<10, NM>(link);
   const EnergyRun r = run_energy(scene, scenes::chain_initial_state(scene), 1e-3, 10.0, 1.0);
-  MESSAGE("GA 1 ms, rho 1, 10 s (horizontal release): energy drift / peak T " << r.drift_first / r.kin_max
-                                                                              << " (0-5 s), "
-                                                                              << r.drift_second / r.kin_max
-                                                                              << " (5-10 s); max violation "
-                                                                              << r.violation << " m");
-  // After ~4.4 s the whipping tip links exceed the first bending frequency (103 rad/s): linear
-  // FFR without geometric stiffening softens there and fast coupled modes (3.4e3 rad/s, h omega
-  // = 3.4) take up energy no 1 ms step resolves (RK4 at 0.1 ms loses energy the same way;
-  // DOPRI5 at ~2e-5 s keeps it). Required here: the step never fails and energy stays bounded.
+  MESSAGE("GA 1 ms, rho 1, 10 s (horizontal release): energy drift / peak T "
+          << r.drift_first / r.kin_max << " (0-5 s), " << r.drift_second / r.kin_max << " (5-10 s); max violation "
+          << r.violation << " m; Newton " << r.mean_iterations << " it/step, max " << r.max_iterations
+          << "; fastest link " << r.omega_max << " rad/s (first bending mode " << std::sqrt(link.omega2[0])
+          << " rad/s, coupled modes up to " << link.max_frequency << " rad/s)");
+  // The whip excites the fast coupled modes (h omega ~ 3.4 at 1 ms), which take up energy that
+  // no 1 ms step resolves (RK4 at 0.2 ms loses 5.8 %, hard case 1b; DOPRI5 at ~2e-5 s keeps it,
+  // hard case 1). Required here: the step never fails and energy stays bounded.
   CHECK(r.drift_first / r.kin_max <= 3e-3);
   CHECK(r.drift_second / r.kin_max <= 5e-2);
   CHECK(r.violation <= 1e-9);
+}
+
+TEST_CASE("hard case 1e: the rigid ten-link chain's energy error at 1 ms is second-order truncation" *
+          doctest::test_suite("long")) {
+  // Same horizontal release with rigid links (NM = 0): what the 1 ms step costs in energy without
+  // any flexible mode. Halving h must cut the error ~4x (order 2).
+  const auto scene = scenes::make_pendulum_chain<10, 0>(scenes::make_link<0>({}));
+  const EnergyRun a = run_energy(scene, scenes::chain_initial_state(scene), 1e-3, 10.0, 1.0);
+  const EnergyRun b = run_energy(scene, scenes::chain_initial_state(scene), 5e-4, 10.0, 1.0, 20);
+  const double ea = std::max(a.drift_first, a.drift_second) / a.kin_max, eb = std::max(b.drift_first, b.drift_second) / b.kin_max;
+  MESSAGE("rigid chain, GA rho 1, 10 s: energy error / peak T " << ea << " at 1 ms, " << eb << " at 0.5 ms (ratio "
+                                                                << ea / eb << ")");
+  CHECK(ea / eb > 2.5);
+  CHECK(ea / eb < 6.0);
 }
 
 TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-alpha at 1 ms matches a 10 us "
@@ -160,8 +180,32 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
   CHECK(stable < 20.0);      // the chain is 10 m long
   CHECK(unstable > 1e3);
 
-  // Reference: RK4 at 10 us (h omega_max = 1.1). Implicit: 1 ms, rho_inf = 0.8 (the unresolved
-  // modes need some numerical damping; rho_inf = 1 stops converging after ~470 steps here).
+  // rho_inf = 1 adds no damping to modes at h omega ~ 100, and here Newton stops converging after
+  // some hundred steps: the failure must come as a status with the state untouched.
+  {
+    typename integrators::GeneralizedAlpha<SceneT>::Options undamped;
+    undamped.rho_inf = 1.0;
+    integrators::GeneralizedAlpha<SceneT> ga1(scene, undamped);
+    system::State x = s0;
+    integrators::StepReport rep;
+    int i = 0;
+    for (; i < 1000; ++i) {
+      const system::State before = x;
+      rep = ga1.step(scene, data, x, 1e-3);
+      if (rep.status != Status::ok) {
+        CHECK(x.q == before.q);
+        CHECK(x.v == before.v);
+        CHECK(x.t == before.t);
+        break;
+      }
+    }
+    const std::string outcome = rep.status == Status::ok ? std::string("all 1000 steps ok")
+                                                         : "stopped at step " + std::to_string(i) + " with " +
+                                                               std::string(to_string(rep.status));
+    MESSAGE("stiff chain, GA 1 ms rho 1: " << outcome);
+    CHECK(x.q.allFinite());
+  }
+  // Reference: RK4 at 10 us (h omega_max = 1.1). Implicit: 1 ms, rho_inf = 0.8.
   const double t_end = 1.0;
   system::State ref = s0, ga_state = s0;
   for (long i = 0; i < std::lround(t_end / 1e-5); ++i) REQUIRE(rk4.step(scene, data, ref, 1e-5).status == Status::ok);
