@@ -28,7 +28,7 @@ Eigen::Matrix3d amplification(double w, double h, double am, double af, double g
 TEST_CASE("modal oscillators of a clamped link follow the generalized-alpha recurrence exactly") {
   // With the root frame fixed (CB/ECB modes vanish at the reference node), no gravity and no
   // rotation, the modal equations are a_dd + diag(omega2) a = 0: the integrator must reproduce
-  // the linear recurrence to round-off, for every mode at once (h omega from ~0.1 to ~60).
+  // the linear recurrence to round-off, for every mode at once (h omega printed below).
   constexpr int NM = 4;
   const auto link = scenes::make_link<NM>({});
   const auto scene = system::make_scene(hana::make_tuple(link), hana::make_tuple(joints::Fixed<joints::ground, 0>{0, 0, {}}),
@@ -60,7 +60,8 @@ TEST_CASE("modal oscillators of a clamped link follow the generalized-alpha recu
         worst = std::max(worst, std::abs(s.q[7 + i] - ref[i][0]) / (1e-3 / (i + 1)));
       }
     }
-    MESSAGE("rho_inf = " << rho << ": max |a - recurrence| / amplitude over 500 steps = " << worst);
+    MESSAGE("rho_inf = " << rho << ": max |a - recurrence| / amplitude over 500 steps = " << worst << " (h omega "
+                         << h * std::sqrt(link.omega2[0]) << " .. " << h * std::sqrt(link.omega2[NM - 1]) << ")");
     CHECK(worst < 1e-9);
     CHECK(s.q.head<7>().isApprox(system::initial_state(scene).q.head<7>(), 1e-12));
   }
@@ -154,7 +155,11 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
   integrators::GeneralizedAlpha<SceneT> ga(scene);
   CHECK(ga.step(scene, data, s, 0.0).status == Status::step_too_small);
   s.v[3] = std::nan("");
+  const system::State poisoned = s;
   CHECK(ga.step(scene, data, s, 1e-3).status == Status::non_finite);
+  CHECK(s.t == poisoned.t);
+  CHECK(s.q == poisoned.q);
+  CHECK(s.v.hasNaN());
   s = before;
   // A state changed behind the integrator's back restarts it from a consistent acceleration.
   for (int i = 0; i < 10; ++i) REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);

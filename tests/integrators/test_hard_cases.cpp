@@ -10,18 +10,10 @@
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/system/energy.hpp"
+#include "support/energy.hpp"
 
 using namespace flexcond;
 
-namespace {
-template <class SceneT>
-double total_energy(const SceneT& scene, system::SceneData<SceneT>& data, const system::State& s, double* kinetic = nullptr) {
-  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-  const system::Energy e = system::energy(scene, data, s.q, s.v);
-  if (kinetic) *kinetic = e.kinetic;
-  return e.total();
-}
-}  // namespace
 
 TEST_CASE("hard case 1: conservative ten-link chain, 10 s, adaptive Dormand-Prince at tight tolerance" *
           doctest::test_suite("long")) {
@@ -34,7 +26,7 @@ TEST_CASE("hard case 1: conservative ten-link chain, 10 s, adaptive Dormand-Prin
   opt.rtol = 1e-10;
   opt.atol = 1e-12;
   integrators::DormandPrince45<SceneT> dp(scene, opt);
-  const double e0 = total_energy(scene, data, s);
+  const double e0 = test::total_energy(scene, data, s);
   double h = 1e-5, drift = 0.0, kin_max = 0.0;
   long steps = 0, rejected = 0;
   while (s.t < 10.0) {
@@ -44,7 +36,7 @@ TEST_CASE("hard case 1: conservative ten-link chain, 10 s, adaptive Dormand-Prin
     rejected += rep.rejected;
     if (++steps % 100 == 0) {
       double kin = 0.0;
-      drift = std::max(drift, std::abs(total_energy(scene, data, s, &kin) - e0));
+      drift = std::max(drift, std::abs(test::total_energy(scene, data, s, &kin) - e0));
       kin_max = std::max(kin_max, kin);
     }
   }
@@ -64,7 +56,7 @@ TEST_CASE("hard case 1b: RK4 with projection keeps the constraint violation belo
   system::SceneData<SceneT> data(scene);
   system::State s = scenes::chain_initial_state(scene);
   integrators::RK4<SceneT> rk4(scene);
-  const double e0 = total_energy(scene, data, s);
+  const double e0 = test::total_energy(scene, data, s);
   double worst = 0.0, gain = 0.0, loss = 0.0, kin_max = 0.0;
   for (int i = 0; i < 50000; ++i) {
     const integrators::StepReport rep = rk4.step(scene, data, s, 2e-4);
@@ -72,7 +64,7 @@ TEST_CASE("hard case 1b: RK4 with projection keeps the constraint violation belo
     worst = std::max(worst, rep.constraint_violation);
     if (i % 500 == 0) {
       double kin = 0.0;
-      const double de = total_energy(scene, data, s, &kin) - e0;
+      const double de = test::total_energy(scene, data, s, &kin) - e0;
       gain = std::max(gain, de);
       loss = std::max(loss, -de);
       kin_max = std::max(kin_max, kin);
@@ -99,11 +91,11 @@ TEST_CASE("hard case 3: chain hanging straight down (singular configuration), ti
   }
   s.v[SceneT::v_offset(9) + 5] = 1e-6;  // last link nudged
   integrators::RK4<SceneT> rk4(scene);
-  const double e0 = total_energy(scene, data, s);
+  const double e0 = test::total_energy(scene, data, s);
   for (int i = 0; i < 5000; ++i) REQUIRE(rk4.step(scene, data, s, 2e-4).status == Status::ok);
   CHECK(s.q.allFinite());
   // Hanging at rest is the energy minimum: the perturbation can only trade energy, not create it.
-  CHECK(std::abs(total_energy(scene, data, s) - e0) <= 1e-6 * std::abs(e0));
+  CHECK(std::abs(test::total_energy(scene, data, s) - e0) <= 1e-6 * std::abs(e0));
 }
 
 TEST_CASE("hard case 7 (partial): NM = 1 and NM = 16 chains compile and run on every solver") {

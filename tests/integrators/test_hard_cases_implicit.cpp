@@ -9,20 +9,13 @@
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/system/energy.hpp"
+#include "support/energy.hpp"
 #include "support/solver_agreement.hpp"
 
 using namespace flexcond;
 namespace hana = boost::hana;
 
 namespace {
-template <class SceneT>
-double total_energy(const SceneT& scene, system::SceneData<SceneT>& data, const system::State& s,
-                    double* kinetic = nullptr) {
-  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-  const system::Energy e = system::energy(scene, data, s.q, s.v);
-  if (kinetic) *kinetic = e.kinetic;
-  return e.total();
-}
 
 /// Chain straight along the direction phi (rad, from +x about z), at rest.
 template <class SceneT>
@@ -40,8 +33,7 @@ system::State chain_at_angle(const SceneT& scene, double phi) {
 template <class SceneT>
 Vector3d frame_tip(const system::State& s, int b, double length = 1.0) {
   const int o = SceneT::q_offset(b);
-  const Eigen::Quaterniond p(s.q[o + 3], s.q[o + 4], s.q[o + 5], s.q[o + 6]);
-  return s.q.template segment<3>(o) + p.toRotationMatrix() * Vector3d(length, 0.0, 0.0);
+  return s.q.template segment<3>(o) + body::rotation_from_quaternion(s.q.template segment<4>(o + 3)) * Vector3d(length, 0.0, 0.0);
 }
 
 struct EnergyRun {
@@ -58,7 +50,7 @@ EnergyRun run_energy(const SceneT& scene, system::State s, double h, double t_en
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = rho;
   integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
-  const double e0 = total_energy(scene, data, s);
+  const double e0 = test::total_energy(scene, data, s);
   EnergyRun r;
   const long n = std::lround(t_end / h);
   long iterations = 0;
@@ -72,7 +64,7 @@ EnergyRun run_energy(const SceneT& scene, system::State s, double h, double t_en
       r.omega_max = std::max(r.omega_max, s.v.template segment<3>(SceneT::v_offset(b) + 3).norm());
     if (i % every == every - 1) {
       double kin = 0.0;
-      const double de = std::abs(total_energy(scene, data, s, &kin) - e0);
+      const double de = std::abs(test::total_energy(scene, data, s, &kin) - e0);
       r.kin_max = std::max(r.kin_max, kin);
       (i < n / 2 ? r.drift_first : r.drift_second) = std::max(i < n / 2 ? r.drift_first : r.drift_second, de);
     }
@@ -119,7 +111,7 @@ TEST_CASE("hard case 1d: the seed's horizontal release, 1 ms, rho_inf = 1, 10 s:
   // no 1 ms step resolves (RK4 at 0.2 ms loses 5.8 %, hard case 1b; DOPRI5 at ~2e-5 s keeps it,
   // hard case 1). Required here: the step never fails and energy stays bounded.
   CHECK(r.drift_first / r.kin_max <= 3e-3);
-  CHECK(r.drift_second / r.kin_max <= 5e-2);
+  CHECK(r.drift_second / r.kin_max <= 5e-2);  // twice the 2.4e-2 measured: bounded, not accurate
   CHECK(r.violation <= 1e-9);
 }
 
@@ -164,19 +156,22 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
   typename integrators::RK4<SceneT>::Options unchecked;
   unchecked.check_stability = false;
   unchecked.project = false;
-  auto grows = [&](double factor) {
+  // Returns max |q| over 400 steps; a failed step (status) counts as infinite growth.
+  auto grows = [&](double factor, Status& status) {
     integrators::RK4<SceneT> rk(scene, unchecked);
     system::State x = s0;
     double amax = 0.0;
-    for (int i = 0; i < 400; ++i) {
-      if (rk.step(scene, data, x, factor * h_limit).status != Status::ok) return 1e300;
-      amax = std::max(amax, x.q.cwiseAbs().maxCoeff());
+    status = Status::ok;
+    for (int i = 0; i < 400 && status == Status::ok; ++i) {
+      status = rk.step(scene, data, x, factor * h_limit).status;
+      amax = status == Status::ok ? std::max(amax, x.q.cwiseAbs().maxCoeff()) : 1e300;
     }
     return amax;
   };
-  const double stable = grows(0.9), unstable = grows(1.5);
-  MESSAGE("RK4 limit " << h_limit << " s: max |q| over 400 steps " << stable << " at 0.9 x, " << unstable
-                       << " at 1.5 x");
+  Status st_stable = Status::ok, st_unstable = Status::ok;
+  const double stable = grows(0.9, st_stable), unstable = grows(1.5, st_unstable);
+  MESSAGE("RK4 limit " << h_limit << " s: max |q| over 400 steps " << stable << " at 0.9 x (" << to_string(st_stable)
+                       << "), " << unstable << " at 1.5 x (" << to_string(st_unstable) << ")");
   CHECK(stable < 20.0);      // the chain is 10 m long
   CHECK(unstable > 1e3);
 
@@ -203,6 +198,8 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
                                                          : "stopped at step " + std::to_string(i) + " with " +
                                                                std::string(to_string(rep.status));
     MESSAGE("stiff chain, GA 1 ms rho 1: " << outcome);
+    // A known limit (docs/stability.md): when it is lifted, this test must be revised.
+    CHECK(rep.status != Status::ok);
     CHECK(x.q.allFinite());
   }
   // Reference: RK4 at 10 us (h omega_max = 1.1). Implicit: 1 ms, rho_inf = 0.8.
@@ -334,7 +331,7 @@ TEST_CASE("hard case 3b: a flexible four-bar passing close to its singular (fold
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = 1.0;
   integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
-  const double e0 = total_energy(scene, data, s);
+  const double e0 = test::total_energy(scene, data, s);
   double min_sin = 1.0, worst_violation = 0.0, drift = 0.0;
   int passages = 0;
   bool near = false;
@@ -349,7 +346,7 @@ TEST_CASE("hard case 3b: a flexible four-bar passing close to its singular (fold
     min_sin = std::min(min_sin, sin_angle);
     if (!near && sin_angle < 3.0 * eps) ++passages;
     near = sin_angle < 3.0 * eps;
-    if (i % 10 == 9) drift = std::max(drift, std::abs(total_energy(scene, data, s) - e0));
+    if (i % 10 == 9) drift = std::max(drift, std::abs(test::total_energy(scene, data, s) - e0));
   }
   MESSAGE("four-bar, eps = " << eps << ", 6 s at 1 ms: " << passages << " passages with sin(coupler, rocker) < 3 eps, min "
                              << min_sin << "; energy drift / E " << drift / e0 << "; max violation " << worst_violation

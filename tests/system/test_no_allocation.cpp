@@ -60,12 +60,14 @@ TEST_CASE("no heap allocation in a step: every integrator and solver, projection
     CHECK(st == Status::ok);
     typename integrators::GeneralizedAlpha<SceneT>::Options go;
     go.solver = sv;
+    go.baumgarte = {10.0, 10.0};
     integrators::GeneralizedAlpha<SceneT> ga(scene, go);
     CHECK(step_allocations(scene, ga, s0, 1e-3, st) == 0);
     CHECK(st == Status::ok);
     typename integrators::DormandPrince45<SceneT>::Options po;
     po.solver = sv;
     po.project = true;
+    po.baumgarte = {10.0, 10.0};
     integrators::DormandPrince45<SceneT> dp(scene, po);
     CHECK(step_allocations(scene, dp, s0, 1e-4, st) == 0);
     CHECK(st == Status::ok);

@@ -44,9 +44,10 @@ struct FlexibleBodyModel {
   std::vector<CouplingRows> H;                   ///< Gamma_rj^T M Phi
   ModalVector omega2 = ModalVector::Zero();      ///< K_aa = diag(omega2) (orthonormal modes, M_aa = I)
   ModalVector damping = ModalVector::Zero();     ///< D_aa = diag(damping), e.g. 2 zeta omega
-  /// Highest linearised frequency (rad/s) of the body with its reference frame free, at a = 0:
-  /// sqrt(lambda_max(K_aa, I - M_ya^T M_yy^-1 M_ya)). Joints only restrict the motion, so no
-  /// mode of a scene is faster (Courant-Fischer); explicit integrators check h against it.
+  /// Highest linearised elastic frequency (rad/s) of the body with its reference frame free, at
+  /// a = 0: sqrt(lambda_max(K_aa, I - M_ya^T M_yy^-1 M_ya)). Joints only restrict the motion, so
+  /// no elastic mode of a scene is faster (Courant-Fischer); stiffness from joint forces,
+  /// gravity or rotation is not included. Explicit integrators check h against it.
   /// Filled by the set-up wing; 0 for a rigid body.
   S max_frequency = S(0);
   std::vector<Node> nodes;                       ///< attachment nodes, indexed by joints

@@ -7,9 +7,8 @@
 //   (1 - alpha_m) a_{n+1} + alpha_m a_n = (1 - alpha_f) x_dd_{n+1} + alpha_f x_dd_n
 // and x_dd_{n+1}, lambda_{n+1} solving the constrained equations of motion at (q_{n+1}, v_{n+1})
 // with the constraint on acceleration level, Phi_q x_dd = gamma (index 1); the drift this leaves
-// is removed by the projection after the step (or damped by Baumgarte). Index 3 (c(q_{n+1}) = 0
-// inside Newton) was measured too: at rho_inf = 1 it diverges on the flexible chain, the known
-// weak instability of undamped schemes on index-3 equations.
+// is removed by the projection after the step (or damped by Baumgarte). Undamped schemes are
+// weakly unstable on index-3 equations, which is why c(q_{n+1}) = 0 is not imposed inside Newton.
 // alpha_m = (2 rho - 1)/(rho + 1), alpha_f = rho/(rho + 1), gamma = 1/2 + alpha_f - alpha_m,
 // beta = (gamma + 1/2)^2 / 4: second order, spectral radius rho_inf at h omega -> infinity and
 // no numerical damping at all for rho_inf = 1.
@@ -90,6 +89,7 @@ class GeneralizedAlpha {
     }
     const bool same_state = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
     if (!same_state) {  // consistent start: x_dd_0 from the equations, a_0 = x_dd_0
+      started_ = false;  // x_dd_, acc_ belong to no committed state until this step succeeds
       if ((rep.status = accelerations(scene, data, state.q, state.v, opt_.solver, opt_.baumgarte, c_dot_)) !=
           Status::ok)
         return rep;

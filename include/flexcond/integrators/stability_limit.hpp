@@ -1,33 +1,41 @@
 #pragma once
-// Stability limits of the explicit methods. On the linearised undamped system every mode is
-// lambda = +-i omega with omega <= omega_max = max over bodies of FlexibleBodyModel::max_frequency
-// (joints only restrict the motion). A method is stable while h lambda stays in its region:
-// RK4 reaches |h lambda| = 2.78 on the negative real axis and 2 sqrt(2) on the imaginary axis,
-// so h omega_max <= 2.78 also covers light modal damping.
+// Stability limits of the explicit methods. Linearised, each elastic mode of a body has
+// eigenvalues lambda = omega (-zeta +- i sqrt(1 - zeta^2)) with omega <= the body's
+// FlexibleBodyModel::max_frequency (joints only restrict the motion; stiffness from joint
+// forces, gravity or rotation is not included). RK4 is stable while h lambda stays in its
+// region, whose boundary is 2 sqrt(2) from the origin on the imaginary axis, 2.785 on the
+// negative real axis and at least 2.616 in between (at zeta ~ 0.53). Hence per body
+// h |lambda|_max <= 2.78 for zeta <= 0.3 and <= 2.61 otherwise, with |lambda|_max = omega for
+// zeta <= 1 and omega (zeta + sqrt(zeta^2 - 1)) for overdamped modes.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "flexcond/system/scene.hpp"
 
 namespace flexcond::integrators {
 
-inline constexpr double rk4_stability_radius = 2.78;
-
-/// Upper bound of the scene's linearised frequencies (rad/s); 0 for rigid scenes.
-template <class SceneT>
-double max_frequency(const SceneT& scene) noexcept {
-  double w = 0.0;
-  static_for<SceneT::num_bodies>([&](auto bc) {
-    w = std::max(w, static_cast<double>(system::hana::at_c<decltype(bc)::value>(scene.bodies).max_frequency));
-  });
-  return w;
+/// Largest modal damping ratio zeta = D_ii / (2 omega_i) of a body (0 for a rigid body).
+template <class Model>
+double max_damping_ratio(const Model& m) noexcept {
+  double zeta = 0.0;
+  for (int i = 0; i < Model::nm; ++i)
+    if (m.omega2[i] > 0.0) zeta = std::max(zeta, static_cast<double>(m.damping[i]) / (2.0 * std::sqrt(m.omega2[i])));
+  return zeta;
 }
 
 /// Largest stable RK4 step for the scene (infinity for a rigid scene).
 template <class SceneT>
 double rk4_step_limit(const SceneT& scene) noexcept {
-  const double w = max_frequency(scene);
-  return w > 0.0 ? rk4_stability_radius / w : std::numeric_limits<double>::infinity();
+  double h = std::numeric_limits<double>::infinity();
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    const auto& m = system::hana::at_c<decltype(bc)::value>(scene.bodies);
+    const double w = static_cast<double>(m.max_frequency), zeta = max_damping_ratio(m);
+    if (!(w > 0.0)) return;
+    const double lambda = zeta > 1.0 ? w * (zeta + std::sqrt(zeta * zeta - 1.0)) : w;
+    h = std::min(h, (zeta <= 0.3 ? 2.78 : 2.61) / lambda);
+  });
+  return h;
 }
 
 }  // namespace flexcond::integrators

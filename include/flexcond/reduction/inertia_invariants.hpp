@@ -87,11 +87,15 @@ body::FlexibleBodyModel<NM, double> make_body_model(const fem::FEModel& fe, cons
     Eigen::Matrix<double, 6, NM> Mya;
     Mya << m.M_ua, m.H0;
     const MatrixXd S = MatrixXd::Identity(NM, NM) - Mya.transpose() * Myy.ldlt().solve(Mya);
-    Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> free_modes(MatrixXd(m.omega2.asDiagonal()), S,
-                                                                   Eigen::EigenvaluesOnly);
-    if (free_modes.info() != Eigen::Success)
-      throw std::invalid_argument("flexcond: free-reference modal mass is not positive definite");
-    m.max_frequency = std::sqrt(std::max(0.0, free_modes.eigenvalues().maxCoeff()));
+    // The generalized eigen-solver does not report a failed factorisation of S: check it here.
+    if (Eigen::LLT<MatrixXd>(S).info() != Eigen::Success)
+      throw std::invalid_argument("flexcond: free-reference modal mass I - M_ya^T M_yy^-1 M_ya is not positive definite");
+    const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> free_modes(MatrixXd(m.omega2.asDiagonal()), S,
+                                                                         Eigen::EigenvaluesOnly);
+    const double lambda_max = free_modes.eigenvalues().maxCoeff();
+    if (free_modes.info() != Eigen::Success || !std::isfinite(lambda_max))
+      throw std::invalid_argument("flexcond: free-reference modal frequencies could not be computed");
+    m.max_frequency = std::sqrt(std::max(0.0, lambda_max));
   }
   for (const AttachmentSpec& a : nodes) {
     if (a.fe_node < 0 || a.fe_node >= nn)
