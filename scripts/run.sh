@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Build in Release and run the main job: the ten-body flexible pendulum (2 s, 8 modes per link
 # by default), conventional and condensed solves side by side, then plot the tip path.
-# Extra arguments go to the example, e.g. scripts/run.sh --modes 16 --step 1e-4
+# Extra arguments go to the example, e.g. scripts/run.sh --modes 16 --integrator genalpha --step 1e-3
 source "$(dirname "$0")/common.sh"
 flexcond_install_deps
 cd "$FLEXCOND_ROOT"
