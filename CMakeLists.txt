@@ -9,6 +9,13 @@ endif()
 option(FLEXCOND_BUILD_TESTS "Build the doctest suite" ${FLEXCOND_TOP_LEVEL})
 option(FLEXCOND_BUILD_EXAMPLES "Build the examples" ${FLEXCOND_TOP_LEVEL})
 option(FLEXCOND_BUILD_BENCH "Build the Google Benchmark programs" ${FLEXCOND_TOP_LEVEL})
+# Tune this build's own programs (examples, bench, tests) for the CPU that compiles them. Every
+# translation unit of the build gets the flag, so Eigen's alignment agrees across them (mixing
+# flags between units that share Eigen types breaks it); never set on the INTERFACE target.
+option(FLEXCOND_NATIVE "Compile the project's own programs with -march=native" OFF)
+if(FLEXCOND_NATIVE AND FLEXCOND_TOP_LEVEL)
+  add_compile_options(-march=native)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Hana is header-only

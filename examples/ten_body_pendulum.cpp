@@ -18,13 +18,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "flexcond/integrators/dopri5.hpp"
+#include "flexcond/solvers/condensed.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
-#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/default_link.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 
 using namespace flexcond;
@@ -54,70 +56,80 @@ struct Run {
   double seconds = 0.0;
   Status status = Status::ok;
   double max_violation = 0.0;
+  long iterations = 0, evaluations = 0, steps = 0;
 };
 
-template <class SceneT, int NM>
-Vector3d tip_position(const SceneT& scene, const Eigen::VectorXd& q) {
+template <class SceneT, int NM, class QVector>
+Vector3d tip_position(const SceneT& scene, const QVector& q) {
   constexpr int b = kBodies - 1;
   const body::FlexibleBodyModel<NM, double>& link = boost::hana::at_c<b>(scene.bodies);
   const int o = SceneT::q_offset(b);
-  const Eigen::Matrix<double, NM, 1> a = q.segment<NM>(o + 7);
-  const Matrix3d A = body::rotation_from_quaternion(q.segment<4>(o + 3));
-  return q.segment<3>(o) + A * (link.nodes[1].s + link.nodes[1].Phi * a);
+  const Eigen::Matrix<double, NM, 1> a = q.template segment<NM>(o + 7);
+  const Matrix3d A = body::rotation_from_quaternion(q.template segment<4>(o + 3));
+  return q.template segment<3>(o) + A * (link.nodes[1].s + link.nodes[1].Phi * a);
+}
+
+/// One run of the chosen integrator with solver policy SolverT.
+template <template <class> class SolverT, class SceneT, int NM>
+Run simulate(const SceneT& scene, const Options& opt) {
+  using Solver = SolverT<SceneT>;
+  Run run;
+  const int steps = static_cast<int>(opt.t_end / opt.step + 0.5);
+  system::SceneData<SceneT> data(scene);
+  auto state = scenes::chain_initial_state(scene);
+  typename integrators::DormandPrince45<SceneT, Solver>::Options po;
+  po.rtol = opt.rtol;
+  po.atol = opt.rtol / 100;
+  typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
+  go.rho_inf = opt.rho;
+  // Integrators hold their solver's workspace: build only the one that runs.
+  std::optional<integrators::RK4<SceneT, Solver>> rk4;
+  std::optional<integrators::DormandPrince45<SceneT, Solver>> dp;
+  std::optional<integrators::GeneralizedAlpha<SceneT, Solver>> ga;
+  if (opt.integrator == Options::Integrator::rk4) rk4.emplace(scene);
+  else if (opt.integrator == Options::Integrator::dopri5) dp.emplace(scene, po);
+  else ga.emplace(scene, go);
+  double h_trial = opt.step;
+  run.tip.push_back(tip_position<SceneT, NM>(scene, state.q));
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 1; i <= steps; ++i) {
+    integrators::StepReport rep;
+    if (rk4) {
+      rep = rk4->step(scene, data, state, opt.step);
+    } else if (ga) {
+      rep = ga->step(scene, data, state, opt.step);
+    } else {  // adaptive steps up to the next output time i * step
+      const double t_out = i * opt.step;
+      while (rep.status == Status::ok && state.t < t_out - 1e-15) {
+        const auto r = dp->step(scene, data, state, std::min(h_trial, t_out - state.t));
+        rep.status = r.status;
+        h_trial = r.h_next;
+      }
+    }
+    if (rep.status != Status::ok) {
+      run.status = rep.status;
+      std::fprintf(stderr, "%s: step %d failed: %s\n", Solver::name, i, std::string(to_string(rep.status)).c_str());
+      break;
+    }
+    run.iterations += rep.iterations;
+    run.evaluations += rep.evaluations;
+    ++run.steps;
+    if (rep.constraint_violation == rep.constraint_violation)  // NaN: not projected
+      run.max_violation = std::max(run.max_violation, rep.constraint_violation);
+    if (i % opt.every == 0) run.tip.push_back(tip_position<SceneT, NM>(scene, state.q));
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
 }
 
 template <int NM>
 int run(const Options& opt) {
-  const auto scene = scenes::make_pendulum_chain<kBodies, NM>(scenes::make_link<NM>({}));
+  const auto scene = scenes::make_pendulum_chain<kBodies, NM>(scenes::default_link<NM>());
   using SceneT = std::decay_t<decltype(scene)>;
-  const int steps = static_cast<int>(opt.t_end / opt.step + 0.5);
-  const solvers::Solver methods[3] = {solvers::Solver::conventional, solvers::Solver::condensed_dense,
-                                      solvers::Solver::condensed_structured};
-  Run runs[3];
-  for (int m = 0; m < 3; ++m) {
-    system::SceneData<SceneT> data(scene);
-    system::State state = scenes::chain_initial_state(scene);
-    typename integrators::RK4<SceneT>::Options ro;
-    ro.solver = methods[m];
-    integrators::RK4<SceneT> rk4(scene, ro);
-    typename integrators::DormandPrince45<SceneT>::Options po;
-    po.solver = methods[m];
-    po.rtol = opt.rtol;
-    po.atol = opt.rtol / 100;
-    integrators::DormandPrince45<SceneT> dp(scene, po);
-    typename integrators::GeneralizedAlpha<SceneT>::Options go;
-    go.solver = methods[m];
-    go.rho_inf = opt.rho;
-    integrators::GeneralizedAlpha<SceneT> ga(scene, go);
-    double h_trial = opt.step;
-    runs[m].tip.push_back(tip_position<SceneT, NM>(scene, state.q));
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 1; i <= steps; ++i) {
-      integrators::StepReport rep;
-      if (opt.integrator == Options::Integrator::rk4) {
-        rep = rk4.step(scene, data, state, opt.step);
-      } else if (opt.integrator == Options::Integrator::genalpha) {
-        rep = ga.step(scene, data, state, opt.step);
-      } else {  // adaptive steps up to the next output time i * step
-        const double t_out = i * opt.step;
-        while (rep.status == Status::ok && state.t < t_out - 1e-15) {
-          const auto r = dp.step(scene, data, state, std::min(h_trial, t_out - state.t));
-          rep.status = r.status;
-          h_trial = r.h_next;
-        }
-      }
-      if (rep.status != Status::ok) {
-        runs[m].status = rep.status;
-        std::fprintf(stderr, "%s: step %d failed: %s\n", solvers::to_string(methods[m]), i,
-                     std::string(to_string(rep.status)).c_str());
-        break;
-      }
-      if (rep.constraint_violation == rep.constraint_violation)  // NaN: not projected
-        runs[m].max_violation = std::max(runs[m].max_violation, rep.constraint_violation);
-      if (i % opt.every == 0) runs[m].tip.push_back(tip_position<SceneT, NM>(scene, state.q));
-    }
-    runs[m].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
+  const char* names[3] = {"conventional", "condensed_dense", "condensed_structured"};
+  Run runs[3] = {simulate<solvers::Conventional, SceneT, NM>(scene, opt),
+                 simulate<solvers::CondensedDense, SceneT, NM>(scene, opt),
+                 simulate<solvers::CondensedStructured, SceneT, NM>(scene, opt)};
   std::filesystem::create_directories("results");
   std::ofstream csv("results/ten_body_pendulum.csv");
   csv << "t,tip_x_conventional,tip_y_conventional,tip_z_conventional,tip_x_condensed_dense,tip_y_condensed_dense,"
@@ -143,11 +155,14 @@ int run(const Options& opt) {
               runs[2].tip.back().z());
   std::printf("  %-22s %10s %14s %16s %16s\n", "method", "wall [s]", "speedup", "max |dtip| [m]", "dtip <= 1 s [m]");
   for (int m = 0; m < 3; ++m)
-    std::printf("  %-22s %10.3f %13.1fx %16.3e %16.3e\n", solvers::to_string(methods[m]), runs[m].seconds,
+    std::printf("  %-22s %10.3f %13.1fx %16.3e %16.3e\n", names[m], runs[m].seconds,
                 runs[0].seconds / runs[m].seconds, max_diff[m], max_diff_1s[m]);
   std::printf("  wall time per simulated second: conventional %.3f s, condensed %.3f s\n",
               runs[0].seconds / opt.t_end, runs[2].seconds / opt.t_end);
   std::printf("  max constraint violation after projection: %.2e\n", runs[2].max_violation);
+  if (runs[2].iterations > 0)
+    std::printf("  condensed: %.2f Newton iterations, %.2f full evaluations per step\n",
+                double(runs[2].iterations) / double(runs[2].steps), double(runs[2].evaluations) / double(runs[2].steps));
   std::printf("  wrote results/ten_body_pendulum.csv\n");
   for (const Run& r : runs)
     if (r.status != Status::ok) return 1;

@@ -1,5 +1,6 @@
 // The one translation unit of the examples and tests that compiles the set-up wing for links:
 // make_link<NM> for every mode count they use. Everything else includes only link_spec.hpp.
+#include "flexcond/scenes/default_link.hpp"
 #include "flexcond/scenes/flexible_link.hpp"
 
 namespace flexcond::scenes {
@@ -9,5 +10,17 @@ template body::FlexibleBodyModel<2, double> make_link<2>(const LinkSpec&);
 template body::FlexibleBodyModel<4, double> make_link<4>(const LinkSpec&);
 template body::FlexibleBodyModel<8, double> make_link<8>(const LinkSpec&);
 template body::FlexibleBodyModel<16, double> make_link<16>(const LinkSpec&);
+template body::FlexibleBodyModel<32, double> make_link<32>(const LinkSpec&);
 template body::FlexibleBodyModel<64, double> make_link<64>(const LinkSpec&);
+
+template <int NM>
+body::FlexibleBodyModel<NM, double> default_link() {
+  return make_link<NM>({});
+}
+template body::FlexibleBodyModel<0, double> default_link<0>();
+template body::FlexibleBodyModel<2, double> default_link<2>();
+template body::FlexibleBodyModel<4, double> default_link<4>();
+template body::FlexibleBodyModel<8, double> default_link<8>();
+template body::FlexibleBodyModel<16, double> default_link<16>();
+template body::FlexibleBodyModel<32, double> default_link<32>();
 }  // namespace flexcond::scenes

@@ -38,6 +38,18 @@ flexcond_dynamics_test(test_no_allocation system/test_no_allocation.cpp)
 # The counting operator new/delete pair malloc/free on purpose.
 target_compile_options(test_no_allocation PRIVATE -Wno-mismatched-new-delete)
 flexcond_dynamics_test(test_joint_jacobians joints/test_joint_jacobians.cpp)
+# Guards for the speed redesign: momentum, signed energy, solver trajectories, tip regression.
+flexcond_dynamics_test(test_redesign_guards system/test_redesign_guards.cpp)
+# Malloc-level allocation count (operator new and malloc/calloc/realloc/aligned allocations),
+# with NDEBUG so Eigen's own malloc assertion is off and only the counters decide.
+flexcond_dynamics_test(test_no_allocation_ndebug system/test_no_allocation_ndebug.cpp)
+target_compile_definitions(test_no_allocation_ndebug PRIVATE NDEBUG)
+target_compile_options(test_no_allocation_ndebug PRIVATE -Wno-mismatched-new-delete)
+# Generator of support/pendulum_tip_reference.hpp (run once, by hand; see the header).
+add_executable(make_pendulum_tip_reference EXCLUDE_FROM_ALL tools/make_pendulum_tip_reference.cpp
+               $<TARGET_OBJECTS:flexcond_link_models>)
+target_link_libraries(make_pendulum_tip_reference PRIVATE flexcond::flexcond flexcond_warnings)
+target_include_directories(make_pendulum_tip_reference PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 flexcond_test(test_body_dynamics body/test_body_dynamics.cpp)
 flexcond_test(test_full_order body/test_full_order.cpp)
 flexcond_dynamics_test(test_hard_cases integrators/test_hard_cases.cpp)
@@ -56,3 +68,12 @@ add_test(NAME failtest_joint_missing_body
                  ${CMAKE_CURRENT_SOURCE_DIR}/failtest/joint_missing_body.cpp)
 set_tests_properties(failtest_joint_missing_body PROPERTIES LABELS failtest
   PASS_REGULAR_EXPRESSION "names a body the scene does not have")
+
+# The run-time wing alone, as an embedded target builds it: no set-up header (FLEXCOND_RUNTIME_ONLY
+# turns each into an #error), no exceptions, no RTTI.
+add_executable(test_runtime_wing runtime/runtime_wing_step.cpp $<TARGET_OBJECTS:flexcond_link_models>)
+target_link_libraries(test_runtime_wing PRIVATE flexcond::flexcond flexcond_warnings)
+target_compile_definitions(test_runtime_wing PRIVATE FLEXCOND_RUNTIME_ONLY)
+target_compile_options(test_runtime_wing PRIVATE -fno-exceptions -fno-rtti)
+add_test(NAME test_runtime_wing COMMAND test_runtime_wing)
+set_tests_properties(test_runtime_wing PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "runtime wing: ok")

@@ -12,6 +12,8 @@
 #include "flexcond/system/energy.hpp"
 #include "support/energy.hpp"
 
+#include "support/solver_list.hpp"
+
 using namespace flexcond;
 
 
@@ -103,16 +105,13 @@ TEST_CASE("hard case 7 (partial): NM = 1 and NM = 16 chains compile and run on e
   const auto s16 = scenes::make_pendulum_chain<3, 16>(scenes::make_link<16>({}));
   auto run = [](const auto& scene, double h) {
     using SceneT = std::decay_t<decltype(scene)>;
-    for (solvers::Solver sv : {solvers::Solver::conventional, solvers::Solver::condensed_dense,
-                               solvers::Solver::condensed_structured}) {
+    test::for_each_solver<SceneT>([&](auto tag) {
       system::SceneData<SceneT> data(scene);
       system::State s = scenes::chain_initial_state(scene);
-      typename integrators::RK4<SceneT>::Options opt;
-      opt.solver = sv;
-      integrators::RK4<SceneT> rk4(scene, opt);
+      integrators::RK4<SceneT, typename decltype(tag)::type> rk4(scene);
       for (int i = 0; i < 200; ++i) REQUIRE(rk4.step(scene, data, s, h).status == Status::ok);
       CHECK(s.q.allFinite());
-    }
+    });
   };
   run(s1, 1e-4);
   run(s16, 2e-5);  // 16 modes reach ~1e5 rad/s: RK4 needs h omega < 2.8
@@ -142,7 +141,7 @@ TEST_CASE("drift control: Baumgarte keeps the violation of an unprojected RK4 ru
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
-  auto worst_violation = [&](system::Baumgarte bg) {
+  auto worst_violation = [&](stabilization::Baumgarte bg) {
     system::SceneData<SceneT> data(scene);
     system::State s = scenes::chain_initial_state(scene);
     typename integrators::RK4<SceneT>::Options opt;

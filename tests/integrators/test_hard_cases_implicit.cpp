@@ -19,7 +19,7 @@ namespace {
 
 /// Chain straight along the direction phi (rad, from +x about z), at rest.
 template <class SceneT>
-system::State chain_at_angle(const SceneT& scene, double phi) {
+system::State<SceneT> chain_at_angle(const SceneT& scene, double phi) {
   system::State s = system::initial_state(scene);
   const Eigen::Quaterniond p(Eigen::AngleAxisd(phi, Vector3d::UnitZ()));
   for (int b = 0; b < SceneT::num_bodies; ++b) {
@@ -31,7 +31,7 @@ system::State chain_at_angle(const SceneT& scene, double phi) {
 
 /// Undeformed tip of body b's frame: the rigid-body part of its motion.
 template <class SceneT>
-Vector3d frame_tip(const system::State& s, int b, double length = 1.0) {
+Vector3d frame_tip(const system::State<SceneT>& s, int b, double length = 1.0) {
   const int o = SceneT::q_offset(b);
   return s.q.template segment<3>(o) + body::rotation_from_quaternion(s.q.template segment<4>(o + 3)) * Vector3d(length, 0.0, 0.0);
 }
@@ -45,7 +45,7 @@ struct EnergyRun {
 
 /// Runs generalized-alpha at step h to t_end; energy sampled every `every` steps.
 template <class SceneT>
-EnergyRun run_energy(const SceneT& scene, system::State s, double h, double t_end, double rho, int every = 10) {
+EnergyRun run_energy(const SceneT& scene, system::State<SceneT> s, double h, double t_end, double rho, int every = 10) {
   system::SceneData<SceneT> data(scene);
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = rho;

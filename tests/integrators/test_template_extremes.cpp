@@ -12,7 +12,7 @@ using namespace flexcond;
 
 namespace {
 template <class SceneT>
-void run_implicit(const SceneT& scene, system::State& s, int steps) {
+void run_implicit(const SceneT& scene, system::State<SceneT>& s, int steps) {
   system::SceneData<SceneT> data(scene);
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = 0.8;
@@ -53,7 +53,8 @@ TEST_CASE("100 bodies: a 100-link chain (2 modes each) runs at 1 ms and the solv
 TEST_CASE("NM = 0 and NM = 1, one body each: the implicit path runs") {
   const auto rigid = scenes::make_pendulum_chain<1, 0>(scenes::make_link<0>({}));
   const auto one = scenes::make_pendulum_chain<1, 1>(scenes::make_link<1>({}));
-  system::State s0 = scenes::chain_initial_state(rigid), s1 = scenes::chain_initial_state(one);
+  system::State s0 = scenes::chain_initial_state(rigid);
+  system::State s1 = scenes::chain_initial_state(one);
   run_implicit(rigid, s0, 200);
   run_implicit(one, s1, 200);
   // 0.2 s from the horizontal: the flexible link swings like the rigid one (its deformation

@@ -10,7 +10,7 @@ namespace flexcond::test {
 
 /// E = T + V_strain + V_effects at s; the kinetic part goes to *kinetic if given.
 template <class SceneT>
-double total_energy(const SceneT& scene, system::SceneData<SceneT>& data, const system::State& s,
+double total_energy(const SceneT& scene, system::SceneData<SceneT>& data, const system::State<SceneT>& s,
                     double* kinetic = nullptr) {
   REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
   const system::Energy e = system::energy(scene, data, s.q, s.v);

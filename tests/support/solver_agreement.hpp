@@ -9,12 +9,12 @@
 namespace flexcond::test {
 
 template <class SceneT>
-double solver_disagreement(const SceneT& scene, const system::State& s) {
+double solver_disagreement(const SceneT& scene, const system::State<SceneT>& s) {
   system::SceneData<SceneT> data(scene);
   Eigen::VectorXd acc[3];
   int k = 0;
   for (solvers::Solver sv : {solvers::Solver::conventional, solvers::Solver::condensed_dense,
-                             solvers::Solver::condensed_structured}) {
+                             solvers::Solver::condensed_structured}) {  // run-time choice: set-up path
     REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
     REQUIRE(solvers::solve(scene, data, sv) == Status::ok);
     acc[k++] = data.v_dot;

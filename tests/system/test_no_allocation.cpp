@@ -13,6 +13,7 @@
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "support/placement.hpp"
+#include "support/solver_list.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -30,7 +31,7 @@ using namespace flexcond;
 namespace {
 /// Heap allocations during 10 steps after one warm-up step (0 expected); st: the last status.
 template <class SceneT, class Integrator>
-long step_allocations(const SceneT& scene, Integrator& integrator, system::State s, double h, Status& st) {
+long step_allocations(const SceneT& scene, Integrator& integrator, system::State<SceneT> s, double h, Status& st) {
   system::SceneData<SceneT> data(scene);
   REQUIRE(integrator.step(scene, data, s, h).status == Status::ok);  // warm-up outside the check
   const long before = g_allocations.load();
@@ -48,30 +49,30 @@ TEST_CASE("no heap allocation in a step: every integrator and solver, projection
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
   const system::State s0 = scenes::chain_initial_state(scene);
-  for (solvers::Solver sv : {solvers::Solver::conventional, solvers::Solver::condensed_dense,
-                             solvers::Solver::condensed_structured}) {
-    INFO("solver " << std::string(solvers::to_string(sv)));
+  test::for_each_solver<SceneT>([&](auto tag) {
+    using Solver = typename decltype(tag)::type;
+    INFO("solver " << Solver::name);
     Status st = Status::ok;
-    typename integrators::RK4<SceneT>::Options ro;
-    ro.solver = sv;
+    typename integrators::RK4<SceneT, Solver>::Options ro;
     ro.baumgarte = {10.0, 10.0};
-    integrators::RK4<SceneT> rk4(scene, ro);
+    integrators::RK4<SceneT, Solver> rk4(scene, ro);
     CHECK(step_allocations(scene, rk4, s0, 1e-4, st) == 0);
     CHECK(st == Status::ok);
-    typename integrators::GeneralizedAlpha<SceneT>::Options go;
-    go.solver = sv;
-    go.baumgarte = {10.0, 10.0};
-    integrators::GeneralizedAlpha<SceneT> ga(scene, go);
-    CHECK(step_allocations(scene, ga, s0, 1e-3, st) == 0);
-    CHECK(st == Status::ok);
-    typename integrators::DormandPrince45<SceneT>::Options po;
-    po.solver = sv;
+    for (bool fresh : {false, true}) {
+      typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
+      go.baumgarte = {10.0, 10.0};
+      go.fresh_projection = fresh;
+      integrators::GeneralizedAlpha<SceneT, Solver> ga(scene, go);
+      CHECK(step_allocations(scene, ga, s0, 1e-3, st) == 0);
+      CHECK(st == Status::ok);
+    }
+    typename integrators::DormandPrince45<SceneT, Solver>::Options po;
     po.project = true;
     po.baumgarte = {10.0, 10.0};
-    integrators::DormandPrince45<SceneT> dp(scene, po);
+    integrators::DormandPrince45<SceneT, Solver> dp(scene, po);
     CHECK(step_allocations(scene, dp, s0, 1e-4, st) == 0);
     CHECK(st == Status::ok);
-  }
+  });
 }
 
 TEST_CASE("no heap allocation in a step: closed loop with spherical joints (loop closure eliminated last)") {

@@ -62,8 +62,7 @@ TEST_CASE("solvers agree: branched tree and a rigid (NM = 0) chain on the same c
                        joints::Spherical<0, 2>{1, 0, {}}, joints::Revolute<1, 3>{1, 0, {}}),
       hana::make_tuple(effects::Gravity{}));
   check_agreement(tree);
-  system::SceneData<decltype(tree)> data(tree);
-  CHECK(data.schur.num_closure_joints() == 0);
+  CHECK(solvers::BlockCholesky<decltype(tree)>::num_closure_joints() == 0);
   check_agreement(scenes::make_pendulum_chain<3, 0>(rigid));
 }
 
@@ -79,8 +78,8 @@ TEST_CASE("solvers agree: closed loop (flexible RSSR four-bar)") {
                        joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
       hana::make_tuple(effects::Gravity{}));
   system::SceneData<decltype(loop)> data(loop);
-  CHECK(data.schur.num_closure_joints() == 1);
-  CHECK(data.schur.elimination_order().back() == 3);  // the closure is eliminated last
+  CHECK(solvers::BlockCholesky<decltype(loop)>::num_closure_joints() == 1);
+  CHECK(solvers::BlockCholesky<decltype(loop)>::elimination_order()[3] == 3);  // the closure is eliminated last
   check_agreement(loop);
   // And at an assembled square configuration (links up, across, down).
   system::State s = system::initial_state(loop);

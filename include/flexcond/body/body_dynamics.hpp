@@ -4,6 +4,8 @@
 // The equations are the Boltzmann-Hamel form of T = 1/2 v^T M(a) v, so they conserve energy
 // exactly with a consistent (non-lumped) FE mass matrix:
 //   d/dt (A p_u) = F_R,   p_w_dot + w x p_w + u x p_u = F_w,   p_a_dot - dT/da = F_a.
+#include <array>
+
 #include "flexcond/body/flexible_body_data.hpp"
 
 namespace flexcond::body {
@@ -15,9 +17,20 @@ Matrix3<typename Derived::Scalar> rotation_from_quaternion(const Eigen::MatrixBa
   return Eigen::Quaternion<S>(p[0], p[1], p[2], p[3]).toRotationMatrix();
 }
 
+/// The a-weighted sums R_j = sum_i a_i J2_ij (3 x 3 each), one fixed-size product J2[j] a per mode.
+template <int NM, class S, class DA>
+std::array<Matrix3<S>, NM> quadratic_sums(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a) noexcept {
+  std::array<Matrix3<S>, NM> R;
+  for (int j = 0; j < NM; ++j) {
+    const Eigen::Matrix<S, 9, 1> r = model.J2[j].lazyProduct(a);
+    R[j] = Eigen::Map<const Matrix3<S>>(r.data());
+  }
+  return R;
+}
+
 /// Configuration-dependent inertia blocks in body-frame velocities [u; omega; a_dot]:
-/// M_uw(a) = C0 + sum a_j C_j, M_ww(a) = J0 + sum a_j (J1_j + J1_j^T) + sum a_i a_j J2_ij,
-/// M_wa(a) = H0 + sum a_j H_j. Cost O(NM^2).
+/// M_uw(a) = C0 + sum a_j C_j, M_ww(a) = J0 + sum a_j (J1_j + J1_j^T + R_j),
+/// M_wa(a) = H0 + sum a_j H_j. Cost O(NM^2) (the R_j).
 template <int NM, class S>
 struct InertiaBlocks {
   Matrix3<S> M_uw;
@@ -25,20 +38,36 @@ struct InertiaBlocks {
   Eigen::Matrix<S, 3, NM> M_wa;
 };
 
-template <int NM, class S, class DA>
-void inertia_blocks(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a,
+template <int NM, class S, class DA, class Sums>
+void inertia_blocks(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a, const Sums& R,
                     InertiaBlocks<NM, S>& out) noexcept {
   out.M_uw = model.C0;
   out.M_ww = model.J0;
   out.M_wa = model.H0;
   for (int j = 0; j < NM; ++j) {
     out.M_uw.noalias() += a[j] * model.C[j];
-    out.M_ww.noalias() += a[j] * (model.J1[j] + model.J1[j].transpose());
+    out.M_ww.noalias() += a[j] * (model.J1[j] + model.J1[j].transpose() + R[j]);
     out.M_wa.noalias() += a[j] * model.H[j];
-    Matrix3<S> row = Matrix3<S>::Zero();
-    for (int i = 0; i < NM; ++i) row.noalias() += a[i] * model.J2[i * NM + j];
-    out.M_ww.noalias() += a[j] * row;
   }
+}
+
+template <int NM, class S, class DA>
+void inertia_blocks(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a,
+                    InertiaBlocks<NM, S>& out) noexcept {
+  inertia_blocks(model, a, quadratic_sums(model, a), out);
+}
+
+/// The kinematic part alone: frame, rotation and modal coordinates with their rates, which is
+/// all the joints need.
+template <int NM, class S, class DQ, class DV>
+void body_kinematics(FlexibleBodyData<NM, S>& data, const Eigen::MatrixBase<DQ>& q,
+                     const Eigen::MatrixBase<DV>& v) noexcept {
+  data.rdot = v.template segment<3>(0);
+  data.r = q.template segment<3>(0);
+  data.w = v.template segment<3>(3);
+  data.a = q.template segment<NM>(7);
+  data.adot = v.template segment<NM>(6);
+  data.A = rotation_from_quaternion(q.template segment<4>(3));
 }
 
 /// Fills data.A, M_yy, M_ya and the intrinsic forces: quadratic velocity vector, elastic
@@ -48,21 +77,17 @@ template <int NM, class S, class DQ, class DV>
 void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S>& data,
                    const Eigen::MatrixBase<DQ>& q, const Eigen::MatrixBase<DV>& v) noexcept {
   using ModalVector = Eigen::Matrix<S, NM, 1>;
-  data.rdot = v.template segment<3>(0);
+  body_kinematics(data, q, v);
   const Vector3<S>& rdot = data.rdot;
-  data.r = q.template segment<3>(0);
-  data.w = v.template segment<3>(3);
-  data.a = q.template segment<NM>(7);
-  data.adot = v.template segment<NM>(6);
-  data.A = rotation_from_quaternion(q.template segment<4>(3));
   const Vector3<S>& w = data.w;
   const ModalVector& a = data.a;
   const ModalVector& adot = data.adot;
   const Matrix3<S>& A = data.A;
   const Vector3<S> u = A.transpose() * rdot;
 
+  const std::array<Matrix3<S>, NM> R = quadratic_sums(model, a);
   InertiaBlocks<NM, S> ib;
-  inertia_blocks(model, a, ib);
+  inertia_blocks(model, a, R, ib);
   data.M_yy.template topLeftCorner<3, 3>() = model.mass * Matrix3<S>::Identity();
   data.M_yy.template topRightCorner<3, 3>().noalias() = A * ib.M_uw;
   data.M_yy.template bottomLeftCorner<3, 3>() = data.M_yy.template topRightCorner<3, 3>().transpose();
@@ -70,14 +95,13 @@ void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S
   data.M_ya.template topRows<3>().noalias() = A * model.M_ua;
   data.M_ya.template bottomRows<3>() = ib.M_wa;
 
-  // Time derivatives of the a-dependent blocks along a_dot, and dT/da.
+  // Time derivatives of the a-dependent blocks along a_dot, and dT/da, with
+  // dM_ww/da_j = J1_j + J1_j^T + R_j + R_j^T.
   Matrix3<S> dM_uw = Matrix3<S>::Zero(), dM_ww = Matrix3<S>::Zero();
   Eigen::Matrix<S, 3, NM> dM_wa = Eigen::Matrix<S, 3, NM>::Zero();
   ModalVector dT_da = ModalVector::Zero();
   for (int j = 0; j < NM; ++j) {
-    // dM_ww/da_j = J1_j + J1_j^T + sum_i a_i (J2_ij + J2_ji)
-    Matrix3<S> dMww_j = model.J1[j] + model.J1[j].transpose();
-    for (int i = 0; i < NM; ++i) dMww_j.noalias() += a[i] * (model.J2[i * NM + j] + model.J2[j * NM + i]);
+    const Matrix3<S> dMww_j = model.J1[j] + model.J1[j].transpose() + R[j] + R[j].transpose();
     dM_uw.noalias() += adot[j] * model.C[j];
     dM_ww.noalias() += adot[j] * dMww_j;
     dM_wa.noalias() += adot[j] * model.H[j];

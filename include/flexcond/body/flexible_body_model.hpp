@@ -4,6 +4,7 @@
 // of the FE size), the diagonal modal stiffness and damping, and its attachment nodes.
 // NM = 0 is a rigid body on the same code path. Produced by the set-up wing
 // (reduction/inertia_invariants.hpp); the run-time wing only reads it.
+#include <array>
 #include <vector>
 
 #include "flexcond/core/types.hpp"
@@ -35,13 +36,16 @@ struct FlexibleBodyModel {
   S mass = S(0);                                 ///< Gamma_t^T M Gamma_t = m I
   Vector3<S> first_moment = Vector3<S>::Zero();  ///< S0 = Gamma_t^T M X0 (undeformed m c)
   Matrix3<S> C0 = Matrix3<S>::Zero();            ///< Gamma_t^T M Gamma_r0
-  std::vector<Matrix3<S>> C;                     ///< Gamma_t^T M Gamma_rj, j < NM
+  std::array<Matrix3<S>, NM> C{};                ///< Gamma_t^T M Gamma_rj, j < NM
   CouplingRows M_ua = CouplingRows::Zero();      ///< Gamma_t^T M Phi
   Matrix3<S> J0 = Matrix3<S>::Zero();            ///< Gamma_r0^T M Gamma_r0
-  std::vector<Matrix3<S>> J1;                    ///< Gamma_r0^T M Gamma_rj
-  std::vector<Matrix3<S>> J2;                    ///< Gamma_ri^T M Gamma_rj at [i * NM + j]
+  std::array<Matrix3<S>, NM> J1{};               ///< Gamma_r0^T M Gamma_rj
+  /// J2[j].col(i) = vec(Gamma_ri^T M Gamma_rj) (column-major 3 x 3), so the a-weighted sum
+  /// R_j = sum_i a_i Gamma_ri^T M Gamma_rj is one fixed-size product J2[j] a. Gamma_rj^T M Gamma_ri
+  /// is its transpose, so the (i, j) and (j, i) invariants share one column.
+  std::array<Eigen::Matrix<S, 9, NM>, NM> J2{};
   CouplingRows H0 = CouplingRows::Zero();        ///< Gamma_r0^T M Phi
-  std::vector<CouplingRows> H;                   ///< Gamma_rj^T M Phi
+  std::array<CouplingRows, NM> H{};              ///< Gamma_rj^T M Phi
   ModalVector omega2 = ModalVector::Zero();      ///< K_aa = diag(omega2) (orthonormal modes, M_aa = I)
   ModalVector damping = ModalVector::Zero();     ///< D_aa = diag(damping), e.g. 2 zeta omega
   /// Highest linearised elastic frequency (rad/s) of the body with its reference frame free, at

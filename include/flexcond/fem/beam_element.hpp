@@ -2,6 +2,9 @@
 // Two-node 3D beam element, 12 DOF [u_x u_y u_z th_x th_y th_z] per node: axial, torsion and
 // bending in both principal planes. Euler-Bernoulli, or Timoshenko with the shear parameter
 // Phi = 12 E I / (kappa G A L^2) (Przemieniecki's shear-deformable stiffness and consistent mass).
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <Eigen/Core>
 #include <stdexcept>
 

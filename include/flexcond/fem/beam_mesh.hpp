@@ -1,5 +1,8 @@
 #pragma once
 // Beam meshes: node coordinates and two-node elements with their section reference vectors.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <stdexcept>
 #include <vector>
 

@@ -1,5 +1,8 @@
 #pragma once
 // Beam theory choice for the element matrices (a light header: no Eigen algorithms).
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 
 namespace flexcond::fem {
 

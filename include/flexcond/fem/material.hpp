@@ -1,5 +1,8 @@
 #pragma once
 // Linear-elastic isotropic material and beam cross-section, validated on construction.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <cmath>
 #include <stdexcept>
 #include <string>

@@ -1,9 +1,11 @@
 #pragma once
-// What every integrator shares: the per-step report and one acceleration evaluation
-// (evaluate, optional Baumgarte stabilisation, solve) at a given (q, v).
+// What every integrator shares: the per-step report, one acceleration evaluation (evaluate,
+// optional Baumgarte stabilisation, solve) at a given (q, v), and the end of a fixed step.
 #include <limits>
 
-#include "flexcond/system/projection.hpp"
+#include "flexcond/solvers/condensed_structured.hpp"
+#include "flexcond/stabilization/baumgarte.hpp"
+#include "flexcond/stabilization/projection.hpp"
 
 namespace flexcond::integrators {
 
@@ -11,30 +13,49 @@ struct StepReport {
   Status status = Status::ok;
   /// max |c(q)| after the projection; NaN when the step did not project (not measured).
   double constraint_violation = std::numeric_limits<double>::quiet_NaN();
-  int iterations = 0;  ///< Newton iterations of an implicit step (0 for explicit methods)
-  double correction = 0.0;  ///< last Newton correction in units of its tolerance (<= 1: converged)
+  int iterations = 0;      ///< Newton iterations of an implicit step (0 for explicit methods)
+  double correction = 0.0; ///< last Newton correction in units of its tolerance (<= 1: converged)
+  int evaluations = 0;     ///< full evaluations (masses, forces, joints) in the step
+  int factorizations = 0;  ///< solver factorisations in the step
+  int kinematic_evaluations = 0;  ///< evaluations of the kinematics alone (projection checks)
 };
 
-/// data.v_dot and data.lambda at (q, v); c_dot_scratch has nc entries (used by Baumgarte only).
+/// The default solver of every integrator: the condensed structured solve (seed Eq. 1-2).
 template <class SceneT>
-Status accelerations(const SceneT& scene, system::SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                     const Eigen::Ref<const Eigen::VectorXd>& v, solvers::Solver solver,
-                     const system::Baumgarte& baumgarte, Eigen::Ref<Eigen::VectorXd> c_dot_scratch) noexcept {
+using DefaultSolver = solvers::CondensedStructured<SceneT>;
+
+/// data.v_dot and data.lambda at (q, v); c_dot_scratch has nc entries (used by Baumgarte only).
+template <class SceneT, class Solver>
+Status accelerations(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver,
+                     const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+                     const stabilization::Baumgarte& baumgarte, Eigen::Ref<Eigen::VectorXd> c_dot_scratch) noexcept {
   if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
-  system::apply_baumgarte(data, v, baumgarte, c_dot_scratch);
-  return solvers::solve(scene, data, solver);
+  stabilization::apply_baumgarte(data, v, baumgarte, c_dot_scratch);
+  return solver.solve(scene, data);
 }
 
 /// End of a fixed step: optional projection of (q_new, v_new), then the finite check. On ok the
 /// caller commits q_new, v_new to its state; otherwise it returns the status untouched.
-template <class SceneT>
-Status finish_step(const SceneT& scene, system::SceneData<SceneT>& data, Eigen::VectorXd& q_new, Eigen::VectorXd& v_new,
-                   bool project, solvers::Solver solver, const system::ProjectionOptions& projection,
-                   double& violation) noexcept {
-  if (project)
-    if (const Status s = system::project(scene, data, q_new, v_new, solver, violation, projection); s != Status::ok)
-      return s;
+template <class SceneT, class Solver>
+Status finish_step(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver,
+                   stabilization::ProjectionWorkspace<SceneT>& ws, Eigen::Ref<Eigen::VectorXd> q_new,
+                   Eigen::Ref<Eigen::VectorXd> v_new, bool project,
+                   const stabilization::ProjectionOptions& projection, StepReport& rep) noexcept {
+  if (project) {
+    const Status s = stabilization::project(scene, data, solver, ws, q_new, v_new, rep.constraint_violation, projection);
+    rep.evaluations += ws.evaluations;
+    rep.factorizations += ws.factorizations;
+    if (s != Status::ok) return s;
+  }
   if (!q_new.allFinite() || !v_new.allFinite()) return Status::non_finite;
+  return Status::ok;
+}
+
+/// The checks every fixed step starts with: a positive finite h and a finite state.
+template <class StateT>
+Status check_step_input(const StateT& state, double h) noexcept {
+  if (!(h > 0.0) || !std::isfinite(h)) return Status::step_too_small;
+  if (!state.q.allFinite() || !state.v.allFinite()) return Status::non_finite;
   return Status::ok;
 }
 

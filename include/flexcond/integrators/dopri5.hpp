@@ -12,18 +12,19 @@
 
 namespace flexcond::integrators {
 
-template <class SceneT>
+template <class SceneT, class Solver = DefaultSolver<SceneT>>
 class DormandPrince45 {
  public:
+  using State = system::State<SceneT>;
+  using SolverType = Solver;
   struct Options {
-    solvers::Solver solver = solvers::Solver::condensed_structured;
     double rtol = 1e-8, atol = 1e-10;
     double h_min = 1e-12;   ///< below this the step reports step_too_small
     double h_max = 1e-2;
     int max_rejections = 30;
     bool project = false;
-    system::ProjectionOptions projection{};
-    system::Baumgarte baumgarte{};
+    stabilization::ProjectionOptions projection{};
+    stabilization::Baumgarte baumgarte{};
   };
   struct Report {
     Status status = Status::ok;
@@ -34,16 +35,11 @@ class DormandPrince45 {
     double constraint_violation = 0.0;
   };
 
-  explicit DormandPrince45(const SceneT&, Options opt = {}) : opt_(opt) {
-    for (Eigen::VectorXd& k : kq_) k.setZero(SceneT::nq);
-    for (Eigen::VectorXd& k : kv_) k.setZero(SceneT::nv);
-    for (Eigen::VectorXd* x : {&q_stage_, &q_new_, &eq_}) x->setZero(SceneT::nq);
-    for (Eigen::VectorXd* x : {&v_stage_, &v_new_, &ev_}) x->setZero(SceneT::nv);
-    c_dot_.setZero(SceneT::nc);
-  }
+  explicit DormandPrince45(const SceneT& scene, Options opt = {}) : opt_(opt), solver_(scene) {}
+  Solver& solver() noexcept { return solver_; }
 
   /// One accepted step starting with the trial step h (use the previous report's h_next).
-  Report step(const SceneT& scene, system::SceneData<SceneT>& data, system::State& state, double h) noexcept {
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
     Report rep;
     if (!state.q.allFinite() || !state.v.allFinite()) {  // no step size can fix the input
       rep.status = Status::non_finite;
@@ -63,7 +59,8 @@ class DormandPrince45 {
                                 : (s == Status::ok ? 5.0 : 0.2);
       if (ok) {
         if (opt_.project) {
-          rep.status = system::project(scene, data, q_new_, v_new_, opt_.solver, rep.constraint_violation, opt_.projection);
+          rep.status = stabilization::project(scene, data, solver_, projection_, q_new_, v_new_, rep.constraint_violation,
+                                              opt_.projection);
           if (rep.status != Status::ok) return rep;
         }
         state.q = q_new_;
@@ -100,7 +97,7 @@ class DormandPrince45 {
   static constexpr double e_[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525,
                                    -1.0 / 40};
 
-  Status attempt(const SceneT& scene, system::SceneData<SceneT>& data, const system::State& state, double h,
+  Status attempt(const SceneT& scene, system::SceneData<SceneT>& data, const State& state, double h,
                  double& err) noexcept {
     for (int s = 0; s < 7; ++s) {
       q_stage_ = state.q;
@@ -115,7 +112,7 @@ class DormandPrince45 {
         q_new_ = q_stage_;
         v_new_ = v_stage_;
       }
-      if (const Status st = accelerations(scene, data, q_stage_, v_stage_, opt_.solver, opt_.baumgarte, c_dot_);
+      if (const Status st = accelerations(scene, data, solver_, q_stage_, v_stage_, opt_.baumgarte, c_dot_);
           st != Status::ok)
         return st;
       system::position_rate<SceneT>(q_stage_, v_stage_, kq_[s]);
@@ -142,7 +139,11 @@ class DormandPrince45 {
   }
 
   Options opt_;
-  Eigen::VectorXd kq_[7], kv_[7], q_stage_, v_stage_, q_new_, v_new_, eq_, ev_, c_dot_;
+  Solver solver_;
+  stabilization::ProjectionWorkspace<SceneT> projection_;
+  typename State::PositionVector kq_[7], q_stage_, q_new_, eq_;
+  typename State::VelocityVector kv_[7], v_stage_, v_new_, ev_;
+  Eigen::Matrix<double, SceneT::nc, 1> c_dot_ = Eigen::Matrix<double, SceneT::nc, 1>::Zero();
 };
 
 }  // namespace flexcond::integrators

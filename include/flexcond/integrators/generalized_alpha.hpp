@@ -13,51 +13,85 @@
 // beta = (gamma + 1/2)^2 / 4: second order, spectral radius rho_inf at h omega -> infinity and
 // no numerical damping at all for rho_inf = 1.
 //
-// Newton on x_dd with dq/dx_dd = 1/beta' = h^2 beta (1 - alpha_f)/(1 - alpha_m), dv/dx_dd =
-// gamma'/beta' = h gamma (1 - alpha_f)/(1 - alpha_m), and the iteration matrix
-// M + K_e, K_e = K_aa/beta' + D_aa gamma'/beta' (the stiff part; the rigid-body terms are left
-// out, they contract by ~h omega_rigid per iteration). Newton stops when the correction, or its
-// estimated remainder theta/(1 - theta) |dx| with the measured rate theta, meets the tolerance. Written for the new iterate directly,
-// each iteration is the ordinary constrained solve
-//   [M + K_e, Phi_q^T; Phi_q, 0] [x_dd; lambda] = [f + K_e x_dd_k; gamma].
-// Scaling the modal coordinates by s = (1 + k_e)^-1/2 makes the modal block the identity again,
-// so the condensed solve (Eq. 1-2) runs unchanged.
+// Newton on (x_dd, lambda) with dq/dx_dd = 1/beta' = h^2 beta (1 - alpha_f)/(1 - alpha_m),
+// dv/dx_dd = gamma'/beta' = h gamma (1 - alpha_f)/(1 - alpha_m), and the iteration matrix
+//   W = [M + K_e, Phi_q^T; Phi_q, 0],  K_e = K_aa/beta' + D_aa gamma'/beta'
+// (the stiff part, exact; the rigid-body terms are left out). Each iteration evaluates the
+// residual r = [f - M x_k - Phi_q^T lambda_k; gamma - Phi_q x_k] and solves W d = r. K_e enters
+// the solvers as an explicit modal shift: their modal block becomes I + K_e, still diagonal,
+// so Eq. 1-2 hold with it. By default W is condensed and factored once per step, at the
+// predictor, and every iteration only re-substitutes (a frozen iteration matrix: within a step
+// q moves by O(h^2 beta |dx|), so W changes far less than the rigid-body terms it omits anyway);
+// Options::newton_matrix = per_iteration refactors it every iteration (full Newton as far as W
+// goes). Newton stops when the correction, or its estimated remainder theta/(1 - theta) |dx|
+// with the measured rate theta, meets the tolerance.
+// Projection after the step: by default mass-weighted with fresh factorisations at the end state
+// (stabilization::project, as RK4). Options::fresh_projection = false selects a cheaper one that
+// needs only kinematic evaluations at the end state (one when the drift is already within
+// tolerance, two otherwise) and two factorisations made at the predictor from the same evaluation: positions by Gauss-Newton in the metric W = M + K_e (it moves the stiff
+// modes least, so the frozen Jacobian still contracts fast: in the mass metric the position
+// iteration stalled at 3e-8 m on a vibrating chain), velocities in the mass metric M. The mass
+// metric matters there: the velocity projection removes the kinetic energy of the violating
+// velocity, and in M that loss is the smallest possible (measured: projecting the velocities in
+// M + K_e doubles the energy lost by a vibrating chain at rho_inf = 1,
+// tests/system/test_redesign_guards.cpp). M at the predictor differs from M at the end state by
+// O(h |v|), which leaves the loss unchanged to that order.
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "flexcond/core/setup_error.hpp"
 #include "flexcond/integrators/common.hpp"
 
 namespace flexcond::integrators {
 
-template <class SceneT>
+enum class NewtonMatrix { per_step, per_iteration };
+
+template <class SceneT, class Solver = DefaultSolver<SceneT>>
 class GeneralizedAlpha {
  public:
+  using State = system::State<SceneT>;
+  using SolverType = Solver;
+  using VelocityVector = typename State::VelocityVector;
+  using PositionVector = typename State::PositionVector;
+  using ConstraintVector = Eigen::Matrix<double, SceneT::nc, 1>;
+
   struct Options {
     double rho_inf = 0.8;  ///< spectral radius at infinite frequency, [0, 1]; 1: no numerical damping
-    solvers::Solver solver = solvers::Solver::condensed_structured;
-    /// Newton stops when every acceleration correction |dx_dd_i| <= atol + rtol |x_dd_i|.
-    double newton_rtol = 1e-8, newton_atol = 1e-6;
-    int max_iterations = 25;  ///< measured: 4 per step typical, up to 16 in the whip of the horizontal release
+    /// Newton stops when every acceleration correction |dx_dd_i| <= atol + rtol |x_dd_i|. An
+    /// acceleration error d moves the positions by h^2 beta' d and the velocities by h gamma' d
+    /// (3e-11 m and 6e-8 m/s at 1 ms for d = 1e-4). Measured on the ten-link pendulum (2 s, 1 ms,
+    /// docs/performance.md): the tip moves 4e-9 m against atol 1e-6 / rtol 1e-8, four orders below
+    /// the step's own truncation error (3e-5 m), for 2.8 instead of 4.0 iterations per step.
+    double newton_rtol = 1e-6, newton_atol = 1e-4;
+    int max_iterations = 25;  ///< measured: 3 per step typical, more in the whip of the horizontal release
+    NewtonMatrix newton_matrix = NewtonMatrix::per_step;
+    /// Newton's starting guess for x_dd_{n+1}: linear extrapolation 2 x_dd_n - x_dd_{n-1} (the
+    /// error drops from O(h x_dddot) to O(h^2 x_ddddot), saving about one iteration), or false:
+    /// x_dd_n (constant acceleration). The first step after a (re)start always uses x_dd_n.
+    bool extrapolate = true;
     bool project = true;  ///< position and velocity projection after the step
-    system::ProjectionOptions projection{};
-    system::Baumgarte baumgarte{};
+    /// true (default): project with fresh mass-weighted factorisations at the end state, as RK4
+    /// does (one or two more full evaluations and factorisations per step). false: the cheaper
+    /// projection with the two factorisations made at the predictor and kinematic evaluations
+    /// only; measured, it loses about twice the energy on a vibrating chain at rho_inf = 1 and its
+    /// position iteration can stall above max_violation in the whip of the horizontal release
+    /// (step 8280 of 10 s), so it is not the default.
+    bool fresh_projection = true;
+    stabilization::ProjectionOptions projection{};
+    stabilization::Baumgarte baumgarte{};
   };
 
-  explicit GeneralizedAlpha(const SceneT& scene, Options opt = {}) : opt_(opt) {
+  explicit GeneralizedAlpha(const SceneT& scene, Options opt = {})
+      : opt_(opt), solver_(scene), projection_solver_(scene) {
     if (!(opt.rho_inf >= 0.0 && opt.rho_inf <= 1.0))
-      throw std::invalid_argument("flexcond: generalized-alpha rho_inf must lie in [0, 1]");
+      setup_error("flexcond: generalized-alpha rho_inf must lie in [0, 1]");
     if (!(opt.newton_rtol >= 0.0) || !(opt.newton_atol > 0.0) || opt.max_iterations < 1)
-      throw std::invalid_argument("flexcond: generalized-alpha needs newton_atol > 0, newton_rtol >= 0, max_iterations >= 1");
+      setup_error("flexcond: generalized-alpha needs newton_atol > 0, newton_rtol >= 0, max_iterations >= 1");
     const double r = opt.rho_inf;
     alpha_m_ = (2.0 * r - 1.0) / (r + 1.0);
     alpha_f_ = r / (r + 1.0);
     gamma_ = 0.5 + alpha_f_ - alpha_m_;
     beta_ = 0.25 * (gamma_ + 0.5) * (gamma_ + 0.5);
-    for (Eigen::VectorXd* x : {&q_new_, &q_last_}) x->setZero(SceneT::nq);
-    for (Eigen::VectorXd* x : {&v_new_, &v_last_, &x_dd_, &acc_, &x_k_, &incr_, &v_base_, &stiff_, &damp_, &k_e_, &scale_})
-      x->setZero(SceneT::nv);
-    c_dot_.setZero(SceneT::nc);
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b) + 6;
       const auto& m = system::hana::at_c<b>(scene.bodies);
@@ -67,6 +101,7 @@ class GeneralizedAlpha {
   }
 
   const Options& options() const noexcept { return opt_; }
+  Solver& solver() noexcept { return solver_; }
   double alpha_m() const noexcept { return alpha_m_; }
   double alpha_f() const noexcept { return alpha_f_; }
   double gamma() const noexcept { return gamma_; }
@@ -77,24 +112,21 @@ class GeneralizedAlpha {
   void reset() noexcept { started_ = false; }
 
   /// Advances state by h. `data` is scratch, as for RK4::step().
-  StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, system::State& state, double h) noexcept {
+  StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
     StepReport rep;
-    if (!(h > 0.0) || !std::isfinite(h)) {
-      rep.status = Status::step_too_small;
-      return rep;
-    }
-    if (!state.q.allFinite() || !state.v.allFinite()) {
-      rep.status = Status::non_finite;
-      return rep;
-    }
+    if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
     const bool same_state = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
     if (!same_state) {  // consistent start: x_dd_0 from the equations, a_0 = x_dd_0
       started_ = false;  // x_dd_, acc_ belong to no committed state until this step succeeds
-      if ((rep.status = accelerations(scene, data, state.q, state.v, opt_.solver, opt_.baumgarte, c_dot_)) !=
-          Status::ok)
+      ++rep.evaluations;
+      ++rep.factorizations;
+      if ((rep.status = accelerations(scene, data, solver_, state.q, state.v, opt_.baumgarte, c_dot_)) != Status::ok)
         return rep;
       x_dd_ = data.v_dot;
       acc_ = x_dd_;
+      lambda_last_ = data.lambda;
+      x_dd_prev_ = x_dd_;
+      lambda_prev_ = lambda_last_;
     }
     // a_{n+1} = c_a x_dd_{n+1} + (alpha_f x_dd_n - alpha_m a_n) / (1 - alpha_m)
     const double c_a = (1.0 - alpha_f_) / (1.0 - alpha_m_);
@@ -106,24 +138,37 @@ class GeneralizedAlpha {
     v_base_.noalias() += (h * (1.0 - gamma_) - h * gamma_ * alpha_m_ / (1.0 - alpha_m_)) * acc_;
     v_base_.noalias() += (h * gamma_ * alpha_f_ / (1.0 - alpha_m_)) * x_dd_;
     k_e_ = dq_dx * stiff_ + dv_dx * damp_;
-    scale_ = (1.0 + k_e_.array()).rsqrt().matrix();
 
-    x_k_ = x_dd_;  // predictor: constant acceleration
+    x_k_ = x_dd_;
+    lambda_k_ = lambda_last_;
+    if (opt_.extrapolate) {  // x_dd_prev_ == x_dd_ right after a start: constant acceleration
+      x_k_ += x_dd_ - x_dd_prev_;
+      lambda_k_ += lambda_last_ - lambda_prev_;
+    }
     bool converged = false;
     double previous = 0.0;
     for (int it = 1; it <= opt_.max_iterations && !converged; ++it) {
       rep.iterations = it;
       position_and_velocity(state, dq_dx, dv_dx);
+      ++rep.evaluations;
       if ((rep.status = system::evaluate(scene, data, q_new_, v_new_)) != Status::ok) return rep;
-      system::apply_baumgarte(data, v_new_, opt_.baumgarte, c_dot_);
-      stiffen(data);
-      if ((rep.status = solvers::solve(scene, data, opt_.solver)) != Status::ok) return rep;
-      rep.correction = 0.0;
-      for (Eigen::Index i = 0; i < x_k_.size(); ++i) {
-        const double x = data.v_dot[i] * scale_[i];  // back from the scaled modal coordinates
-        rep.correction = std::max(rep.correction, std::abs(x - x_k_[i]) / (opt_.newton_atol + opt_.newton_rtol * std::abs(x)));
-        x_k_[i] = x;
+      stabilization::apply_baumgarte(data, v_new_, opt_.baumgarte, c_dot_);
+      if (it == 1 || opt_.newton_matrix == NewtonMatrix::per_iteration) {
+        ++rep.factorizations;
+        if ((rep.status = solver_.factor(scene, data, &k_e_)) != Status::ok) return rep;
       }
+      if (it == 1 && opt_.project && !opt_.fresh_projection) {
+        ++rep.factorizations;
+        if ((rep.status = projection_solver_.factor(scene, data)) != Status::ok) return rep;
+      }
+      system::dynamic_residual(data, x_k_, lambda_k_, r_v_, r_c_);
+      if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
+      x_k_ += dx_;
+      lambda_k_ += dlambda_;
+      rep.correction = 0.0;
+      for (Eigen::Index i = 0; i < x_k_.size(); ++i)
+        rep.correction =
+            std::max(rep.correction, std::abs(dx_[i]) / (opt_.newton_atol + opt_.newton_rtol * std::abs(x_k_[i])));
       const double theta = it > 1 ? rep.correction / previous : 1.0;
       converged = rep.correction <= 1.0 || (theta < 0.5 && theta / (1.0 - theta) * rep.correction <= 1.0);
       previous = rep.correction;
@@ -133,12 +178,21 @@ class GeneralizedAlpha {
       return rep;
     }
     position_and_velocity(state, dq_dx, dv_dx);
-    if ((rep.status = finish_step(scene, data, q_new_, v_new_, opt_.project, opt_.solver, opt_.projection,
-                                  rep.constraint_violation)) != Status::ok)
+    if ((rep.status = opt_.project && !opt_.fresh_projection
+                          ? project_with_step_matrix(scene, data, rep)
+                          : finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project,
+                                        opt_.projection, rep)) != Status::ok)
       return rep;
+    if (!q_new_.allFinite() || !v_new_.allFinite()) {
+      rep.status = Status::non_finite;
+      return rep;
+    }
     // Commit: pseudo-acceleration recurrence, then the state.
     acc_ = (alpha_f_ * x_dd_ - alpha_m_ * acc_ + (1.0 - alpha_f_) * x_k_) / (1.0 - alpha_m_);
+    x_dd_prev_ = x_dd_;
+    lambda_prev_ = lambda_last_;
     x_dd_ = x_k_;
+    lambda_last_ = lambda_k_;
     state.q = q_new_;
     state.v = v_new_;
     state.t += h;
@@ -150,10 +204,12 @@ class GeneralizedAlpha {
   }
 
   /// True accelerations x_dd at the end of the last step (valid after a successful step).
-  const Eigen::VectorXd& accelerations_at_end() const noexcept { return x_dd_; }
+  const VelocityVector& accelerations_at_end() const noexcept { return x_dd_; }
+  /// Multipliers at the end of the last step.
+  const ConstraintVector& multipliers_at_end() const noexcept { return lambda_last_; }
 
  private:
-  void position_and_velocity(const system::State& state, double dq_dx, double dv_dx) noexcept {
+  void position_and_velocity(const State& state, double dq_dx, double dv_dx) noexcept {
     q_new_ = state.q;
     v_new_ = incr_;  // v_new_ as scratch for the tangent increment
     v_new_.noalias() += dq_dx * x_k_;
@@ -162,27 +218,54 @@ class GeneralizedAlpha {
     v_new_.noalias() += dv_dx * x_k_;
   }
 
-  // Adds K_e x_dd_k to the modal forces and scales the modal coordinates so M_aa = I again.
-  void stiffen(system::SceneData<SceneT>& data) const noexcept {
-    static_for<SceneT::num_bodies>([&](auto bc) {
-      constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b) + 6;
-      if constexpr (NM > 0) {
-        auto& d = system::hana::at_c<b>(data.bodies);
-        const Eigen::Matrix<double, NM, 1> s = scale_.template segment<NM>(o);
-        d.f_a.noalias() += k_e_.template segment<NM>(o).cwiseProduct(x_k_.template segment<NM>(o));
-        d.f_a.array() *= s.array();
-        d.M_ya.array().rowwise() *= s.transpose().array();
-        d.Phi_a.array().rowwise() *= s.transpose().array();
+  // Gauss-Newton projection of q_new_ in the metric W = M + K_e of the step's factorisation, then
+  // v_new_, mass-weighted with M factored at the predictor.
+  Status project_with_step_matrix(const SceneT& scene, system::SceneData<SceneT>& data, StepReport& rep) noexcept {
+    double& violation = rep.constraint_violation;
+    if constexpr (SceneT::nc == 0) {
+      violation = 0.0;
+      return Status::ok;
+    } else {
+      const stabilization::ProjectionOptions& opt = opt_.projection;
+      for (int it = 0; it <= opt.max_iterations; ++it) {
+        ++rep.kinematic_evaluations;
+        if (const Status s = system::evaluate_kinematics(scene, data, q_new_, v_new_); s != Status::ok) return s;
+        violation = data.value.cwiseAbs().maxCoeff();
+        if (violation <= opt.tolerance) break;
+        if (it == opt.max_iterations) {
+          if (violation > opt.max_violation) return Status::not_converged;
+          break;
+        }
+        r_c_ = -data.value;
+        r_v_.setZero();
+        if (const Status s = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_); s != Status::ok) return s;
+        system::retract<SceneT>(q_new_, dx_);
       }
-    });
+      system::constraint_rate(data, v_new_, r_c_);
+      r_c_ = -r_c_;
+      r_v_.setZero();
+      if (const Status s = projection_solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_); s != Status::ok) return s;
+      v_new_ += dx_;
+      return Status::ok;
+    }
   }
 
   Options opt_;
+  Solver solver_;             ///< W = M + K_e, Newton
+  Solver projection_solver_;  ///< M at the predictor, projection
+  stabilization::ProjectionWorkspace<SceneT> projection_;
   double alpha_m_ = 0.0, alpha_f_ = 0.0, gamma_ = 0.0, beta_ = 0.0;
   bool started_ = false;
   double t_last_ = 0.0;
-  Eigen::VectorXd q_new_, q_last_, v_new_, v_last_, x_dd_, acc_, x_k_, incr_, v_base_, stiff_, damp_, k_e_, scale_,
-      c_dot_;
+  PositionVector q_new_ = PositionVector::Zero(), q_last_ = PositionVector::Zero();
+  VelocityVector v_new_ = VelocityVector::Zero(), v_last_ = VelocityVector::Zero(), x_dd_ = VelocityVector::Zero(),
+                 acc_ = VelocityVector::Zero(), x_k_ = VelocityVector::Zero(), dx_ = VelocityVector::Zero(),
+                 incr_ = VelocityVector::Zero(), v_base_ = VelocityVector::Zero(), stiff_ = VelocityVector::Zero(),
+                 damp_ = VelocityVector::Zero(), k_e_ = VelocityVector::Zero(), r_v_ = VelocityVector::Zero(),
+                 x_dd_prev_ = VelocityVector::Zero();
+  ConstraintVector lambda_last_ = ConstraintVector::Zero(), lambda_k_ = ConstraintVector::Zero(),
+                   dlambda_ = ConstraintVector::Zero(), r_c_ = ConstraintVector::Zero(),
+                   c_dot_ = ConstraintVector::Zero(), lambda_prev_ = ConstraintVector::Zero();
 };
 
 }  // namespace flexcond::integrators

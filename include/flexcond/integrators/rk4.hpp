@@ -9,31 +9,29 @@
 
 namespace flexcond::integrators {
 
-template <class SceneT>
+template <class SceneT, class Solver = DefaultSolver<SceneT>>
 class RK4 {
  public:
+  using State = system::State<SceneT>;
+  using SolverType = Solver;
   struct Options {
-    solvers::Solver solver = solvers::Solver::condensed_structured;
     bool project = true;
-    system::ProjectionOptions projection{};
-    system::Baumgarte baumgarte{};
+    stabilization::ProjectionOptions projection{};
+    stabilization::Baumgarte baumgarte{};
     bool check_stability = true;  ///< refuse h > rk4_step_limit(scene) with step_unstable
   };
 
-  explicit RK4(const SceneT& scene, Options opt = {}) : opt_(opt), h_limit_(rk4_step_limit(scene)) {
-    for (Eigen::VectorXd* x : {&kq_[0], &kq_[1], &kq_[2], &kq_[3], &q_stage_, &q_new_}) x->setZero(SceneT::nq);
-    for (Eigen::VectorXd* x : {&kv_[0], &kv_[1], &kv_[2], &kv_[3], &v_stage_, &v_new_}) x->setZero(SceneT::nv);
-    c_dot_.setZero(SceneT::nc);
-  }
+  explicit RK4(const SceneT& scene, Options opt = {}) : opt_(opt), h_limit_(rk4_step_limit(scene)), solver_(scene) {}
 
   const Options& options() const noexcept { return opt_; }
+  Solver& solver() noexcept { return solver_; }
   /// Largest step the stability check accepts (s).
   double step_limit() const noexcept { return h_limit_; }
 
   /// Advances state by h. `data` is scratch for the step: afterwards it holds the last stage's
   /// or the projection's quantities, not those of the new state; call system::evaluate() before
   /// reading energies or accelerations of the new state.
-  StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, system::State& state, double h) noexcept {
+  StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
     StepReport rep;
     if (!(h > 0.0) || !std::isfinite(h)) {
       rep.status = Status::step_too_small;
@@ -52,6 +50,8 @@ class RK4 {
         v_stage_.noalias() += (c[s] * h) * kv_[s - 1];
         system::normalize_quaternions<SceneT>(q_stage_);
       }
+      rep.evaluations++;
+      rep.factorizations++;
       if ((rep.status = rates(scene, data, q_stage_, v_stage_, kq_[s], kv_[s])) != Status::ok) return rep;
     }
     q_new_ = state.q;
@@ -59,8 +59,8 @@ class RK4 {
     q_new_.noalias() += (h / 6.0) * (kq_[0] + 2.0 * kq_[1] + 2.0 * kq_[2] + kq_[3]);
     v_new_.noalias() += (h / 6.0) * (kv_[0] + 2.0 * kv_[1] + 2.0 * kv_[2] + kv_[3]);
     system::normalize_quaternions<SceneT>(q_new_);
-    if ((rep.status = finish_step(scene, data, q_new_, v_new_, opt_.project, opt_.solver, opt_.projection,
-                                  rep.constraint_violation)) != Status::ok)
+    if ((rep.status = finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project, opt_.projection, rep)) !=
+        Status::ok)
       return rep;
     state.q = q_new_;
     state.v = v_new_;
@@ -69,9 +69,12 @@ class RK4 {
   }
 
  private:
-  Status rates(const SceneT& scene, system::SceneData<SceneT>& data, const Eigen::VectorXd& q,
-               const Eigen::VectorXd& v, Eigen::VectorXd& q_dot, Eigen::VectorXd& v_dot) noexcept {
-    if (const Status s = accelerations(scene, data, q, v, opt_.solver, opt_.baumgarte, c_dot_); s != Status::ok)
+  using PositionVector = typename State::PositionVector;
+  using VelocityVector = typename State::VelocityVector;
+
+  Status rates(const SceneT& scene, system::SceneData<SceneT>& data, const PositionVector& q, const VelocityVector& v,
+               PositionVector& q_dot, VelocityVector& v_dot) noexcept {
+    if (const Status s = accelerations(scene, data, solver_, q, v, opt_.baumgarte, c_dot_); s != Status::ok)
       return s;
     system::position_rate<SceneT>(q, v, q_dot);
     v_dot = data.v_dot;
@@ -80,7 +83,11 @@ class RK4 {
 
   Options opt_;
   double h_limit_;
-  Eigen::VectorXd kq_[4], kv_[4], q_stage_, v_stage_, q_new_, v_new_, c_dot_;
+  Solver solver_;
+  stabilization::ProjectionWorkspace<SceneT> projection_;
+  PositionVector kq_[4], q_stage_, q_new_;
+  VelocityVector kv_[4], v_stage_, v_new_;
+  Eigen::Matrix<double, SceneT::nc, 1> c_dot_ = Eigen::Matrix<double, SceneT::nc, 1>::Zero();
 };
 
 }  // namespace flexcond::integrators

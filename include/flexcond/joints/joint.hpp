@@ -54,21 +54,25 @@ void put_point(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVector<N
   out.gamma.template segment<3>(row) = pj.bias - pi.bias;
 }
 template <class B, int NMI, int NMJ, class S>
-void put_perpendicular(B& out, int row, const NodeVector<NMI, S>& hi, const NodeVector<NMJ, S>& fj) noexcept {
+void put_perpendicular(B& out, int row, const NodeDirection<NMI, S>& hi, const NodeDirection<NMJ, S>& fj) noexcept {
   out.value[row] = hi.value.dot(fj.value);
-  out.Jy_i.row(row).noalias() = fj.value.transpose() * hi.J_y;
-  out.Ja_i.row(row).noalias() = fj.value.transpose() * hi.J_a;
-  out.Jy_j.row(row).noalias() = hi.value.transpose() * fj.J_y;
-  out.Ja_j.row(row).noalias() = hi.value.transpose() * fj.J_a;
+  out.Jy_i.row(row).template head<3>().setZero();
+  out.Jy_i.row(row).template tail<3>().noalias() = fj.value.transpose() * hi.J_w;
+  out.Ja_i.row(row) = hi.row_a(fj.value);
+  out.Jy_j.row(row).template head<3>().setZero();
+  out.Jy_j.row(row).template tail<3>().noalias() = hi.value.transpose() * fj.J_w;
+  out.Ja_j.row(row) = fj.row_a(hi.value);
   out.gamma[row] = -(fj.value.dot(hi.bias) + hi.value.dot(fj.bias) + S(2) * hi.rate.dot(fj.rate));
 }
 template <class B, int NMI, int NMJ, class S>
 void put_separation(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVector<NMJ, S>& pj,
-                    const NodeVector<NMI, S>& hi) noexcept {
+                    const NodeDirection<NMI, S>& hi) noexcept {
   const Vector3<S> d = pj.value - pi.value, d_dot = pj.rate - pi.rate;
   out.value[row] = d.dot(hi.value);
-  out.Jy_i.row(row).noalias() = d.transpose() * hi.J_y - hi.value.transpose() * pi.J_y;
-  out.Ja_i.row(row).noalias() = d.transpose() * hi.J_a - hi.value.transpose() * pi.J_a;
+  out.Jy_i.row(row).noalias() = -hi.value.transpose() * pi.J_y;
+  out.Jy_i.row(row).template tail<3>().noalias() += d.transpose() * hi.J_w;
+  out.Ja_i.row(row) = hi.row_a(d);
+  out.Ja_i.row(row).noalias() -= hi.value.transpose() * pi.J_a;
   out.Jy_j.row(row).noalias() = hi.value.transpose() * pj.J_y;
   out.Ja_j.row(row).noalias() = hi.value.transpose() * pj.J_a;
   out.gamma[row] = -(hi.value.dot(pj.bias - pi.bias) + d.dot(hi.bias) + S(2) * d_dot.dot(hi.rate));
@@ -104,19 +108,25 @@ void evaluate_joint(const Joint<K, BI, BJ>&, const SideI& si, const SideJ& sj, B
   }
 }
 
-/// Side adaptors.
+/// Side adaptors. A body side computes the node's small rotation Psi_k a and its rate once, for
+/// every direction the joint takes at that node.
 template <int NM, class S>
 struct BodySide {
   const body::AttachmentNode<NM, S>& node;
   const body::FlexibleBodyData<NM, S>& data;
+  Vector3<S> psi_a, psi_adot;
+  BodySide(const body::AttachmentNode<NM, S>& n, const body::FlexibleBodyData<NM, S>& d) noexcept
+      : node(n), data(d), psi_a(n.Psi.lazyProduct(d.a)), psi_adot(n.Psi.lazyProduct(d.adot)) {}
   NodeVector<NM, S> point() const noexcept { return node_point(node, data); }
-  NodeVector<NM, S> direction(const Vector3<S>& h0) const noexcept { return node_direction(node, data, h0); }
+  NodeDirection<NM, S> direction(const Vector3<S>& h0) const noexcept {
+    return node_direction(node, data, psi_a, psi_adot, h0);
+  }
 };
 template <class S>
 struct GroundSide {
   const GroundAnchor<S>& anchor;
   NodeVector<0, S> point() const noexcept { return ground_point(anchor); }
-  NodeVector<0, S> direction(const Vector3<S>& h0) const noexcept { return ground_direction(anchor, h0); }
+  NodeDirection<0, S> direction(const Vector3<S>& h0) const noexcept { return ground_direction(anchor, h0); }
 };
 
 }  // namespace flexcond::joints

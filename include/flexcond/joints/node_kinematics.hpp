@@ -33,18 +33,43 @@ NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body
   return out;
 }
 
-/// Direction h0 (node frame) of node k: h_b = (I + (Psi_k a)~) C_k h0, h = A h_b,
-/// J = [0, -A h_b~, -A (C_k h0)~ Psi_k], bias = A (W W h_b + 2 W h_b_dot), h_b_dot = -(C_k h0)~ Psi_k a_dot.
+/// A direction fixed in a node frame, h = A h_b with h_b = (I + (Psi_k a)~) c, c = C_k h0:
+/// J = [0, J_w, L Psi_k] with J_w = -A h_b~ and L = -A c~. The modal block is kept factored,
+/// since a constraint row needs only w^T J_a = (w^T L) Psi_k: 3 NM instead of 9 NM + 3 NM flops.
 template <int NM, class S>
-NodeVector<NM, S> node_direction(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d,
-                                 const Vector3<S>& h0) noexcept {
-  NodeVector<NM, S> out;
+struct NodeDirection {
+  Vector3<S> value = Vector3<S>::Zero();
+  Matrix3<S> J_w = Matrix3<S>::Zero();
+  Matrix3<S> L = Matrix3<S>::Zero();
+  const Eigen::Matrix<S, 3, NM>* Psi = nullptr;  ///< null on the ground
+  Vector3<S> rate = Vector3<S>::Zero();
+  Vector3<S> bias = Vector3<S>::Zero();
+
+  /// w^T J_a (1 x NM).
+  Eigen::Matrix<S, 1, NM> row_a(const Vector3<S>& w) const noexcept {
+    if constexpr (NM == 0) {
+      return {};
+    } else {
+      const Eigen::Matrix<S, 1, 3> wL = w.transpose() * L;
+      return wL.lazyProduct(*Psi);
+    }
+  }
+};
+
+/// Direction h0 (node frame) of node k, given psi_a = Psi_k a and psi_adot = Psi_k a_dot (shared by
+/// every direction of the node): h_b_dot = psi_adot x c, bias = A (W W h_b + 2 W h_b_dot).
+template <int NM, class S>
+NodeDirection<NM, S> node_direction(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d,
+                                    const Vector3<S>& psi_a, const Vector3<S>& psi_adot,
+                                    const Vector3<S>& h0) noexcept {
+  NodeDirection<NM, S> out;
   const Vector3<S> c = node.frame * h0;
-  const Vector3<S> h_b = c + (node.Psi * d.a).cross(c);
-  const Vector3<S> hb_dot = (node.Psi * d.adot).cross(c);
+  const Vector3<S> h_b = c + psi_a.cross(c);
+  const Vector3<S> hb_dot = psi_adot.cross(c);
   out.value = d.A * h_b;
-  out.J_y.template rightCols<3>().noalias() = -d.A * skew(h_b);
-  out.J_a.noalias() = -d.A * skew(c) * node.Psi;
+  out.J_w.noalias() = -d.A * skew(h_b);
+  out.L.noalias() = -d.A * skew(c);
+  out.Psi = &node.Psi;
   out.rate = d.A * (d.w.cross(h_b) + hb_dot);
   out.bias = d.A * (d.w.cross(d.w.cross(h_b)) + S(2) * d.w.cross(hb_dot));
   return out;
@@ -64,8 +89,8 @@ NodeVector<0, S> ground_point(const GroundAnchor<S>& g) noexcept {
   return out;
 }
 template <class S>
-NodeVector<0, S> ground_direction(const GroundAnchor<S>& g, const Vector3<S>& h0) noexcept {
-  NodeVector<0, S> out;
+NodeDirection<0, S> ground_direction(const GroundAnchor<S>& g, const Vector3<S>& h0) noexcept {
+  NodeDirection<0, S> out;
   out.value = g.frame * h0;
   return out;
 }

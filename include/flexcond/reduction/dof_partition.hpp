@@ -1,6 +1,9 @@
 #pragma once
 // Split of the FE DOFs into reference (r: the clamped reference node), boundary (b: all 6 DOFs of
 // every interface node, in the order given) and interior (s: the rest, ascending).
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <algorithm>
 #include <numeric>
 #include <set>

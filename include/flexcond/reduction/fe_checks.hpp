@@ -1,6 +1,9 @@
 #pragma once
 // Input validation of an FE model before reduction. Each failure throws std::invalid_argument
 // naming the offending matrix or parameter; nothing is computed from a model that fails.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <stdexcept>

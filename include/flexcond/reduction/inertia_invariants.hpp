@@ -2,6 +2,9 @@
 // Set-up wing -> run-time wing: turns an FE model and its orthonormal modal basis into a
 // FlexibleBodyModel<NM>. The inertia invariants are the coefficients of T = 1/2 w^T M_FE w
 // expanded in the modal coordinates (theory brief section 5), computed once here.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -66,17 +69,17 @@ body::FlexibleBodyModel<NM, double> make_body_model(const fem::FEModel& fe, cons
     m.M_ua = Gt.transpose() * MPhi;
     m.H0 = Gr0.transpose() * MPhi;
   }
-  m.C.resize(NM);
-  m.J1.resize(NM);
-  m.H.resize(NM);
-  m.J2.resize(static_cast<std::size_t>(NM) * NM);
   std::vector<MatrixXd> MGrj(NM);
   for (int j = 0; j < NM; ++j) MGrj[j] = fe.M * Grj[j];
   for (int j = 0; j < NM; ++j) {
     m.C[j] = Gt.transpose() * MGrj[j];
     m.J1[j] = Gr0.transpose() * MGrj[j];
     m.H[j] = Grj[j].transpose() * MPhi;
-    for (int i = 0; i < NM; ++i) m.J2[i * NM + j] = Grj[i].transpose() * MGrj[j];
+    if constexpr (NM > 0)
+      for (int i = 0; i < NM; ++i) {
+        const Matrix3d J2_ij = Grj[i].transpose() * MGrj[j];
+        m.J2[j].col(i) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(J2_ij.data());
+      }
   }
   if constexpr (NM > 0) {
     m.omega2 = basis.omega2.head(NM);

@@ -2,6 +2,9 @@
 // The k lowest eigenpairs of K x = lambda M x on a partition block (K positive definite):
 // dense generalized eigen-solve for small blocks, Spectra shift-invert Lanczos on a sparse
 // LDL^T factorisation of K for large ones. Modes are M-orthonormal, eigenvalues ascending.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Spectra/MatOp/SparseSymMatProd.h>

@@ -1,5 +1,8 @@
 #pragma once
 // Names of the reduction methods (a light header, usable where no reduction code is compiled).
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 
 namespace flexcond::reduction {
 

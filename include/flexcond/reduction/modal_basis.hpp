@@ -1,6 +1,9 @@
 #pragma once
 // One entry point for the first dynamic condensation: FE model -> orthonormal modal basis over
 // all FE DOFs, ready to become a flexible body (its mode matrix Phi, omega^2, attachment rows).
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <Eigen/Dense>
 #include <vector>
 

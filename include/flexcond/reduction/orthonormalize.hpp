@@ -8,6 +8,9 @@
 // The eigen-solve is done in inverse form (M_bar, K_bar) so the low modes, the ones that
 // matter, are accurate relative to their own size although omega^2 spans 10 decades; a
 // Gram-Schmidt pass in M_bar (low modes first) then restores exact M-orthonormality.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <Eigen/Dense>
 #include <algorithm>
 #include <limits>

@@ -1,5 +1,8 @@
 #pragma once
 // Set-up wing: FE model -> ECB (or CB, normal modes) reduction -> body model of a link.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include <algorithm>
 
 #include "flexcond/fem/assembly.hpp"

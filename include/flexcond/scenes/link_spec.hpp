@@ -3,6 +3,9 @@
 // into a body model. Light on purpose: run-time code can name a link without compiling any FE
 // or eigen-solver code; the definition is in flexible_link.hpp (set-up wing), compiled once
 // in a translation unit that instantiates make_link<NM> for the mode counts in use.
+#ifdef FLEXCOND_RUNTIME_ONLY
+#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
+#endif
 #include "flexcond/body/flexible_body_model.hpp"
 #include "flexcond/fem/beam_options.hpp"
 #include "flexcond/fem/material.hpp"

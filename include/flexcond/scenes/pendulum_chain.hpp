@@ -34,9 +34,9 @@ auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link,
 
 /// Released at rest with every link along +x (the seed's initial condition).
 template <class SceneT>
-system::State chain_initial_state(const SceneT& scene, double length = 1.0) {
-  system::State s = system::initial_state(scene);
-  for (int b = 0; b < SceneT::num_bodies; ++b) s.q[SceneT::q_offset(b)] = b * length;
+system::State<SceneT> chain_initial_state(const SceneT& scene, double length = 1.0) {
+  system::State<SceneT> s = system::initial_state(scene);
+  for (int b = 0; b < SceneT::num_bodies; ++b) s.position(b).x() = b * length;
   return s;
 }
 

@@ -1,51 +1,65 @@
 #pragma once
 // The conventional solve, the seed's baseline: the full augmented system
-//   [M  Phi_q^T] [v_dot ]   [Q    ]
-//   [Phi_q   0 ] [lambda] = [gamma],   size sum(6 + NM_i) + nc, dense LU.
-#include "flexcond/core/status.hpp"
-#include "flexcond/system/scene_data.hpp"
+//   [M + diag(shift)  Phi_q^T] [x     ]   [rhs_v]
+//   [Phi_q                 0 ] [lambda] = [rhs_c],   size sum(6 + NM_i) + nc, dense LU.
+#include <Eigen/LU>
+
+#include "flexcond/solvers/body_condensation.hpp"
+#include "flexcond/solvers/lu_check.hpp"
 
 namespace flexcond::solvers {
 
-namespace detail {
-/// Smallest LU pivot relative to the largest: below ~eps the system is numerically singular.
-inline bool lu_is_regular(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) noexcept {
-  const double dmax = lu.matrixLU().diagonal().cwiseAbs().maxCoeff();
-  const double dmin = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
-  return dmax > 0.0 && dmin > 1e-14 * dmax;
-}
-}  // namespace detail
-
 template <class SceneT>
-Status solve_conventional(const SceneT&, system::SceneData<SceneT>& data) noexcept {
-  constexpr int nv = SceneT::nv;
-  Eigen::MatrixXd& A = data.full_matrix;
-  Eigen::VectorXd& rhs = data.full_rhs;
-  A.setZero();
-  static_for<SceneT::num_bodies>([&](auto bc) {
-    constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b);
-    const auto& d = system::hana::at_c<b>(data.bodies);
-    A.template block<6, 6>(o, o) = d.M_yy;
-    A.template block<6, NM>(o, o + 6) = d.M_ya;
-    A.template block<NM, 6>(o + 6, o) = d.M_ya.transpose();
-    A.template block<NM, NM>(o + 6, o + 6).setIdentity();
-    rhs.template segment<6>(o) = d.f_y;
-    rhs.template segment<NM>(o + 6) = d.f_a;
-    for (const system::Attachment& at : data.attached[b]) {
-      A.block(nv + at.global, o, at.rows, 6) = d.Phi_y.middleRows(at.local, at.rows);
-      A.block(nv + at.global, o + 6, at.rows, NM) = d.Phi_a.middleRows(at.local, at.rows);
-      A.block(o, nv + at.global, 6, at.rows) = d.Phi_y.middleRows(at.local, at.rows).transpose();
-      A.block(o + 6, nv + at.global, NM, at.rows) = d.Phi_a.middleRows(at.local, at.rows).transpose();
-    }
-  });
-  rhs.tail(SceneT::nc) = data.gamma;
-  data.full_lu.compute(A);
-  if (!detail::lu_is_regular(data.full_lu)) return Status::singular_matrix;
-  data.full_solution = data.full_lu.solve(rhs);
-  if (!data.full_solution.allFinite()) return Status::non_finite;
-  data.v_dot = data.full_solution.head(nv);
-  data.lambda = data.full_solution.tail(SceneT::nc);
-  return Status::ok;
-}
+class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
+ public:
+  static constexpr const char* name = "conventional";
+  static constexpr int nv = SceneT::nv, nc = SceneT::nc, n = nv + nc;
+  explicit Conventional(const SceneT&)
+      : matrix_(Eigen::MatrixXd::Zero(n, n)), rhs_(Eigen::VectorXd::Zero(n)), solution_(Eigen::VectorXd::Zero(n)),
+        lu_(n) {}
+
+  Status factor(const SceneT&, const system::SceneData<SceneT>& data,
+                const ShiftVector<SceneT>* shift = nullptr) noexcept {
+    matrix_.setZero();
+    static_for<SceneT::num_bodies>([&](auto bc) {
+      constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b);
+      const auto& d = system::hana::at_c<b>(data.bodies);
+      matrix_.template block<6, 6>(o, o) = d.M_yy;
+      matrix_.template block<6, NM>(o, o + 6) = d.M_ya;
+      matrix_.template block<NM, 6>(o + 6, o) = d.M_ya.transpose();
+      matrix_.template block<NM, NM>(o + 6, o + 6).setIdentity();
+      if (shift) matrix_.template block<NM, NM>(o + 6, o + 6).diagonal() += shift->template segment<NM>(o + 6);
+      for_each_attached<SceneT, b>([&](auto jc, auto, auto is_i) {
+        constexpr int j = decltype(jc)::value, R = SceneT::rows[j], g = nv + SceneT::row_offset(j);
+        const auto& jb = system::hana::at_c<j>(data.joints);
+        const auto& Jy = [&]() -> const auto& { if constexpr (decltype(is_i)::value) return jb.Jy_i; else return jb.Jy_j; }();
+        const auto& Ja = [&]() -> const auto& { if constexpr (decltype(is_i)::value) return jb.Ja_i; else return jb.Ja_j; }();
+        matrix_.template block<R, 6>(g, o) = Jy;
+        matrix_.template block<R, NM>(g, o + 6) = Ja;
+        matrix_.template block<6, R>(o, g) = Jy.transpose();
+        matrix_.template block<NM, R>(o + 6, g) = Ja.transpose();
+      });
+    });
+    lu_.compute(matrix_);
+    return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;
+  }
+
+  Status substitute(const SceneT&, const Eigen::Ref<const Eigen::VectorXd>& rhs_v,
+                    const Eigen::Ref<const Eigen::VectorXd>& rhs_c, Eigen::Ref<Eigen::VectorXd> x,
+                    Eigen::Ref<Eigen::VectorXd> lambda) noexcept {
+    rhs_.template head<nv>() = rhs_v;
+    rhs_.template tail<nc>() = rhs_c;
+    solution_.noalias() = lu_.solve(rhs_);
+    if (!solution_.allFinite()) return Status::non_finite;
+    x = solution_.template head<nv>();
+    lambda = solution_.template tail<nc>();
+    return Status::ok;
+  }
+
+ private:
+  Eigen::MatrixXd matrix_;  // dense by design (the baseline), allocated once here
+  Eigen::VectorXd rhs_, solution_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+};
 
 }  // namespace flexcond::solvers

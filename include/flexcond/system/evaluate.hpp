@@ -1,7 +1,9 @@
 #pragma once
 // One evaluation of the scene at (q, v): every body's mass blocks and forces (intrinsic plus
-// the scene's effects), and every joint's rows scattered into the bodies' constraint stacks
-// and the global gamma and value vectors.
+// the scene's effects), every joint's value, Jacobian blocks and gamma (kept per joint; the
+// solvers gather the rows of each body at compile-time offsets), and the global c and gamma.
+// evaluate_kinematics() is the cheap part alone (frames, modal coordinates, joints), for
+// projections that need c(q) and Phi_q but no masses or forces.
 #include <boost/hana/tuple.hpp>
 
 #include "flexcond/body/body_dynamics.hpp"
@@ -10,21 +12,9 @@
 
 namespace flexcond::system {
 
+namespace detail {
 template <class SceneT>
-Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
-  if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
-  static_for<SceneT::num_bodies>([&](auto bc) {
-    constexpr int b = decltype(bc)::value;
-    constexpr int nq_b = 7 + SceneT::nm[b], nv_b = 6 + SceneT::nm[b];
-    const auto& model = hana::at_c<b>(scene.bodies);
-    auto& d = hana::at_c<b>(data.bodies);
-    body::body_dynamics(model, d, q.template segment<nq_b>(SceneT::q_offset(b)),
-                        v.template segment<nv_b>(SceneT::v_offset(b)));
-    static_for<SceneT::num_effects>([&](auto ec) {
-      hana::at_c<decltype(ec)::value>(scene.effects).apply(model, d);
-    });
-  });
+void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
   static_for<SceneT::num_joints>([&](auto jc) {
     constexpr int j = decltype(jc)::value;
     constexpr int bi = SceneT::side_i[j], bj = SceneT::side_j[j], R = SceneT::rows[j];
@@ -43,17 +33,39 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
                            side(std::integral_constant<int, bj>{}, joint.node_j), jb);
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
     data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
-    if constexpr (bi >= 0) {
-      auto& d = hana::at_c<bi>(data.bodies);
-      d.Phi_y.template middleRows<R>(SceneT::local_offset(j, bi)) = jb.Jy_i;
-      d.Phi_a.template middleRows<R>(SceneT::local_offset(j, bi)) = jb.Ja_i;
-    }
-    if constexpr (bj >= 0) {
-      auto& d = hana::at_c<bj>(data.bodies);
-      d.Phi_y.template middleRows<R>(SceneT::local_offset(j, bj)) = jb.Jy_j;
-      d.Phi_a.template middleRows<R>(SceneT::local_offset(j, bj)) = jb.Ja_j;
-    }
   });
+}
+}  // namespace detail
+
+template <class SceneT>
+Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+  if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value;
+    constexpr int nq_b = 7 + SceneT::nm[b], nv_b = 6 + SceneT::nm[b];
+    const auto& model = hana::at_c<b>(scene.bodies);
+    auto& d = hana::at_c<b>(data.bodies);
+    body::body_dynamics(model, d, q.template segment<nq_b>(SceneT::q_offset(b)),
+                        v.template segment<nv_b>(SceneT::v_offset(b)));
+    static_for<SceneT::num_effects>([&](auto ec) {
+      hana::at_c<decltype(ec)::value>(scene.effects).apply(model, d);
+    });
+  });
+  detail::evaluate_joints(scene, data);
+  return Status::ok;
+}
+
+template <class SceneT>
+Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                           const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+  if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];
+    body::body_kinematics(hana::at_c<b>(data.bodies), q.template segment<7 + NM>(SceneT::q_offset(b)),
+                          v.template segment<6 + NM>(SceneT::v_offset(b)));
+  });
+  detail::evaluate_joints(scene, data);
   return Status::ok;
 }
 

@@ -3,10 +3,10 @@
 // computed at compile time from the types, and the topology checked at compile time.
 #include <array>
 #include <boost/hana/tuple.hpp>
-#include <stdexcept>
-#include <string>
+#include <cstdio>
 
 #include "flexcond/body/flexible_body_model.hpp"
+#include "flexcond/core/setup_error.hpp"
 #include "flexcond/core/static_for.hpp"
 #include "flexcond/joints/joint.hpp"
 
@@ -56,6 +56,21 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
     return o;
   }
   static constexpr int body_rows(int b) { return local_offset(num_joints, b); }
+  /// Number of joints acting on body b, and their indices in joint order (compile-time lists,
+  /// so every per-body block is addressed with fixed sizes: middleRows<rows[j]>(local_offset(j, b))).
+  static constexpr int num_attached(int b) {
+    int n = 0;
+    for (int i = 0; i < num_joints; ++i)
+      if (side_i[i] == b || side_j[i] == b) ++n;
+    return n;
+  }
+  static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> attached_joints(int b) {
+    std::array<int, (num_joints > 0 ? num_joints : 1)> out{};
+    int n = 0;
+    for (int i = 0; i < num_joints; ++i)
+      if (side_i[i] == b || side_j[i] == b) out[n++] = i;
+    return out;
+  }
 
   static constexpr int nq = q_offset(num_bodies);
   static constexpr int nv = v_offset(num_bodies);
@@ -83,10 +98,12 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
     static_for<num_bodies>([&](auto bc) {
       if (decltype(bc)::value == b) count = hana::at_c<decltype(bc)::value>(bodies).num_nodes();
     });
-    if (node < 0 || node >= count)
-      throw std::invalid_argument("flexcond: joint " + std::to_string(JJ) + " uses attachment node " +
-                                  std::to_string(node) + " of body " + std::to_string(b) + ", which has " +
-                                  std::to_string(count) + " nodes");
+    if (node < 0 || node >= count) {
+      char message[160];
+      std::snprintf(message, sizeof message, "flexcond: joint %d uses attachment node %d of body %d, which has %d nodes",
+                    JJ, node, b, count);
+      setup_error(message);
+    }
   }
 };
 

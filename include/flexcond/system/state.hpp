@@ -1,61 +1,96 @@
 #pragma once
-// The scene's state vectors and the kinematic map q_dot(q, v):
+// The scene's state, sized by the scene's type, and the kinematic map q_dot(q, v):
 // r_dot as is, p_dot = 1/2 p (x) (0, omega'), a_dot as is.
 #include "flexcond/system/scene.hpp"
 
 namespace flexcond::system {
 
+/// Generalized coordinates q = per body [r (3); p (w, x, y, z); a (NM)] and velocities
+/// v = per body [r_dot (global, 3); omega' (body frame, 3); a_dot (NM)], fixed-size vectors of
+/// the scene's nq and nv. Read and write them through the accessors by body, not raw offsets.
+template <class SceneT>
 struct State {
+  using Scene = SceneT;
+  using Scalar = double;
+  using PositionVector = Eigen::Matrix<double, SceneT::nq, 1>;
+  using VelocityVector = Eigen::Matrix<double, SceneT::nv, 1>;
+  template <int B> using ModalVector = Eigen::Matrix<double, SceneT::nm[B], 1>;
+
   double t = 0.0;
-  Eigen::VectorXd q, v;  ///< per body [r; p (w,x,y,z); a] and [r_dot; omega'; a_dot]
+  PositionVector q = PositionVector::Zero();
+  VelocityVector v = VelocityVector::Zero();
+
+  // Body b's parts of q and v (fixed-size segments).
+  auto position(int b) noexcept { return q.template segment<3>(SceneT::q_offset(b)); }
+  auto position(int b) const noexcept { return q.template segment<3>(SceneT::q_offset(b)); }
+  Quaternion<double> rotation(int b) const noexcept {
+    const int o = SceneT::q_offset(b) + 3;
+    return Quaternion<double>(q[o], q[o + 1], q[o + 2], q[o + 3]);
+  }
+  void set_rotation(int b, const Quaternion<double>& p) noexcept {
+    const int o = SceneT::q_offset(b) + 3;
+    q[o] = p.w();
+    q.template segment<3>(o + 1) = p.vec();
+  }
+  template <int B> auto modes() noexcept { return q.template segment<SceneT::nm[B]>(SceneT::q_offset(B) + 7); }
+  template <int B> auto modes() const noexcept { return q.template segment<SceneT::nm[B]>(SceneT::q_offset(B) + 7); }
+  auto velocity(int b) noexcept { return v.template segment<3>(SceneT::v_offset(b)); }
+  auto velocity(int b) const noexcept { return v.template segment<3>(SceneT::v_offset(b)); }
+  auto angular_velocity(int b) noexcept { return v.template segment<3>(SceneT::v_offset(b) + 3); }
+  auto angular_velocity(int b) const noexcept { return v.template segment<3>(SceneT::v_offset(b) + 3); }
+  template <int B> auto modal_velocities() noexcept { return v.template segment<SceneT::nm[B]>(SceneT::v_offset(B) + 6); }
+  template <int B> auto modal_velocities() const noexcept {
+    return v.template segment<SceneT::nm[B]>(SceneT::v_offset(B) + 6);
+  }
 };
 
 /// All bodies at the origin, unrotated, undeformed, at rest.
 template <class SceneT>
-State initial_state(const SceneT&) {
-  State s;
-  s.q = Eigen::VectorXd::Zero(SceneT::nq);
-  s.v = Eigen::VectorXd::Zero(SceneT::nv);
-  for (int b = 0; b < SceneT::num_bodies; ++b) s.q[SceneT::q_offset(b) + 3] = 1.0;
+State<SceneT> initial_state(const SceneT&) {
+  State<SceneT> s;
+  for (int b = 0; b < SceneT::num_bodies; ++b) s.set_rotation(b, Quaternion<double>::Identity());
   return s;
 }
 
 template <class SceneT>
 void position_rate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
                    Eigen::Ref<Eigen::VectorXd> q_dot) noexcept {
-  for (int b = 0; b < SceneT::num_bodies; ++b) {
-    const int oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
-    q_dot.segment<3>(oq) = v.segment<3>(ov);
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value, oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
+    q_dot.template segment<3>(oq) = v.template segment<3>(ov);
     const Eigen::Quaterniond p(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]);
     const Eigen::Quaterniond w(0.0, v[ov + 3], v[ov + 4], v[ov + 5]);
     const Eigen::Quaterniond pd = p * w;
     q_dot[oq + 3] = 0.5 * pd.w();
-    q_dot.segment<3>(oq + 4) = 0.5 * pd.vec();
-    q_dot.segment(oq + 7, nm) = v.segment(ov + 6, nm);
-  }
+    q_dot.template segment<3>(oq + 4) = 0.5 * pd.vec();
+    q_dot.template segment<nm>(oq + 7) = v.template segment<nm>(ov + 6);
+  });
 }
 
 /// q <- q (+) delta with delta = [delta r; delta pi' (body frame); delta a] per body.
+/// A non-finite rotation increment makes the quaternion non-finite (never silently the identity).
 template <class SceneT>
 void retract(Eigen::Ref<Eigen::VectorXd> q, const Eigen::Ref<const Eigen::VectorXd>& delta) noexcept {
-  for (int b = 0; b < SceneT::num_bodies; ++b) {
-    const int oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
-    q.segment<3>(oq) += delta.segment<3>(ov);
-    const Eigen::Vector3d dpi = delta.segment<3>(ov + 3);
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value, oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
+    q.template segment<3>(oq) += delta.template segment<3>(ov);
+    const Eigen::Vector3d dpi = delta.template segment<3>(ov + 3);
     const double angle = dpi.norm();
-    const Eigen::Quaterniond dq = angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, dpi / angle))
-                                              : Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond dq = Eigen::Quaterniond::Identity();
+    if (angle > 0.0) dq = Eigen::Quaterniond(Eigen::AngleAxisd(angle, dpi / angle));
+    else if (!(angle == 0.0)) dq.coeffs().setConstant(angle);  // NaN stays NaN
     const Eigen::Quaterniond p = (Eigen::Quaterniond(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]) * dq).normalized();
     q[oq + 3] = p.w();
-    q.segment<3>(oq + 4) = p.vec();
-    q.segment(oq + 7, nm) += delta.segment(ov + 6, nm);
-  }
+    q.template segment<3>(oq + 4) = p.vec();
+    q.template segment<nm>(oq + 7) += delta.template segment<nm>(ov + 6);
+  });
 }
 
 /// Unit quaternions again after an update that does not preserve the norm.
 template <class SceneT>
 void normalize_quaternions(Eigen::Ref<Eigen::VectorXd> q) noexcept {
-  for (int b = 0; b < SceneT::num_bodies; ++b) q.segment<4>(SceneT::q_offset(b) + 3).normalize();
+  static_for<SceneT::num_bodies>(
+      [&](auto bc) { q.template segment<4>(SceneT::q_offset(decltype(bc)::value) + 3).normalize(); });
 }
 
 }  // namespace flexcond::system

@@ -1,0 +1,74 @@
+#pragma once
+// Flop estimates of the step's kernels (a multiply-add counts 2), from the operation counts of
+// the code with n modes and R joint rows per body, r rows per joint. Estimates, not measurements:
+// they turn a time into an achieved GFLOP/s and show how each kernel's work grows.
+#include "flexcond/solvers/condensed.hpp"
+
+namespace flexcond::bench {
+
+/// system::evaluate: inertia blocks and their rates (O(n^2) from the J2 invariants), quadratic
+/// velocity forces, gravity, and the joints' node kinematics (O(n) per row).
+template <class SceneT>
+double evaluate_flops() {
+  double f = 0.0;
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    const double n = SceneT::nm[b];
+    f += 60.0 * n * n + 160.0 * n + 600.0;
+  }
+  for (int j = 0; j < SceneT::num_joints; ++j) {
+    const double n = SceneT::nm_of(SceneT::side_i[j]) + SceneT::nm_of(SceneT::side_j[j]);
+    f += 40.0 * n + 400.0;
+  }
+  return f;
+}
+
+/// Condensation and factorisation of the structured solver (per body: M_i, its Cholesky,
+/// Phi_bar, M_i^-1 Phi_bar^T, N_bar and the local Schur block; per joint: the block Cholesky).
+template <class SceneT>
+double structured_factor_flops() {
+  double f = 0.0;
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    const double n = SceneT::nm[b], R = SceneT::body_rows(b);
+    f += 72.0 * n + 12.0 * R * n + 2.0 * R * R * n + 72.0 * R + 12.0 * R * R + 150.0;
+  }
+  for (int j = 0; j < SceneT::num_joints; ++j) {
+    const double r = SceneT::rows[j];
+    f += 3.0 * r * r * r;
+  }
+  return f;
+}
+
+template <class SceneT>
+double structured_substitute_flops() {
+  double f = 0.0;
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    const double n = SceneT::nm[b], R = SceneT::body_rows(b);
+    f += 24.0 * n + 4.0 * R * n + 24.0 * R + 150.0;
+  }
+  for (int j = 0; j < SceneT::num_joints; ++j) {
+    const double r = SceneT::rows[j];
+    f += 6.0 * r * r;
+  }
+  return f;
+}
+
+template <class SceneT>
+double factor_flops() { return structured_factor_flops<SceneT>(); }
+template <class SceneT>
+double substitute_flops() { return structured_substitute_flops<SceneT>(); }
+
+/// One factor + substitute of solver S: dense LU (2/3 m^3 + 2 m^2) for the dense ones.
+template <class SceneT, class S>
+double solve_flops() {
+  if constexpr (std::is_same_v<S, solvers::Conventional<SceneT>>) {
+    const double m = SceneT::nv + SceneT::nc;
+    return 2.0 / 3.0 * m * m * m + 2.0 * m * m;
+  } else if constexpr (std::is_same_v<S, solvers::CondensedDense<SceneT>>) {
+    const double m = 6.0 * SceneT::num_bodies + SceneT::nc;
+    return structured_factor_flops<SceneT>() + 2.0 / 3.0 * m * m * m + 2.0 * m * m;
+  } else {
+    return structured_factor_flops<SceneT>() + structured_substitute_flops<SceneT>();
+  }
+}
+
+}  // namespace flexcond::bench

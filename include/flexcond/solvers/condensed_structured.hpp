@@ -1,0 +1,81 @@
+#pragma once
+// Seed Eq. 1 in range-space form: with alpha_i = M_i^-1 (f_i - Phi_bar_i^T lambda),
+// M_i = L_i L_i^T and Y_i = L_i^-1 Phi_bar_i^T (so Phi_bar_i M_i^-1 Phi_bar_i^T = Y_i^T Y_i),
+//   S lambda = sum_i (Phi_bar_i M_i^-1 f_i + Phi_a_s,i S r_a,i) - r_c,
+//   S = sum_i (Phi_bar_i M_i^-1 Phi_bar_i^T + N_bar_i),
+// S factored by the block Cholesky along the topology (cost linear in the body count for chains
+// and trees), then alpha body by body and Eq. 2.
+#include "flexcond/solvers/block_cholesky.hpp"
+#include "flexcond/solvers/body_condensation.hpp"
+
+namespace flexcond::solvers {
+
+template <class SceneT>
+class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT>> {
+ public:
+  static constexpr const char* name = "condensed_structured";
+  explicit CondensedStructured(const SceneT&) {}
+
+  Status factor(const SceneT&, const system::SceneData<SceneT>& data,
+                const ShiftVector<SceneT>* shift = nullptr) noexcept {
+    Status status = Status::ok;
+    schur_.clear();
+    static_for<SceneT::num_bodies>([&](auto bc) {
+      constexpr int b = decltype(bc)::value;
+      auto& c = system::hana::at_c<b>(bodies_);
+      if (status != Status::ok) return;
+      if ((status = condense_body<SceneT, b>(data, c, shift)) != Status::ok) return;
+      for_each_attached<SceneT, b>([&](auto pc, auto lp, auto) {
+        constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
+        for_each_attached<SceneT, b>([&](auto qc, auto lq, auto) {
+          constexpr int q = decltype(qc)::value, Lq = decltype(lq)::value, Rq = SceneT::rows[q];
+          if constexpr (p >= q) schur_.template add<p, q>(c.local_schur.template block<Rp, Rq>(Lp, Lq));
+        });
+      });
+    });
+    if (status != Status::ok) return status;
+    if (!schur_.factor()) return Status::singular_matrix;
+    return Status::ok;
+  }
+
+  Status substitute(const SceneT&, const Eigen::Ref<const Eigen::VectorXd>& rhs_v,
+                    const Eigen::Ref<const Eigen::VectorXd>& rhs_c, Eigen::Ref<Eigen::VectorXd> x,
+                    Eigen::Ref<Eigen::VectorXd> lambda) noexcept {
+    lambda = -rhs_c;
+    static_for<SceneT::num_bodies>([&](auto bc) {
+      constexpr int b = decltype(bc)::value;
+      auto& c = system::hana::at_c<b>(bodies_);
+      condense_rhs<SceneT, b>(c, rhs_v);
+      c.g = c.f;
+      detail::forward_substitute<6>(c.condensed_mass_L, c.g);
+      c.rhs.noalias() = c.Y.transpose().lazyProduct(c.g);
+      c.rhs.noalias() += c.Phi_a.lazyProduct(c.f_a);
+      for_each_attached<SceneT, b>([&](auto jc, auto lc, auto) {
+        constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
+        lambda.template segment<R>(SceneT::row_offset(j)) += c.rhs.template segment<R>(decltype(lc)::value);
+      });
+    });
+    schur_.solve(lambda);
+    if (!lambda.allFinite()) return Status::non_finite;
+    static_for<SceneT::num_bodies>([&](auto bc) {
+      constexpr int b = decltype(bc)::value;
+      auto& c = system::hana::at_c<b>(bodies_);
+      gather_multipliers<SceneT, b>(c, lambda);
+      // alpha_i = M_i^-1 (f_i - Phi_bar^T lambda_i) = L_i^-T (L_i^-1 f_i - Y lambda_i)
+      c.alpha = c.g;
+      c.alpha.noalias() -= c.Y.lazyProduct(c.lambda);
+      detail::backward_substitute<6>(c.condensed_mass_L, c.alpha);
+      modal_recovery<SceneT, b>(c, x);
+    });
+    if (!x.allFinite()) return Status::non_finite;
+    return Status::ok;
+  }
+
+  const BlockCholesky<SceneT>& schur() const noexcept { return schur_; }
+
+ private:
+  BodyCondensationTuple<SceneT> bodies_;
+  BlockCholesky<SceneT> schur_;
+};
+
+}  // namespace flexcond::solvers

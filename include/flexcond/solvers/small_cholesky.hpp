@@ -1,0 +1,61 @@
+#pragma once
+// Cholesky factorisation and substitutions for small fixed-size blocks (R <= 6 here): plain loops
+// over compile-time bounds, which the compiler unrolls, instead of Eigen's blocked kernels
+// (triangular_solve_matrix) that it picks for matrix right-hand sides.
+#include <algorithm>
+#include <cmath>
+
+namespace flexcond::solvers {
+
+namespace detail {
+/// In-place lower Cholesky of a fixed R x R block. False when a pivot is not positive relative to
+/// the block's scale (near-dependent rows leave a tiny positive pivot: rejected as singular).
+template <int R, class Blk>
+bool cholesky_in_place(Blk&& A) noexcept {
+  double dmax = 0.0;
+  for (int j = 0; j < R; ++j) dmax = std::max(dmax, std::abs(A(j, j)));
+  for (int j = 0; j < R; ++j) {
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    if (!(d > 1e-14 * dmax)) return false;
+    const double l = std::sqrt(d);
+    A(j, j) = l;
+    for (int i = j + 1; i < R; ++i) {
+      double s = A(i, j);
+      for (int k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
+      A(i, j) = s / l;
+    }
+  }
+  return true;
+}
+/// y <- L^-1 y (forward substitution), L lower R x R.
+template <int R, class Blk, class Vec>
+void forward_substitute(const Blk& L, Vec&& y) noexcept {
+  for (int i = 0; i < R; ++i) {
+    double s = y[i];
+    for (int k = 0; k < i; ++k) s -= L(i, k) * y[k];
+    y[i] = s / L(i, i);
+  }
+}
+/// x <- L^-T x (back substitution with the transpose).
+template <int R, class Blk, class Vec>
+void backward_substitute(const Blk& L, Vec&& x) noexcept {
+  for (int i = R - 1; i >= 0; --i) {
+    double s = x[i];
+    for (int k = i + 1; k < R; ++k) s -= L(k, i) * x[k];
+    x[i] = s / L(i, i);
+  }
+}
+/// X <- X L^-T for X with C rows: each row solved forward against L.
+template <int C, int R, class Blk, class X>
+void solve_right_transpose(const Blk& L, X&& x) noexcept {
+  for (int r = 0; r < C; ++r)
+    for (int i = 0; i < R; ++i) {
+      double s = x(r, i);
+      for (int k = 0; k < i; ++k) s -= L(i, k) * x(r, k);
+      x(r, i) = s / L(i, i);
+    }
+}
+}  // namespace detail
+
+}  // namespace flexcond::solvers

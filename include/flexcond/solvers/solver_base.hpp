@@ -1,0 +1,48 @@
+#pragma once
+// What the three acceleration solvers share. A solver is a policy class over the scene type
+// that owns exactly the workspace it needs (as Eigen's decompositions do) and offers
+//   factor(scene, data, shift)      the iteration matrix [M + diag(shift), Phi_q^T; Phi_q, 0]
+//                                   at the state last evaluated into data (shift: an optional
+//                                   modal stiffness/damping shift in v layout, zero on the
+//                                   reference coordinates; generalized-alpha passes K_e),
+//   substitute(scene, rhs_v, rhs_c, x, lambda)   [x; lambda] for the right-hand side
+//                                   [rhs_v; rhs_c] with the last factorisation,
+//   solve(scene, data)              both with the evaluated forces and gamma: data.v_dot, data.lambda.
+// All three are noexcept and allocation-free, and report through Status.
+#include <Eigen/Core>
+
+#include "flexcond/core/status.hpp"
+#include "flexcond/system/scene_data.hpp"
+
+namespace flexcond::solvers {
+
+template <class SceneT>
+using ShiftVector = Eigen::Matrix<double, SceneT::nv, 1>;
+
+/// Generalized forces of the last evaluation in v layout: per body [f_y; f_a].
+template <class SceneT>
+void gather_forces(const system::SceneData<SceneT>& data, Eigen::Ref<Eigen::VectorXd> f) noexcept {
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value, o = SceneT::v_offset(b);
+    const auto& d = system::hana::at_c<b>(data.bodies);
+    f.template segment<6>(o) = d.f_y;
+    f.template segment<SceneT::nm[b]>(o + 6) = d.f_a;
+  });
+}
+
+/// CRTP base: solve() = factor() + substitute() with the evaluated forces.
+template <class SceneT, class Derived>
+class SolverBase {
+ public:
+  Status solve(const SceneT& scene, system::SceneData<SceneT>& data) noexcept {
+    Derived& self = static_cast<Derived&>(*this);
+    if (const Status s = self.factor(scene, data); s != Status::ok) return s;
+    gather_forces(data, forces_);
+    return self.substitute(scene, forces_, data.gamma, data.v_dot, data.lambda);
+  }
+
+ protected:
+  ShiftVector<SceneT> forces_ = ShiftVector<SceneT>::Zero();
+};
+
+}  // namespace flexcond::solvers

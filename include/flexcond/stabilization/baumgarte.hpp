@@ -1,0 +1,24 @@
+#pragma once
+// Baumgarte (1972) drift control: solve c_ddot + 2 alpha c_dot + beta^2 c = 0 instead of
+// c_ddot = 0, so the drift of an acceleration-level solve decays instead of growing.
+#include "flexcond/system/residual.hpp"
+
+namespace flexcond::stabilization {
+
+struct Baumgarte {
+  double alpha = 0.0;  ///< 1/s, damping of the violation; 0 with beta = 0: off
+  double beta = 0.0;   ///< 1/s, its stiffness (rad/s)
+  bool enabled() const noexcept { return alpha != 0.0 || beta != 0.0; }
+};
+
+/// gamma <- gamma - 2 alpha c_dot - beta^2 c at the state evaluated last; c_dot is scratch (nc).
+template <class SceneT>
+void apply_baumgarte(system::SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& v, const Baumgarte& bg,
+                     Eigen::Ref<Eigen::VectorXd> c_dot) noexcept {
+  if (!bg.enabled()) return;
+  system::constraint_rate(data, v, c_dot);
+  data.gamma.noalias() -= (2.0 * bg.alpha) * c_dot;
+  data.gamma.noalias() -= (bg.beta * bg.beta) * data.value;
+}
+
+}  // namespace flexcond::stabilization

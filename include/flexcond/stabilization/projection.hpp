@@ -1,0 +1,70 @@
+#pragma once
+// Projection of positions and velocities onto the constraint manifold, with the scene's solver
+// on Eq. 1 with zero forces (mass-weighted):
+//   M delta + Phi_q^T mu = 0,  Phi_q delta = -c   =>   delta = -M^-1 Phi_q^T S^-1 c,
+// Gauss-Newton on the positions, then one linear step on the velocities (c_dot = Phi_q v -> 0).
+// The positions need only the kinematics (system::evaluate_kinematics) and the masses of the
+// state: a solver factorisation at the projected state.
+#include <algorithm>
+
+#include "flexcond/core/status.hpp"
+#include "flexcond/system/evaluate.hpp"
+#include "flexcond/system/residual.hpp"
+#include "flexcond/system/state.hpp"
+
+namespace flexcond::stabilization {
+
+struct ProjectionOptions {
+  double tolerance = 1e-12;      ///< max |c| (m or rad-equivalent) to stop position iterations
+  double max_violation = 1e-8;   ///< above this after max_iterations the projection fails
+  int max_iterations = 4;
+};
+
+/// Scratch of a projection: zero forces, the increment, the multipliers (all in v / c layout).
+template <class SceneT>
+struct ProjectionWorkspace {
+  Eigen::Matrix<double, SceneT::nv, 1> zero_v = Eigen::Matrix<double, SceneT::nv, 1>::Zero(),
+                                       delta = Eigen::Matrix<double, SceneT::nv, 1>::Zero();
+  Eigen::Matrix<double, SceneT::nc, 1> rhs_c = Eigen::Matrix<double, SceneT::nc, 1>::Zero(),
+                                       mu = Eigen::Matrix<double, SceneT::nc, 1>::Zero();
+  int evaluations = 0, factorizations = 0;  ///< of the last project() call
+};
+
+/// Projects q (positions, Gauss-Newton) then v (velocity, one linear step) in place, each with a
+/// fresh mass-weighted factorisation. Writes the remaining position violation max|c| into
+/// `violation`. data holds the full evaluation of the projected (q, v) afterwards.
+template <class SceneT, class Solver>
+Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, ProjectionWorkspace<SceneT>& ws,
+               Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v, double& violation,
+               const ProjectionOptions& opt = {}) noexcept {
+  ws.evaluations = ws.factorizations = 0;
+  if constexpr (SceneT::nc == 0) {
+    violation = 0.0;
+    return Status::ok;
+  } else {
+    for (int it = 0; it <= opt.max_iterations; ++it) {
+      ++ws.evaluations;
+      if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
+      violation = data.value.cwiseAbs().maxCoeff();
+      if (violation <= opt.tolerance) break;
+      if (it == opt.max_iterations) {
+        if (violation > opt.max_violation) return Status::not_converged;
+        break;
+      }
+      ++ws.factorizations;
+      if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+      ws.rhs_c = -data.value;
+      if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
+      system::retract<SceneT>(q, ws.delta);
+    }
+    ++ws.factorizations;
+    if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+    system::constraint_rate(data, v, ws.rhs_c);
+    ws.rhs_c = -ws.rhs_c;
+    if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
+    v += ws.delta;
+    return Status::ok;
+  }
+}
+
+}  // namespace flexcond::stabilization

@@ -1,0 +1,536 @@
+// Guards for a redesign of the run-time headers: properties that must survive any reordering of
+// the computation, each checked against something computed outside the code under change.
+//  1. Momentum of a free-floating three-link flexible system: the library's system::momentum()
+//     against Noether momenta from the kinetic energy alone, and both constant in time.
+//  2. Generalized-alpha energy behaviour, signed: no gain at rho_inf = 1, and rho_inf = 0.8
+//     losing at least as much as rho_inf = 1.
+//  3. The three solvers give the same trajectory (not only the same accelerations at one state)
+//     on a flexible closed loop, with RK4 and with generalized-alpha.
+//  4. The ten-link pendulum's tip trajectory against numbers recorded before the redesign
+//     (support/pendulum_tip_reference.hpp), and conventional against condensed structured.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/solvers/condensed.hpp"
+#include "flexcond/stabilization/projection.hpp"
+#include "flexcond/system/energy.hpp"
+#include "support/energy.hpp"
+#include "support/pendulum_tip.hpp"
+#include "support/pendulum_tip_reference.hpp"
+#include "support/placement.hpp"
+#include "support/solver_list.hpp"
+#include "support/state_of.hpp"
+
+using namespace flexcond;
+namespace hana = boost::hana;
+
+namespace {
+
+Matrix3d rot(double angle, const Vector3d& axis) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
+
+template <class StateT>
+Matrix3d rotation_of(const StateT& s, int oq) {
+  return Eigen::Quaterniond(s.q[oq + 3], s.q[oq + 4], s.q[oq + 5], s.q[oq + 6]).normalized().toRotationMatrix();
+}
+
+/// Makes an assembled-by-hand state consistent with the library's own mass-weighted projection
+/// (positions by Gauss-Newton, then velocities), `passes` times. The one place these tests call
+/// the projection directly.
+template <class SceneT>
+void make_consistent(const SceneT& scene, test::StateOf<SceneT>& s, int passes = 1) {
+  system::SceneData<SceneT> data(scene);
+  solvers::CondensedStructured<SceneT> solver(scene);
+  stabilization::ProjectionWorkspace<SceneT> ws;
+  for (int pass = 0; pass < passes; ++pass) {
+    double violation = 0.0;
+    REQUIRE(stabilization::project(scene, data, solver, ws, s.q, s.v, violation) == Status::ok);
+  }
+  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+  REQUIRE(data.value.cwiseAbs().maxCoeff() < 1e-11);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. Momentum.
+//
+// Independent momenta (Noether). The kinetic energy T(q, v) = 1/2 v^T M(q) v is invariant under
+// a rigid motion of the whole system, so the momentum conjugate to that motion is
+//   P . e = dT/d eps (q, v + eps d_t(e)),   d_t(e) per body = [e; 0; 0],
+//   L . e = dT/d eps (q, v + eps d_r(e)),   d_r(e) per body = [e x r; A^T e; 0],
+// with d_r(e) the velocity of a rigid rotation with angular velocity e (global) about the
+// global origin: every material point r + A x moves with e x (r + A x). T is quadratic in v, so
+// the central difference (T(v + d) - T(v - d)) / 2 is exact up to rounding for any size of d.
+// This uses only the kinetic energy (system::energy), not the way system::momentum() assembles
+// its rows of M v, and not the dynamics: it holds at any state.
+template <class SceneT>
+Eigen::VectorXd rigid_motion(const test::StateOf<SceneT>& s, const Vector3d& e_t, const Vector3d& e_r) {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(SceneT::nv);
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    const int oq = SceneT::q_offset(b), ov = SceneT::v_offset(b);
+    d.segment<3>(ov) = e_t + e_r.cross(Vector3d(s.q.template segment<3>(oq)));
+    d.segment<3>(ov + 3) = rotation_of(s, oq).transpose() * e_r;
+  }
+  return d;
+}
+
+template <class SceneT>
+void noether_momentum(const SceneT& scene, system::SceneData<SceneT>& data, const test::StateOf<SceneT>& s, Vector3d& P,
+                      Vector3d& L) {
+  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+  auto dT = [&](const Eigen::VectorXd& d) {
+    const Eigen::VectorXd vp = s.v + d, vm = s.v - d;
+    return 0.5 * (system::energy(scene, data, s.q, vp).kinetic - system::energy(scene, data, s.q, vm).kinetic);
+  };
+  for (int k = 0; k < 3; ++k) {
+    P[k] = dT(rigid_motion<SceneT>(s, Vector3d::Unit(k), Vector3d::Zero()));
+    L[k] = dT(rigid_motion<SceneT>(s, Vector3d::Zero(), Vector3d::Unit(k)));
+  }
+}
+
+/// The textbook FFR linear momentum from the inertia invariants of the gravity model's first
+/// moment: sum m r_dot + A (omega' x s(a) + M_ua a_dot), s(a) = first_moment + M_ua a. The sizes
+/// of the two rotating terms, summed over the bodies, go to *rotation and *modal.
+template <class SceneT>
+Vector3d invariant_linear_momentum(const SceneT& scene, const test::StateOf<SceneT>& s, double* rotation, double* modal) {
+  Vector3d P = Vector3d::Zero(), rot_sum = Vector3d::Zero(), modal_sum = Vector3d::Zero();
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], oq = SceneT::q_offset(b), ov = SceneT::v_offset(b);
+    const auto& m = hana::at_c<b>(scene.bodies);
+    const Eigen::Matrix<double, NM, 1> a = s.q.template segment<NM>(oq + 7), ad = s.v.template segment<NM>(ov + 6);
+    const Vector3d w = s.v.template segment<3>(ov + 3), sa = m.first_moment + m.M_ua * a;
+    const Matrix3d A = rotation_of(s, oq);
+    rot_sum += A * w.cross(sa);
+    modal_sum += A * (m.M_ua * ad);
+    P += m.mass * s.v.template segment<3>(ov) + A * (w.cross(sa) + m.M_ua * ad);
+  });
+  *rotation = rot_sum.norm();
+  *modal = modal_sum.norm();
+  return P;
+}
+
+}  // namespace
+
+TEST_CASE("momentum: free-floating three-link flexible system (spherical + revolute), no gravity, 1 s") {
+  // Two modes per link (the first bending pair, 103 rad/s clamped); the fastest coupled elastic
+  // frequency of a free link is FlexibleBodyModel::max_frequency = 1049 rad/s (joints only lower
+  // it). RK4 at h = 2e-5 has h omega = 0.021 there; the run is repeated at 4e-5 to show that
+  // what drift there is, is the integrator's O(h^4) truncation and not the equations.
+  // Projection off, so only the equations of motion act on the state.
+  constexpr int NM = 2;
+  const auto link = scenes::make_link<NM>({});
+  const auto scene = system::make_scene(hana::make_tuple(link, link, link),
+                                        hana::make_tuple(joints::Spherical<0, 1>{1, 0, {}}, joints::Revolute<1, 2>{1, 0, {}}),
+                                        hana::make_tuple());
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+
+  // A bent, tumbling, vibrating configuration. Revolute<1, 2> turns about body 1's tip z axis,
+  // so body 2 is body 1 turned about its own z. Then deform every link and give every body an
+  // arbitrary velocity; the library's projection makes the state consistent (its velocity step
+  // is mass-weighted, M dv = Phi_q^T mu, so it keeps the momenta of the arbitrary velocity:
+  // joints do not resist a rigid motion of the whole system).
+  auto s0 = system::initial_state(scene);
+  const Matrix3d R[3] = {rot(0.3, Vector3d(1, 0, 0)), rot(0.8, Vector3d(0, 1, 1)), rot(0.8, Vector3d(0, 1, 1)) * rot(1.1, Vector3d::UnitZ())};
+  const Vector3d origin[3] = {Vector3d(0.1, -0.2, 0.3), Vector3d(0.1, -0.2, 0.3) + R[0] * Vector3d::UnitX(),
+                              Vector3d(0.1, -0.2, 0.3) + R[0] * Vector3d::UnitX() + R[1] * Vector3d::UnitX()};
+  test::place_bodies<SceneT>(s0, R, origin);
+  const double rdot[3][3] = {{0.3, -0.2, 0.1}, {-0.4, 0.5, 0.2}, {0.1, 0.3, -0.6}};
+  const double omega[3][3] = {{0.5, 2.0, 7.0}, {-3.0, 1.0, 2.5}, {1.5, -2.0, 4.0}};
+  for (int b = 0; b < 3; ++b) {
+    const int oq = SceneT::q_offset(b), ov = SceneT::v_offset(b);
+    s0.q[oq + 7] = 0.004 * (b + 1);
+    s0.q[oq + 8] = -0.003;
+    for (int k = 0; k < 3; ++k) {
+      s0.v[ov + k] = rdot[b][k];
+      s0.v[ov + 3 + k] = omega[b][k];
+    }
+    s0.v[ov + 6] = 0.3;
+    s0.v[ov + 7] = -0.2 * b;
+  }
+  make_consistent(scene, s0, 3);  // from ~5 mm of violation: three passes of four iterations
+  REQUIRE(system::evaluate(scene, data, s0.q, s0.v) == Status::ok);
+
+  Vector3d P0, L0, Pn, Ln;
+  system::momentum(scene, data, s0.v, P0, L0);
+  noether_momentum(scene, data, s0, Pn, Ln);
+  double rotation_term = 0.0, modal_term = 0.0;
+  const Vector3d Pi = invariant_linear_momentum(scene, s0, &rotation_term, &modal_term);
+  MESSAGE("t = 0: |P| = " << P0.norm() << " kg m/s, |L| = " << L0.norm() << " kg m^2/s; momentum() vs Noether: dP "
+                          << (P0 - Pn).norm() << ", dL " << (L0 - Ln).norm() << "; invariant-formula P differs by "
+                          << (Pi - Pn).norm() / Pn.norm() << " relative (its terms A omega x s " << rotation_term
+                          << ", A M_ua a_dot " << modal_term << " kg m/s)");
+  // Non-trivial momenta (three 3.1 kg links moving at ~1 m/s and spinning at several rad/s), so
+  // a momentum() that returned zeros, or lost a term, cannot pass the comparison below.
+  CHECK(P0.norm() > 1.0);
+  CHECK(L0.norm() > 1.0);
+  // The two computations differ only by rounding (measured ~3e-15 relative); 1e-12 is ~4500 eps.
+  CHECK((P0 - Pn).norm() <= 1e-12 * Pn.norm());
+  CHECK((L0 - Ln).norm() <= 1e-12 * Ln.norm());
+  // The textbook first-moment formula is close to, but not exactly, the model's conjugate
+  // momentum (measured 1.1e-5): the model's rotation of the deformation (Gamma_rj in
+  // reduction/inertia_invariants.hpp) turns only the translational FE DOFs, while M_ua also
+  // carries the consistent mass's coupling to the modal rotations. 1e-4 still catches a lost
+  // or misrotated term: both rotating terms are far above 1e-4 |P| here (checked).
+  CHECK((Pi - Pn).norm() <= 1e-4 * Pn.norm());
+  CHECK(rotation_term > 1e-2 * Pn.norm());
+  CHECK(modal_term > 1e-3 * Pn.norm());
+
+  struct Drift {
+    double P = 0.0, L = 0.0, noether = 0.0, energy = 0.0, a_max = 0.0, violation = 0.0;
+  };
+  auto run = [&](double h) {
+    auto s = s0;
+    typename integrators::RK4<SceneT>::Options opt;
+    opt.project = false;
+    integrators::RK4<SceneT> rk4(scene, opt);
+    const double e0 = test::total_energy(scene, data, s);
+    const int n = static_cast<int>(std::lround(1.0 / h)), every = n / 50;
+    Drift d;
+    for (int i = 1; i <= n; ++i) {
+      REQUIRE(rk4.step(scene, data, s, h).status == Status::ok);
+      for (int b = 0; b < 3; ++b)
+        d.a_max = std::max(d.a_max, s.q.segment<NM>(SceneT::q_offset(b) + 7).cwiseAbs().maxCoeff());
+      if (i % every == 0) {
+        Vector3d P, L, Pq, Lq;
+        REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+        system::momentum(scene, data, s.v, P, L);
+        d.P = std::max(d.P, (P - P0).norm() / P0.norm());
+        d.L = std::max(d.L, (L - L0).norm() / L0.norm());
+        noether_momentum(scene, data, s, Pq, Lq);
+        d.noether = std::max({d.noether, (P - Pq).norm() / P0.norm(), (L - Lq).norm() / L0.norm()});
+        d.energy = std::max(d.energy, std::abs(test::total_energy(scene, data, s) - e0) / e0);
+        d.violation = data.value.cwiseAbs().maxCoeff();
+      }
+    }
+    return d;
+  };
+  const Drift fine = run(2e-5), coarse = run(4e-5);
+  for (const auto& [h, d] : {std::pair{2e-5, fine}, std::pair{4e-5, coarse}})
+    MESSAGE("1 s, RK4 h = " << h << ", no projection: max relative change of P " << d.P << ", L " << d.L
+                            << ", energy " << d.energy << "; momentum() vs Noether along the run " << d.noether
+                            << "; final violation " << d.violation << " m; max |a| " << d.a_max);
+  CHECK(fine.a_max > 1e-3);  // the links do vibrate
+  // Along the whole run the library's momenta are the Noether momenta of its own kinetic energy.
+  CHECK(fine.noether <= 1e-12);
+  // Measured 1.1e-9 (P) and 1.4e-9 (L) at 2e-5, 16x that at 4e-5, and 16x less at 1e-5
+  // (6.9e-11, 8.8e-11): pure fourth-order truncation. 1e-8 leaves a factor 7 over it; a coupling
+  // term missing from the equations changes L by O(1) relative within the first turn.
+  CHECK(fine.P <= 1e-8);
+  CHECK(fine.L <= 1e-8);
+  CHECK(fine.energy <= 4e-8);  // measured 3.9e-9
+  // Fourth order: halving h divides the drift by ~16; an error in the equations would not shrink.
+  CHECK(coarse.P >= 8.0 * fine.P);
+  CHECK(coarse.L >= 8.0 * fine.L);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Generalized-alpha energy, signed.
+namespace {
+
+/// Chain straight along the direction phi (rad, from +x about z), at rest.
+template <class SceneT>
+test::StateOf<SceneT> chain_at_angle(const SceneT& scene, double phi) {
+  auto s = system::initial_state(scene);
+  const Eigen::Quaterniond p(Eigen::AngleAxisd(phi, Vector3d::UnitZ()));
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    s.q.template segment<3>(SceneT::q_offset(b)) = b * Vector3d(std::cos(phi), std::sin(phi), 0.0);
+    s.q.template segment<4>(SceneT::q_offset(b) + 3) << p.w(), p.x(), p.y(), p.z();
+  }
+  return s;
+}
+
+struct SignedEnergy {
+  double max_gain = 0.0;    ///< max (E - E0) over the samples (J)
+  double t_gain = 0.0;      ///< when (s)
+  double max_loss = 0.0;    ///< max (E0 - E) (J)
+  double end_error = 0.0;   ///< E - E0 at the end (J)
+  double mean_error = 0.0;  ///< mean of E - E0 over the second half (J)
+  double kin_max = 0.0;     ///< peak kinetic energy (J)
+};
+
+/// Generalized-alpha with the default options (projection on, with the step's factorisation
+/// unless fresh_projection) from s; E - E0 every 5 steps.
+template <class SceneT>
+SignedEnergy ga_energy(const SceneT& scene, test::StateOf<SceneT> s, double rho, double h, double t_end,
+                       bool fresh_projection = false) {
+  system::SceneData<SceneT> data(scene);
+  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  opt.rho_inf = rho;
+  opt.fresh_projection = fresh_projection;
+  integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+  const double e0 = test::total_energy(scene, data, s);
+  SignedEnergy r;
+  const int steps = static_cast<int>(std::lround(t_end / h));
+  int n_mean = 0;
+  for (int i = 1; i <= steps; ++i) {
+    REQUIRE(ga.step(scene, data, s, h).status == Status::ok);
+    if (i % 5 == 0) {
+      double kin = 0.0;
+      const double de = test::total_energy(scene, data, s, &kin) - e0;
+      r.kin_max = std::max(r.kin_max, kin);
+      if (de > r.max_gain) {
+        r.max_gain = de;
+        r.t_gain = s.t;
+      }
+      r.max_loss = std::max(r.max_loss, -de);
+      r.end_error = de;
+      if (i > steps / 2) {
+        r.mean_error += de;
+        ++n_mean;
+      }
+    }
+  }
+  r.mean_error /= n_mean;
+  return r;
+}
+
+void report(const char* name, const SignedEnergy& r) {
+  MESSAGE(std::string(name) << ": (E - E0) / peak T: max gain " << r.max_gain / r.kin_max << " (at t = " << r.t_gain
+                            << " s), max loss " << r.max_loss / r.kin_max << ", mean over the second half "
+                            << r.mean_error / r.kin_max << ", at the end " << r.end_error / r.kin_max << " (peak T "
+                            << r.kin_max << " J; at the end E - E0 = " << r.end_error << " J)");
+}
+
+}  // namespace
+
+TEST_CASE("energy, signed: generalized-alpha at 1 ms, rho_inf = 1 gains nothing but O(h^2); 0.8 loses more") {
+  // Ten-link chain, 4 modes per link, conservative (no damping), released at rest 30 deg below
+  // the horizontal (hard case 1c's release), 3 s at h = 1 ms, default options (projection on).
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  const auto s0 = chain_at_angle(scene, -M_PI / 6);
+  const SignedEnergy one = ga_energy(scene, s0, 1.0, 1e-3, 3.0);
+  const SignedEnergy half_step = ga_energy(scene, s0, 1.0, 5e-4, 3.0);
+  const SignedEnergy damped = ga_energy(scene, s0, 0.8, 1e-3, 3.0);
+  report("rho_inf = 1,   h = 1 ms  ", one);
+  report("rho_inf = 1,   h = 0.5 ms", half_step);
+  report("rho_inf = 0.8, h = 1 ms  ", damped);
+  MESSAGE("largest gain, 1 ms / 0.5 ms: " << one.max_gain / half_step.max_gain);
+  CHECK(one.kin_max > 100.0);  // the chain has fallen: ~765 J exchanged
+  // rho_inf = 1 adds no numerical damping, and the velocity projection can only remove kinetic
+  // energy; E - E0 stays below zero except for a brief excursion at the whip of the last links
+  // (t ~ 1.4 s), measured 2.8e-6 of peak T. It is truncation error: it falls with h^2 (ratio 4.0
+  // measured). A force term that created energy would give a gain that does not fall with h.
+  CHECK(one.max_gain <= 1e-5 * one.kin_max);
+  CHECK(damped.max_gain <= 1e-5 * damped.kin_max);
+  CHECK(one.max_gain >= 3.0 * half_step.max_gain);
+  // Numerical damping only removes energy: rho_inf = 0.8 ends, averages and bottoms out lower.
+  // (Here the margins are small, 1e-8 to 1e-7 of peak T: this release barely excites the modes that
+  // rho_inf = 0.8 damps at 1 ms; the next test case excites them.)
+  CHECK(damped.end_error <= one.end_error);
+  CHECK(damped.mean_error <= one.mean_error);
+  CHECK(damped.max_loss >= one.max_loss);
+}
+
+TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly more than rho_inf = 1") {
+  // The same 30 deg release with every link's second bending pair (modes 3-4, 644 rad/s, h omega
+  // = 0.64 at 1 ms) set vibrating, made consistent by the library's projection.
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  auto s0 = chain_at_angle(scene, -M_PI / 6);
+  for (int b = 0; b < SceneT::num_bodies; ++b)
+    for (int j = 2; j < NM; ++j) s0.v[SceneT::v_offset(b) + 6 + j] = (b + j) % 2 ? 0.3 : -0.3;
+  make_consistent(scene, s0);
+  system::SceneData<SceneT> data(scene);
+  double t0 = 0.0;
+  test::total_energy(scene, data, s0, &t0);
+  CHECK(t0 > 0.5);
+  // Both projections after the step: fresh mass-weighted factorisations at the end state (the
+  // default, the library's only projection before the redesign) and the cheaper one made from the
+  // predictor's factorisations (fresh_projection = false: positions in M + K_e, velocities in M).
+  for (const bool fresh : {true, false}) {
+    const char* projection = fresh ? "fresh_projection = true (default, metric M at the end state)"
+                                   : "fresh_projection = false (predictor factorisations)";
+    INFO(std::string(projection));
+    const SignedEnergy one = ga_energy(scene, s0, 1.0, 1e-3, 3.0, fresh);
+    const SignedEnergy damped = ga_energy(scene, s0, 0.8, 1e-3, 3.0, fresh);
+    MESSAGE(std::string(projection));
+    report("vibrating, rho_inf = 1  ", one);
+    report("vibrating, rho_inf = 0.8", damped);
+    MESSAGE("initial kinetic energy (vibration) " << t0 << " J; lost at 3 s: rho_inf = 1 " << -one.end_error
+                                                  << " J, rho_inf = 0.8 " << -damped.end_error << " J (ratio "
+                                                  << damped.end_error / one.end_error << ")");
+    // No gain, as in the previous case (measured: E < E0 at every sample for both).
+    CHECK(one.max_gain <= 1e-5 * one.kin_max);
+    CHECK(damped.max_gain <= 1e-5 * damped.kin_max);
+    // Measured losses at 3 s: 0.050 J (rho_inf = 1: the velocity projection's; without projection
+    // the same run loses nothing) and 0.094 J (0.8), with the default projection (unchanged by the
+    // redesign: 0.0495 J and 0.0941 J). The predictor projection measured 0.094 J and 0.101 J: it
+    // dissipates about as much as rho_inf = 0.8 does, which is why it is not the default; for it
+    // only the absence of gain is required (above), and its losses are reported.
+    // Requiring 1.5x separates a working numerical damping from none with a margin either way.
+    CHECK(-one.end_error > 0.0);
+    if (fresh) {
+      CHECK(damped.max_loss >= one.max_loss);
+      CHECK(-damped.end_error >= 1.5 * -one.end_error);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Trajectories of the three solvers on a flexible closed loop.
+namespace {
+
+auto make_four_bar() {
+  constexpr int NM = 4;
+  const auto link = scenes::make_link<NM>({});
+  joints::GroundAnchor<double> far_pivot;
+  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
+  return system::make_scene(
+      hana::make_tuple(link, link, link),
+      hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
+                       joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, joints::ground>{1, 0, far_pivot}),
+      hana::make_tuple(effects::Gravity{}));
+}
+
+/// Square configuration (links up, across, down), at rest, with the crank turning: the state
+/// is consistent after the library's projection.
+template <class SceneT>
+test::StateOf<SceneT> four_bar_start(const SceneT& scene) {
+  auto s = system::initial_state(scene);
+  const Matrix3d R[3] = {rot(M_PI / 2, Vector3d::UnitZ()), Matrix3d::Identity(), rot(-M_PI / 2, Vector3d::UnitZ())};
+  const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
+  test::place_bodies<SceneT>(s, R, origin);
+  // Crank and rocker turning at 2 rad/s, coupler translating: the rigid parallelogram motion.
+  s.v[SceneT::v_offset(0) + 5] = 2.0;
+  s.v[SceneT::v_offset(2) + 5] = 2.0;
+  s.v.template segment<3>(SceneT::v_offset(1)) = Vector3d(-2.0, 0.0, 0.0);
+  s.v.template segment<3>(SceneT::v_offset(2)) = Vector3d(-2.0, 0.0, 0.0);
+  return s;
+}
+
+/// q at t = 0, every `every` steps, ... of one run.
+template <class SceneT, class Integrator>
+std::vector<Eigen::VectorXd> record(const SceneT& scene, Integrator& integrator, test::StateOf<SceneT> s, double h, int steps,
+                                    int every) {
+  system::SceneData<SceneT> data(scene);
+  std::vector<Eigen::VectorXd> out{s.q};
+  for (int i = 1; i <= steps; ++i) {
+    REQUIRE(integrator.step(scene, data, s, h).status == Status::ok);
+    if (i % every == 0) out.push_back(s.q);
+  }
+  return out;
+}
+
+/// Largest disagreement of run b with run a over every sample: positions (m) and modal
+/// coordinates separately, each relative to its own largest magnitude over run a.
+template <class SceneT>
+void trajectory_difference(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b, double& dr,
+                           double& dp, double& da, double& a_scale) {
+  double r_scale = 0.0;
+  a_scale = 0.0;
+  dr = dp = da = 0.0;
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (int bd = 0; bd < SceneT::num_bodies; ++bd) {
+      const int o = SceneT::q_offset(bd), nm = SceneT::nm[bd];
+      r_scale = std::max(r_scale, a[k].segment<3>(o).cwiseAbs().maxCoeff());
+      a_scale = std::max(a_scale, a[k].segment(o + 7, nm).cwiseAbs().maxCoeff());
+    }
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (int bd = 0; bd < SceneT::num_bodies; ++bd) {
+      const int o = SceneT::q_offset(bd), nm = SceneT::nm[bd];
+      dr = std::max(dr, (a[k].segment<3>(o) - b[k].segment<3>(o)).cwiseAbs().maxCoeff() / r_scale);
+      // Quaternions p and -p are the same rotation: compare the sign-aligned ones.
+      const Eigen::Vector4d pa = a[k].segment<4>(o + 3), pb = b[k].segment<4>(o + 3);
+      dp = std::max(dp, std::min((pa - pb).cwiseAbs().maxCoeff(), (pa + pb).cwiseAbs().maxCoeff()));
+      da = std::max(da, (a[k].segment(o + 7, nm) - b[k].segment(o + 7, nm)).cwiseAbs().maxCoeff() / a_scale);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("solvers agree along trajectories: flexible RSSR four-bar, RK4 and generalized-alpha, 0.5 s") {
+  const auto loop = make_four_bar();
+  using SceneT = std::decay_t<decltype(loop)>;
+  auto s0 = four_bar_start(loop);
+  make_consistent(loop, s0);
+  for (int method = 0; method < 2; ++method) {
+    std::vector<Eigen::VectorXd> run[3];
+    const char* solver_name[3] = {};
+    int k = 0;
+    test::for_each_solver<SceneT>([&](auto tag) {  // conventional, condensed_dense, condensed_structured
+      using Solver = typename decltype(tag)::type;
+      solver_name[k] = Solver::name;
+      if (method == 0) {
+        integrators::RK4<SceneT, Solver> rk4(loop);
+        run[k] = record(loop, rk4, s0, 1e-4, 5000, 100);  // 0.5 s, sampled every 0.01 s
+      } else {
+        integrators::GeneralizedAlpha<SceneT, Solver> ga(loop);
+        run[k] = record(loop, ga, s0, 1e-3, 500, 10);
+      }
+      ++k;
+    });
+    REQUIRE(k == 3);
+    REQUIRE(std::string(solver_name[2]) == "condensed_structured");
+    for (k = 0; k < 2; ++k) {
+      double dr = 0.0, dp = 0.0, da = 0.0, a_scale = 0.0;
+      trajectory_difference<SceneT>(run[2], run[k], dr, dp, da, a_scale);
+      const char* name = method == 0 ? "RK4 h = 0.1 ms" : "GA h = 1 ms, rho_inf = 0.8";
+      MESSAGE(std::string(name) << ", " << std::string(solver_name[k]) << " vs condensed_structured over 51 samples: positions "
+                   << dr << ", quaternions " << dp << ", modal coordinates " << da << " (relative; max |a| "
+                   << a_scale << ")");
+      INFO(std::string(name) << ", solver " << std::string(solver_name[k]));
+      // The solvers' round-off differences (~1e-14 of the accelerations) grow with the loop's
+      // motion over 0.5 s; 1e-8 leaves four orders for that growth and still catches any real
+      // difference in the equations (a single term wrong by 1e-6 of the mass matrix shows here).
+      CHECK(dr <= 1e-8);
+      CHECK(dp <= 1e-8);
+      CHECK(da <= 1e-8);
+    }
+    // And the loop moved: the crank turned by ~1 rad, the links deformed.
+    CHECK((run[2].back().segment<3>(SceneT::q_offset(1)) - run[2].front().segment<3>(SceneT::q_offset(1))).norm() > 0.3);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. Tip-trajectory regression of the ten-link pendulum.
+
+TEST_CASE("regression: ten-link pendulum tip over 2 s equals the pre-redesign reference; conventional agrees") {
+  constexpr int NM = 8;
+  namespace ref = test::pendulum_tip_reference;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  // Recorded every 0.01 s so the conventional comparison below sees 51 samples in 0.5 s.
+  const int every = ref::steps_per_sample / 10;
+  const test::TipTrajectory structured =
+      test::chain_tip_trajectory(scene, solvers::Solver::condensed_structured, ref::h, (ref::samples - 1) * ref::steps_per_sample, every);
+  REQUIRE(structured.status == Status::ok);
+  REQUIRE(static_cast<int>(structured.tip.size()) == 10 * (ref::samples - 1) + 1);
+  double worst = 0.0;
+  int worst_at = 0;
+  for (int k = 0; k < ref::samples; ++k) {
+    const Vector3d r(ref::tip[k][0], ref::tip[k][1], ref::tip[k][2]);
+    const double d = (structured.tip[10 * k] - r).norm();
+    if (d > worst) worst_at = k;
+    worst = std::max(worst, d);
+    INFO("t = " << 0.1 * k << " s");
+    // The reference was made by the same code; a redesign that only reorders floating-point
+    // operations perturbs the state by ~1e-16 relative, which this chain's motion amplifies to
+    // ~1e-12 m over 2 s (conventional vs condensed differ by 8.9e-13 m, README). 1e-8 m allows
+    // that growth with a wide margin and rejects any change of the dynamics or the projection.
+    CHECK((structured.tip[10 * k] - r).norm() <= 1e-8);
+  }
+  MESSAGE("tip vs reference, 21 samples over 2 s: max |d| " << worst << " m (at t = " << 0.1 * worst_at
+                                                            << " s); tip at 2 s (" << structured.tip.back().transpose()
+                                                            << ") m");
+  // The motion is far from trivial: the tip has swept metres.
+  CHECK((structured.tip.back() - structured.tip.front()).norm() > 1.0);
+
+  const test::TipTrajectory conventional = test::chain_tip_trajectory(scene, solvers::Solver::conventional, ref::h, 50 * every, every);
+  REQUIRE(conventional.status == Status::ok);
+  double dconv = 0.0;
+  for (std::size_t k = 0; k < conventional.tip.size(); ++k) {
+    INFO("t = " << 0.01 * static_cast<double>(k) << " s");
+    dconv = std::max(dconv, (conventional.tip[k] - structured.tip[k]).norm());
+    CHECK((conventional.tip[k] - structured.tip[k]).norm() <= 1e-8);  // same argument as above
+  }
+  MESSAGE("conventional vs condensed_structured, 51 samples over 0.5 s: max tip difference " << dconv << " m");
+}
