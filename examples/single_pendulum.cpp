@@ -32,7 +32,7 @@ int run(double t_end, double h) {
   for (int i = 0; i <= steps; ++i) {
     const Eigen::Matrix<double, NM, 1> a = s.q.template segment<NM>(7);
     const double deflection = (link.nodes[1].Phi * a).y();  // body-frame y of the tip
-    const Matrix3d A = body::rotation_from_quaternion(s.q.segment<4>(3));
+    const Matrix3d A = body::rotation_from_quaternion(s.q.template segment<4>(3));
     const double angle = std::atan2(A(1, 0), A(0, 0));
     max_defl = std::max(max_defl, std::abs(deflection));
     if (i % 10 == 0) csv << s.t << ',' << angle << ',' << deflection << '\n';
