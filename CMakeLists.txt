@@ -39,6 +39,11 @@ target_compile_options(flexcond_warnings INTERFACE -Wall -Wextra -Wpedantic -Wer
 # yixuan/spectra#141. Kept as a warning, not an error.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
   target_compile_options(flexcond_warnings INTERFACE -Wno-error=use-after-free)
+  # With -march=native on AVX-512 machines GCC 12 reports a false -Wmaybe-uninitialized inside its
+  # own avx512fintrin.h (the __Y of _mm512_undefined_pd), reached from Eigen's packet code.
+  if(FLEXCOND_NATIVE)
+    target_compile_options(flexcond_warnings INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 # Set-up code for the links of the examples and tests, compiled once (see support/link_models.cpp).

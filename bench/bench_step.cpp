@@ -59,7 +59,7 @@ static void BM_evaluate_solve(benchmark::State& bs) {
   report_flops(bs, bench::evaluate_flops<SceneT>() + bench::solve_flops<SceneT, SolverT<SceneT>>());
 }
 
-template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step, bool Fresh = false>
+template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step, bool Fresh = true>
 static void BM_genalpha_step(benchmark::State& bs) {
   const auto scene = chain<N, NM>();
   using SceneT = std::decay_t<decltype(scene)>;
@@ -121,11 +121,10 @@ FC_NM(4)
 FC_NM(8)
 FC_NM(16)
 FC_NM(32)
-// Newton matrix refactored every iteration, and projection with fresh factorisations (the
-// landed behaviour), against the defaults above.
-BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_iteration, false>);
+// Against the defaults above (Newton matrix once per step, fresh projection): the Newton matrix
+// refactored every iteration (the landed behaviour), and the cheaper predictor projection.
 BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_iteration, true>);
-BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_step, true>);
+BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_step, false>);
 // Growth with the body count.
 BENCHMARK(BM_evaluate_solve<1, 8, solvers::CondensedStructured>);
 BENCHMARK(BM_evaluate_solve<30, 8, solvers::CondensedStructured>);
