@@ -39,10 +39,10 @@ target_compile_options(flexcond_warnings INTERFACE -Wall -Wextra -Wpedantic -Wer
 # yixuan/spectra#141. Kept as a warning, not an error.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
   target_compile_options(flexcond_warnings INTERFACE -Wno-error=use-after-free)
-  # With -march=native on AVX-512 machines GCC 12 reports a false -Wmaybe-uninitialized inside its
+  # With -march=native on AVX-512 machines GCC 12 reports false -W(maybe-)uninitialized inside its
   # own avx512fintrin.h (the __Y of _mm512_undefined_pd), reached from Eigen's packet code.
   if(FLEXCOND_NATIVE)
-    target_compile_options(flexcond_warnings INTERFACE -Wno-error=maybe-uninitialized)
+    target_compile_options(flexcond_warnings INTERFACE -Wno-error=maybe-uninitialized -Wno-error=uninitialized)
   endif()
 endif()
 

@@ -2,8 +2,8 @@
 // one evaluation, one evaluation + solve per solver (the seed's Fig. 2: cost versus modes), one
 // step of generalized-alpha at 1 ms and of RK4, and the structured solve's growth with N.
 // Each reports its estimated flop count (bench/flops.hpp) and the achieved GFLOP/s. Medians:
-//   ./build/release/bench/bench_step --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-//       --benchmark_out=results/bench_step.json --benchmark_out_format=json
+//   ./build/release/bench/bench_step --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//       --benchmark_out=results/bench_step.json --benchmark_out_format=json   (one command line)
 #include <benchmark/benchmark.h>
 
 #include "flexcond/integrators/generalized_alpha.hpp"
