@@ -40,9 +40,10 @@ target_compile_options(flexcond_warnings INTERFACE -Wall -Wextra -Wpedantic -Wer
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
   target_compile_options(flexcond_warnings INTERFACE -Wno-error=use-after-free)
   # With -march=native on AVX-512 machines GCC 12 reports false -W(maybe-)uninitialized inside its
-  # own avx512fintrin.h (the __Y of _mm512_undefined_pd), reached from Eigen's packet code.
+  # own avx512fintrin.h/avxintrin.h (the self-initialised __Y of _mm*_undefined_pd), reached from
+  # Eigen's packet code; hundreds per build, so they are off for native builds only.
   if(FLEXCOND_NATIVE)
-    target_compile_options(flexcond_warnings INTERFACE -Wno-error=maybe-uninitialized -Wno-error=uninitialized)
+    target_compile_options(flexcond_warnings INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized)
   endif()
 endif()
 
