@@ -5,15 +5,17 @@
 // difference and the wall time of each.
 //
 //   ten_body_pendulum [--modes 0|2|4|8|16] [--t-end 2] [--step 2e-4] [--every 10]
-//                     [--integrator rk4|dopri5|genalpha] [--rtol 1e-8] [--rho 0.8]
+//                     [--integrator rk4|dopri5|genalpha] [--rtol 1e-8] [--rho 0.8] [--angle 0]
 // rk4: fixed step --step with constraint projection every step (refused with step_unstable
 // beyond its stability limit). dopri5: adaptive, --step is the output interval and the first
 // trial step, --rtol the relative tolerance (atol = rtol / 100). genalpha: implicit, fixed step
 // --step (1e-3 is its design point) with projection, --rho the spectral radius rho_inf.
+// --angle: release angle in degrees from the horizontal (0, the seed's; -30: 30 deg below it).
 //
 // The link models come from the set-up unit (support/link_models.cpp); this file compiles
 // only the run-time wing, as an embedded target would.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -39,7 +41,7 @@ struct Options {
   double t_end = 2.0, step = 2e-4;
   int every = 10;
   enum class Integrator { rk4, dopri5, genalpha } integrator = Integrator::rk4;
-  double rtol = 1e-8, rho = 0.8;
+  double rtol = 1e-8, rho = 0.8, angle_deg = 0.0;
 };
 
 const char* describe(const Options& o) {
@@ -56,7 +58,7 @@ struct Run {
   double seconds = 0.0;
   Status status = Status::ok;
   double max_violation = 0.0;
-  long iterations = 0, evaluations = 0, steps = 0;
+  long iterations = 0, evaluations = 0, kinematic_evaluations = 0, factorizations = 0, steps = 0;
 };
 
 template <class SceneT, int NM, class QVector>
@@ -76,7 +78,7 @@ Run simulate(const SceneT& scene, const Options& opt) {
   Run run;
   const int steps = static_cast<int>(opt.t_end / opt.step + 0.5);
   system::SceneData<SceneT> data(scene);
-  auto state = scenes::chain_initial_state(scene);
+  auto state = scenes::chain_initial_state(scene, 1.0, opt.angle_deg * M_PI / 180.0);
   typename integrators::DormandPrince45<SceneT, Solver>::Options po;
   po.rtol = opt.rtol;
   po.atol = opt.rtol / 100;
@@ -113,6 +115,8 @@ Run simulate(const SceneT& scene, const Options& opt) {
     }
     run.iterations += rep.iterations;
     run.evaluations += rep.evaluations;
+    run.kinematic_evaluations += rep.kinematic_evaluations;
+    run.factorizations += rep.factorizations;
     ++run.steps;
     if (rep.constraint_violation == rep.constraint_violation)  // NaN: not projected
       run.max_violation = std::max(run.max_violation, rep.constraint_violation);
@@ -151,6 +155,7 @@ int run(const Options& opt) {
   const bool adaptive = opt.integrator == Options::Integrator::dopri5;
   std::printf("ten-body flexible pendulum: %d modes per link, %s, %s = %g s, %g s simulated\n", NM, describe(opt),
               adaptive ? "output every" : "h", opt.step, opt.t_end);
+  if (opt.angle_deg != 0.0) std::printf("  released at rest %g deg from the horizontal\n", opt.angle_deg);
   std::printf("  final tip of link 10: (%.6f, %.6f, %.6f) m\n", runs[2].tip.back().x(), runs[2].tip.back().y(),
               runs[2].tip.back().z());
   std::printf("  %-22s %10s %14s %16s %16s\n", "method", "wall [s]", "speedup", "max |dtip| [m]", "dtip <= 1 s [m]");
@@ -161,8 +166,11 @@ int run(const Options& opt) {
               runs[0].seconds / opt.t_end, runs[2].seconds / opt.t_end);
   std::printf("  max constraint violation after projection: %.2e\n", runs[2].max_violation);
   if (runs[2].iterations > 0)
-    std::printf("  condensed: %.2f Newton iterations, %.2f full evaluations per step\n",
-                double(runs[2].iterations) / double(runs[2].steps), double(runs[2].evaluations) / double(runs[2].steps));
+    std::printf("  condensed: %.2f Newton iterations, %.2f full evaluations, %.2f kinematic evaluations, %.2f "
+                "factorisations per step\n",
+                double(runs[2].iterations) / double(runs[2].steps), double(runs[2].evaluations) / double(runs[2].steps),
+                double(runs[2].kinematic_evaluations) / double(runs[2].steps),
+                double(runs[2].factorizations) / double(runs[2].steps));
   std::printf("  wrote results/ten_body_pendulum.csv\n");
   for (const Run& r : runs)
     if (r.status != Status::ok) return 1;
@@ -190,6 +198,7 @@ int main(int argc, char** argv) {
     }
     else if (key == "--rtol") opt.rtol = std::atof(argv[i + 1]);
     else if (key == "--rho") opt.rho = std::atof(argv[i + 1]);
+    else if (key == "--angle") opt.angle_deg = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;

@@ -58,10 +58,18 @@ static void BM_genalpha_step(benchmark::State& bs) {
   const auto scene = chain<N, NM>();
   using SceneT = std::decay_t<decltype(scene)>;
   system::SceneData<SceneT> data(scene);
-  system::State s = moving_state(scene);
+  const system::State s0 = moving_state(scene);
+  system::State s = s0;
   integrators::GeneralizedAlpha<SceneT> ga(scene);
   long iters = 0, steps = 0;
+  int since_restart = 0;
   for (auto _ : bs) {
+    if (++since_restart > 1000) {  // as bench/bench_common.hpp: time t = 0.3 ... 1.3 s only
+      bs.PauseTiming();
+      s = s0;
+      since_restart = 1;
+      bs.ResumeTiming();
+    }
     const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
     iters += r.iterations;
     ++steps;

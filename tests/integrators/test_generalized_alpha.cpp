@@ -144,11 +144,24 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
   system::State s = scenes::chain_initial_state(scene);
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.max_iterations = 1;  // cannot meet the tolerance in one iteration from the predictor
+  opt.max_halvings = 0;
   integrators::GeneralizedAlpha<SceneT> one(scene, opt);
   const system::State before = s;
   const integrators::StepReport rep = one.step(scene, data, s, 1e-3);
   CHECK(rep.status == Status::not_converged);
   CHECK(rep.iterations == 1);
+  CHECK(s.t == before.t);
+  CHECK(s.q == before.q);
+  CHECK(s.v == before.v);
+  // The same with substeps: every halving fails too (h / 4 is still too long for one iteration
+  // here), and the state is still the one passed in after the substeps that did succeed.
+  opt.max_halvings = 2;
+  integrators::GeneralizedAlpha<SceneT> halving(scene, opt);
+  const integrators::StepReport rep_h = halving.step(scene, data, s, 1e-3);
+  MESSAGE("one iteration allowed, up to 4 substeps: " << to_string(rep_h.status) << " after " << rep_h.iterations
+                                                      << " iterations");
+  CHECK(rep_h.status == Status::not_converged);
+  CHECK(rep_h.iterations > 1);
   CHECK(s.t == before.t);
   CHECK(s.q == before.q);
   CHECK(s.v == before.v);
@@ -171,4 +184,54 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
   REQUIRE(fresh.step(scene, data, fresh_run, 1e-3).status == Status::ok);
   CHECK(restarted.q == fresh_run.q);
   CHECK(restarted.v == fresh_run.v);
+}
+
+TEST_CASE("generalized-alpha substeps where Newton stops contracting: the horizontal release past its whip") {
+  // The seed's ten-link pendulum, 8 modes, released horizontally, rho_inf = 0.8 at 1 ms: at
+  // t = 4.35 s the last link whips (35 rad/s) and its modes are excited ten-fold (RK4 at 0.1 ms
+  // shows the same growth), and Newton no longer converges in 25 iterations at 1 ms (measured:
+  // the step that ends at t = 4.355 s; main before the redesign fails at 4.369 s). With
+  // max_halvings = 0 the step must fail and leave the state as it was; with the default the
+  // same run continues in substeps and stays on the constraint manifold.
+  constexpr int NM = 8;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  const double h = 1e-3;
+  auto run = [&](int max_halvings, double t_end, system::State<SceneT>& s, int& substepped, double& violation) {
+    system::SceneData<SceneT> data(scene);
+    typename GA::Options opt;
+    opt.max_halvings = max_halvings;
+    GA ga(scene, opt);
+    substepped = 0;
+    violation = 0.0;
+    const int steps = static_cast<int>(std::lround(t_end / h));
+    for (int i = 1; i <= steps; ++i) {
+      const system::State<SceneT> before = s;
+      const integrators::StepReport r = ga.step(scene, data, s, h);
+      if (r.status != Status::ok) {
+        CHECK(s.q == before.q);
+        CHECK(s.v == before.v);
+        CHECK(s.t == before.t);
+        return r.status;
+      }
+      if (r.substeps > 1) ++substepped;
+      violation = std::max(violation, r.constraint_violation);
+    }
+    return Status::ok;
+  };
+  int substepped = 0;
+  double violation = 0.0;
+  system::State<SceneT> plain = scenes::chain_initial_state(scene);
+  const Status without = run(0, 5.0, plain, substepped, violation);
+  MESSAGE("without substeps: " << to_string(without) << " at t = " << plain.t << " s");
+  CHECK(without == Status::not_converged);
+  CHECK(plain.t > 4.0);
+  system::State<SceneT> s = scenes::chain_initial_state(scene);
+  REQUIRE(run(GA::Options{}.max_halvings, 5.0, s, substepped, violation) == Status::ok);
+  MESSAGE("with substeps: 5 s reached, " << substepped << " steps of 1 ms taken in substeps, max violation "
+                                         << violation << " m");
+  CHECK(s.t == doctest::Approx(5.0).epsilon(1e-9));
+  CHECK(substepped > 0);
+  CHECK(violation <= 1e-8);
 }

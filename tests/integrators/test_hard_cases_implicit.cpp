@@ -17,18 +17,6 @@ namespace hana = boost::hana;
 
 namespace {
 
-/// Chain straight along the direction phi (rad, from +x about z), at rest.
-template <class SceneT>
-system::State<SceneT> chain_at_angle(const SceneT& scene, double phi) {
-  system::State s = system::initial_state(scene);
-  const Eigen::Quaterniond p(Eigen::AngleAxisd(phi, Vector3d::UnitZ()));
-  for (int b = 0; b < SceneT::num_bodies; ++b) {
-    s.q.template segment<3>(SceneT::q_offset(b)) = b * Vector3d(std::cos(phi), std::sin(phi), 0.0);
-    s.q.template segment<4>(SceneT::q_offset(b) + 3) << p.w(), p.x(), p.y(), p.z();
-  }
-  return s;
-}
-
 /// Undeformed tip of body b's frame: the rigid-body part of its motion.
 template <class SceneT>
 Vector3d frame_tip(const system::State<SceneT>& s, int b, double length = 1.0) {
@@ -81,7 +69,7 @@ TEST_CASE("hard case 1c: generalized-alpha, 1 ms, rho_inf = 1: ten-link chain ov
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   // Released 30 deg below the horizontal: a gentler motion than the horizontal release (1d),
   // whose whip excites the fast coupled modes.
-  const EnergyRun r = run_energy(scene, chain_at_angle(scene, -M_PI / 6), 1e-3, 10.0, 1.0);
+  const EnergyRun r = run_energy(scene, scenes::chain_initial_state(scene, 1.0, -M_PI / 6), 1e-3, 10.0, 1.0);
   MESSAGE("GA 1 ms, rho 1, 10 s (30 deg release): energy drift / peak T " << r.drift_first / r.kin_max
                                                                           << " (0-5 s), " << r.drift_second / r.kin_max
                                                                           << " (5-10 s); max violation "
@@ -176,14 +164,17 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
   CHECK(unstable > 1e3);
 
   // rho_inf = 1 adds no damping to modes at h omega ~ 100, and here Newton stops converging after
-  // some hundred steps: the failure must come as a status with the state untouched.
-  {
+  // some hundred steps of 1 ms. Without substeps (max_halvings = 0) the failure must come as a
+  // status with the state untouched; with the default substeps the same run must go on.
+  for (const int halvings : {0, integrators::GeneralizedAlpha<SceneT>::Options{}.max_halvings}) {
+    CAPTURE(halvings);
     typename integrators::GeneralizedAlpha<SceneT>::Options undamped;
     undamped.rho_inf = 1.0;
+    undamped.max_halvings = halvings;
     integrators::GeneralizedAlpha<SceneT> ga1(scene, undamped);
     system::State x = s0;
     integrators::StepReport rep;
-    int i = 0;
+    int i = 0, substepped = 0;
     for (; i < 1000; ++i) {
       const system::State before = x;
       rep = ga1.step(scene, data, x, 1e-3);
@@ -193,13 +184,19 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
         CHECK(x.t == before.t);
         break;
       }
+      substepped += rep.substeps > 1;
     }
     const std::string outcome = rep.status == Status::ok ? std::string("all 1000 steps ok")
                                                          : "stopped at step " + std::to_string(i) + " with " +
                                                                std::string(to_string(rep.status));
-    MESSAGE("stiff chain, GA 1 ms rho 1: " << outcome);
-    // A known limit (docs/stability.md): when it is lifted, this test must be revised.
-    CHECK(rep.status != Status::ok);
+    MESSAGE("stiff chain, GA 1 ms rho 1, max_halvings " << halvings << ": " << outcome << ", " << substepped
+                                                        << " steps in substeps");
+    if (halvings == 0) {
+      CHECK(rep.status != Status::ok);  // the known limit (docs/stability.md) substeps lift
+    } else {
+      CHECK(rep.status == Status::ok);
+      CHECK(substepped > 0);
+    }
     CHECK(x.q.allFinite());
   }
   // Reference: RK4 at 10 us (h omega_max = 1.1). Implicit: 1 ms, rho_inf = 0.8.

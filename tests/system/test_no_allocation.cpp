@@ -58,10 +58,10 @@ TEST_CASE("no heap allocation in a step: every integrator and solver, projection
     integrators::RK4<SceneT, Solver> rk4(scene, ro);
     CHECK(step_allocations(scene, rk4, s0, 1e-4, st) == 0);
     CHECK(st == Status::ok);
-    for (bool fresh : {false, true}) {
+    for (const stabilization::ProjectionMasses masses : {stabilization::ProjectionMasses::held, stabilization::ProjectionMasses::fresh}) {
       typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
       go.baumgarte = {10.0, 10.0};
-      go.fresh_projection = fresh;
+      go.projection_masses = masses;
       integrators::GeneralizedAlpha<SceneT, Solver> ga(scene, go);
       CHECK(step_allocations(scene, ga, s0, 1e-3, st) == 0);
       CHECK(st == Status::ok);

@@ -221,11 +221,11 @@ void check_all_integrators(const SceneT& scene, const test::StateOf<SceneT>& s0,
   auto other = s0;  // a state the integrator did not leave: forces the restart path
   other.v *= 0.5;
   other.t = 0.25;
-  Counted b[2];  // fresh_projection = false (default), true
+  Counted b[2];  // projection masses held (default), fresh
   for (int fresh = 0; fresh < 2; ++fresh) {
     typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
     go.baumgarte = {10.0, 10.0};
-    go.fresh_projection = fresh == 1;
+    go.projection_masses = fresh == 1 ? stabilization::ProjectionMasses::fresh : stabilization::ProjectionMasses::held;
     integrators::GeneralizedAlpha<SceneT, Solver> ga(scene, go);
     b[fresh] = count_ga_with_restarts(scene, ga, s0, other, 1e-3);
   }

@@ -234,18 +234,6 @@ TEST_CASE("momentum: free-floating three-link flexible system (spherical + revol
 // 2. Generalized-alpha energy, signed.
 namespace {
 
-/// Chain straight along the direction phi (rad, from +x about z), at rest.
-template <class SceneT>
-test::StateOf<SceneT> chain_at_angle(const SceneT& scene, double phi) {
-  auto s = system::initial_state(scene);
-  const Eigen::Quaterniond p(Eigen::AngleAxisd(phi, Vector3d::UnitZ()));
-  for (int b = 0; b < SceneT::num_bodies; ++b) {
-    s.q.template segment<3>(SceneT::q_offset(b)) = b * Vector3d(std::cos(phi), std::sin(phi), 0.0);
-    s.q.template segment<4>(SceneT::q_offset(b) + 3) << p.w(), p.x(), p.y(), p.z();
-  }
-  return s;
-}
-
 struct SignedEnergy {
   double max_gain = 0.0;    ///< max (E - E0) over the samples (J)
   double t_gain = 0.0;      ///< when (s)
@@ -255,15 +243,15 @@ struct SignedEnergy {
   double kin_max = 0.0;     ///< peak kinetic energy (J)
 };
 
-/// Generalized-alpha with the default options (projection on, with the step's factorisation
-/// unless fresh_projection) from s; E - E0 every 5 steps.
+/// Generalized-alpha with the default options (projection on, with the masses held from the last
+/// Newton evaluation unless `masses` says fresh) from s; E - E0 every 5 steps.
 template <class SceneT>
 SignedEnergy ga_energy(const SceneT& scene, test::StateOf<SceneT> s, double rho, double h, double t_end,
-                       bool fresh_projection = false) {
+                       stabilization::ProjectionMasses masses = stabilization::ProjectionMasses::held) {
   system::SceneData<SceneT> data(scene);
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = rho;
-  opt.fresh_projection = fresh_projection;
+  opt.projection_masses = masses;
   integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
   const double e0 = test::total_energy(scene, data, s);
   SignedEnergy r;
@@ -305,7 +293,7 @@ TEST_CASE("energy, signed: generalized-alpha at 1 ms, rho_inf = 1 gains nothing 
   // the horizontal (hard case 1c's release), 3 s at h = 1 ms, default options (projection on).
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
-  const auto s0 = chain_at_angle(scene, -M_PI / 6);
+  const auto s0 = scenes::chain_initial_state(scene, 1.0, -M_PI / 6);
   const SignedEnergy one = ga_energy(scene, s0, 1.0, 1e-3, 3.0);
   const SignedEnergy half_step = ga_energy(scene, s0, 1.0, 5e-4, 3.0);
   const SignedEnergy damped = ga_energy(scene, s0, 0.8, 1e-3, 3.0);
@@ -335,7 +323,7 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
-  auto s0 = chain_at_angle(scene, -M_PI / 6);
+  auto s0 = scenes::chain_initial_state(scene, 1.0, -M_PI / 6);
   for (int b = 0; b < SceneT::num_bodies; ++b)
     for (int j = 2; j < NM; ++j) s0.v[SceneT::v_offset(b) + 6 + j] = (b + j) % 2 ? 0.3 : -0.3;
   make_consistent(scene, s0);
@@ -343,15 +331,18 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
   double t0 = 0.0;
   test::total_energy(scene, data, s0, &t0);
   CHECK(t0 > 0.5);
-  // Both projections after the step: fresh mass-weighted factorisations at the end state (the
-  // default, the library's only projection before the redesign) and the cheaper one made from the
-  // predictor's factorisations (fresh_projection = false: positions in M + K_e, velocities in M).
+  // Both projections after the step: masses fresh at every projected state (the library's only
+  // projection before the redesign) and held from the last Newton evaluation (the default).
+  SignedEnergy loss[2][2];  // [held, fresh][rho 1, rho 0.8]
   for (const bool fresh : {true, false}) {
-    const char* projection = fresh ? "fresh_projection = true (default, metric M at the end state)"
-                                   : "fresh_projection = false (predictor factorisations)";
+    const char* projection = fresh ? "projection masses fresh (full evaluations at the projected states)"
+                                   : "projection masses held from the last Newton evaluation (default)";
     INFO(std::string(projection));
-    const SignedEnergy one = ga_energy(scene, s0, 1.0, 1e-3, 3.0, fresh);
-    const SignedEnergy damped = ga_energy(scene, s0, 0.8, 1e-3, 3.0, fresh);
+    const stabilization::ProjectionMasses masses = fresh ? stabilization::ProjectionMasses::fresh : stabilization::ProjectionMasses::held;
+    const SignedEnergy one = ga_energy(scene, s0, 1.0, 1e-3, 3.0, masses);
+    const SignedEnergy damped = ga_energy(scene, s0, 0.8, 1e-3, 3.0, masses);
+    loss[fresh][0] = one;
+    loss[fresh][1] = damped;
     MESSAGE(std::string(projection));
     report("vibrating, rho_inf = 1  ", one);
     report("vibrating, rho_inf = 0.8", damped);
@@ -361,17 +352,23 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
     // No gain, as in the previous case (measured: E < E0 at every sample for both).
     CHECK(one.max_gain <= 1e-5 * one.kin_max);
     CHECK(damped.max_gain <= 1e-5 * damped.kin_max);
-    // Measured losses at 3 s: 0.050 J (rho_inf = 1: the velocity projection's; without projection
-    // the same run loses nothing) and 0.094 J (0.8), with the default projection (unchanged by the
-    // redesign: 0.0495 J and 0.0941 J). The predictor projection measured 0.094 J and 0.101 J: it
-    // dissipates about as much as rho_inf = 0.8 does, which is why it is not the default; for it
-    // only the absence of gain is required (above), and its losses are reported.
+    // Measured losses at 3 s with fresh masses: 0.050 J (rho_inf = 1: the velocity projection's;
+    // without projection the same run loses nothing) and 0.094 J (0.8), unchanged by the redesign
+    // (0.0495 J and 0.0941 J before it). (An earlier variant that also froze Phi_q at the predictor
+    // lost 0.094 J and 0.101 J: as much as rho_inf = 0.8 dissipates.)
     // Requiring 1.5x separates a working numerical damping from none with a margin either way.
     CHECK(-one.end_error > 0.0);
-    if (fresh) {
-      CHECK(damped.max_loss >= one.max_loss);
-      CHECK(-damped.end_error >= 1.5 * -one.end_error);
-    }
+    CHECK(damped.max_loss >= one.max_loss);
+    CHECK(-damped.end_error >= 1.5 * -one.end_error);
+  }
+  // Held masses weight the projection with M from within the Newton tolerance of the end state:
+  // the energy the projection removes must be the fresh projection's to first order. Measured
+  // relative difference of the loss at 3 s: see the MESSAGE; required below 2 %.
+  for (int r = 0; r < 2; ++r) {
+    const double held = -loss[0][r].end_error, fresh = -loss[1][r].end_error;
+    MESSAGE("loss at 3 s, held vs fresh masses (rho_inf " << (r ? 0.8 : 1.0) << "): " << held << " J vs " << fresh
+                                                          << " J, relative difference " << std::abs(held - fresh) / fresh);
+    CHECK(std::abs(held - fresh) <= 0.02 * fresh);
   }
 }
 

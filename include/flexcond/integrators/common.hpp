@@ -18,6 +18,7 @@ struct StepReport {
   int evaluations = 0;     ///< full evaluations (masses, forces, joints) in the step
   int factorizations = 0;  ///< solver factorisations in the step
   int kinematic_evaluations = 0;  ///< evaluations of the kinematics alone (projection checks)
+  int substeps = 1;       ///< substeps the step was taken in (generalized-alpha halving on non-convergence)
 };
 
 /// The default solver of every integrator: the condensed structured solve (seed Eq. 1-2).
@@ -40,10 +41,13 @@ template <class SceneT, class Solver>
 Status finish_step(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver,
                    stabilization::ProjectionWorkspace<SceneT>& ws, Eigen::Ref<Eigen::VectorXd> q_new,
                    Eigen::Ref<Eigen::VectorXd> v_new, bool project,
-                   const stabilization::ProjectionOptions& projection, StepReport& rep) noexcept {
+                   const stabilization::ProjectionOptions& projection, StepReport& rep,
+                   stabilization::ProjectionMasses masses = stabilization::ProjectionMasses::fresh) noexcept {
   if (project) {
-    const Status s = stabilization::project(scene, data, solver, ws, q_new, v_new, rep.constraint_violation, projection);
+    const Status s =
+        stabilization::project(scene, data, solver, ws, q_new, v_new, rep.constraint_violation, projection, masses);
     rep.evaluations += ws.evaluations;
+    rep.kinematic_evaluations += ws.kinematic_evaluations;
     rep.factorizations += ws.factorizations;
     if (s != Status::ok) return s;
   }

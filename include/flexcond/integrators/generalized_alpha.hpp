@@ -25,17 +25,15 @@
 // Options::newton_matrix = per_iteration refactors it every iteration (full Newton as far as W
 // goes). Newton stops when the correction, or its estimated remainder theta/(1 - theta) |dx|
 // with the measured rate theta, meets the tolerance.
-// Projection after the step: by default mass-weighted with fresh factorisations at the end state
-// (stabilization::project, as RK4). Options::fresh_projection = false selects a cheaper one that
-// needs only kinematic evaluations at the end state (one when the drift is already within
-// tolerance, two otherwise) and two factorisations made at the predictor from the same evaluation: positions by Gauss-Newton in the metric W = M + K_e (it moves the stiff
-// modes least, so the frozen Jacobian still contracts fast: in the mass metric the position
-// iteration stalled at 3e-8 m on a vibrating chain), velocities in the mass metric M. The mass
-// metric matters there: the velocity projection removes the kinetic energy of the violating
-// velocity, and in M that loss is the smallest possible (measured: projecting the velocities in
-// M + K_e doubles the energy lost by a vibrating chain at rho_inf = 1,
-// tests/system/test_redesign_guards.cpp). M at the predictor differs from M at the end state by
-// O(h |v|), which leaves the loss unchanged to that order.
+// Projection after the step: mass-weighted, as RK4's (stabilization::project), with the exact
+// Phi_q of each iterate from kinematic evaluations. By default the masses are held from the last
+// Newton evaluation (Options::projection_masses = held): that evaluation is at a state within
+// the Newton tolerance of q_{n+1} (h^2 beta' |dx| away), so the metric is M(q_{n+1}) to that order
+// and the two full evaluations of a fresh projection are saved. Measured against the fresh one
+// (tests/system/test_redesign_guards.cpp): a vibrating chain loses 1 % more energy at rho_inf = 1
+// (0.0500 J against 0.0495 J in 3 s) and the same to 7e-5 at 0.8, for two fewer evaluations. An
+// earlier cheaper variant that also froze Phi_q at the predictor lost twice the energy and
+// stalled in the whip of the horizontal release, which is why Phi_q is always re-evaluated.
 #include <algorithm>
 #include <cmath>
 
@@ -64,29 +62,36 @@ class GeneralizedAlpha {
     /// the step's own truncation error (3e-5 m), for 2.8 instead of 4.0 iterations per step.
     double newton_rtol = 1e-6, newton_atol = 1e-4;
     int max_iterations = 25;  ///< measured: 3 per step typical, more in the whip of the horizontal release
+    /// When Newton does not converge in a step of h, the step is retried as 2, 4, ... 2^k
+    /// substeps of h / 2^k, k <= max_halvings, from the same state (0: fail at once). The ten-link
+    /// pendulum released horizontally needs them from t = 4.35 s at 1 ms: its last link whips at
+    /// 35 rad/s and its modes are excited ten-fold (RK4 at 0.1 ms shows the same), and the Newton
+    /// matrix, which leaves out the rigid-body and gyroscopic terms, stops contracting. Worst case
+    /// per step: 1 + 2 + ... + 2^k attempts; StepReport::substeps says how many were used.
+    int max_halvings = 4;
     NewtonMatrix newton_matrix = NewtonMatrix::per_step;
     /// Newton's starting guess for x_dd_{n+1}: linear extrapolation 2 x_dd_n - x_dd_{n-1} (the
     /// error drops from O(h x_dddot) to O(h^2 x_ddddot), saving about one iteration), or false:
     /// x_dd_n (constant acceleration). The first step after a (re)start always uses x_dd_n.
     bool extrapolate = true;
     bool project = true;  ///< position and velocity projection after the step
-    /// true (default): project with fresh mass-weighted factorisations at the end state, as RK4
-    /// does (one or two more full evaluations and factorisations per step). false: the cheaper
-    /// projection with the two factorisations made at the predictor and kinematic evaluations
-    /// only; measured, it loses about twice the energy on a vibrating chain at rho_inf = 1 and its
-    /// position iteration can stall above max_violation in the whip of the horizontal release
-    /// (step 8280 of 10 s), so it is not the default.
-    bool fresh_projection = true;
+    /// held (default): the projection weights its corrections with the masses of the last Newton
+    /// evaluation and evaluates only the kinematics (two kinematic evaluations and two
+    /// factorisations when the drift needs one correction); fresh: full evaluations at every
+    /// projected state, as RK4 (two more evaluations per step).
+    stabilization::ProjectionMasses projection_masses = stabilization::ProjectionMasses::held;
     stabilization::ProjectionOptions projection{};
     stabilization::Baumgarte baumgarte{};
   };
 
   explicit GeneralizedAlpha(const SceneT& scene, Options opt = {})
-      : opt_(opt), solver_(scene), projection_solver_(scene) {
+      : opt_(opt), solver_(scene) {
     if (!(opt.rho_inf >= 0.0 && opt.rho_inf <= 1.0))
       setup_error("flexcond: generalized-alpha rho_inf must lie in [0, 1]");
     if (!(opt.newton_rtol >= 0.0) || !(opt.newton_atol > 0.0) || opt.max_iterations < 1)
       setup_error("flexcond: generalized-alpha needs newton_atol > 0, newton_rtol >= 0, max_iterations >= 1");
+    if (opt.max_halvings < 0 || opt.max_halvings > 10)
+      setup_error("flexcond: generalized-alpha max_halvings must lie in [0, 10]");
     const double r = opt.rho_inf;
     alpha_m_ = (2.0 * r - 1.0) / (r + 1.0);
     alpha_f_ = r / (r + 1.0);
@@ -111,8 +116,47 @@ class GeneralizedAlpha {
   /// its state. Done automatically when the state passed in is not the one this object left.
   void reset() noexcept { started_ = false; }
 
-  /// Advances state by h. `data` is scratch, as for RK4::step().
+  /// Advances state by h (in substeps if Newton needs them, Options::max_halvings). `data` is
+  /// scratch, as for RK4::step(). On failure state is untouched.
   StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
+    StepReport rep;
+    if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
+    rep = attempt(scene, data, state, h);
+    // Newton failing to converge, or diverging to non-finite values from a finite state, is what
+    // a smaller step can cure; a singular matrix is not.
+    const auto retry = [](Status st) { return st == Status::not_converged || st == Status::non_finite; };
+    if (!retry(rep.status) || opt_.max_halvings == 0) return rep;
+    save_carried();
+    for (int k = 1; k <= opt_.max_halvings; ++k) {
+      const int n = 1 << k;
+      trial_ = state;
+      Status st = Status::ok;
+      for (int i = 0; i < n && st == Status::ok; ++i) {
+        const StepReport sub = attempt(scene, data, trial_, h / n);
+        st = sub.status;
+        rep.iterations += sub.iterations;
+        rep.evaluations += sub.evaluations;
+        rep.factorizations += sub.factorizations;
+        rep.kinematic_evaluations += sub.kinematic_evaluations;
+        rep.correction = sub.correction;
+        rep.constraint_violation = sub.constraint_violation;
+      }
+      if (st == Status::ok) {
+        state = trial_;
+        rep.status = Status::ok;
+        rep.substeps = n;
+        return rep;
+      }
+      restore_carried();
+      rep.status = st;
+      if (!retry(st)) break;
+    }
+    return rep;
+  }
+
+ private:
+  /// One step of h without substeps.
+  StepReport attempt(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
     StepReport rep;
     if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
     const bool same_state = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
@@ -157,10 +201,6 @@ class GeneralizedAlpha {
         ++rep.factorizations;
         if ((rep.status = solver_.factor(scene, data, &k_e_)) != Status::ok) return rep;
       }
-      if (it == 1 && opt_.project && !opt_.fresh_projection) {
-        ++rep.factorizations;
-        if ((rep.status = projection_solver_.factor(scene, data)) != Status::ok) return rep;
-      }
       system::dynamic_residual(data, x_k_, lambda_k_, r_v_, r_c_);
       if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
       x_k_ += dx_;
@@ -178,10 +218,9 @@ class GeneralizedAlpha {
       return rep;
     }
     position_and_velocity(state, dq_dx, dv_dx);
-    if ((rep.status = opt_.project && !opt_.fresh_projection
-                          ? project_with_step_matrix(scene, data, rep)
-                          : finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project,
-                                        opt_.projection, rep)) != Status::ok)
+    // data holds the last Newton evaluation: the masses a held projection weights with.
+    if ((rep.status = finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project, opt_.projection, rep,
+                                  opt_.projection_masses)) != Status::ok)
       return rep;
     if (!q_new_.allFinite() || !v_new_.allFinite()) {
       rep.status = Status::non_finite;
@@ -203,12 +242,36 @@ class GeneralizedAlpha {
     return rep;
   }
 
+
+ public:
   /// True accelerations x_dd at the end of the last step (valid after a successful step).
   const VelocityVector& accelerations_at_end() const noexcept { return x_dd_; }
   /// Multipliers at the end of the last step.
   const ConstraintVector& multipliers_at_end() const noexcept { return lambda_last_; }
 
  private:
+  // What a step carries to the next; substeps that fail part-way are undone with these.
+  struct Carried {
+    bool started = false;
+    double t = 0.0;
+    PositionVector q = PositionVector::Zero();
+    VelocityVector v = VelocityVector::Zero(), x_dd = VelocityVector::Zero(), acc = VelocityVector::Zero(),
+                   x_dd_prev = VelocityVector::Zero();
+    ConstraintVector lambda = ConstraintVector::Zero(), lambda_prev = ConstraintVector::Zero();
+  };
+  void save_carried() noexcept { saved_ = {started_, t_last_, q_last_, v_last_, x_dd_, acc_, x_dd_prev_, lambda_last_, lambda_prev_}; }
+  void restore_carried() noexcept {
+    started_ = saved_.started;
+    t_last_ = saved_.t;
+    q_last_ = saved_.q;
+    v_last_ = saved_.v;
+    x_dd_ = saved_.x_dd;
+    acc_ = saved_.acc;
+    x_dd_prev_ = saved_.x_dd_prev;
+    lambda_last_ = saved_.lambda;
+    lambda_prev_ = saved_.lambda_prev;
+  }
+
   void position_and_velocity(const State& state, double dq_dx, double dv_dx) noexcept {
     q_new_ = state.q;
     v_new_ = incr_;  // v_new_ as scratch for the tangent increment
@@ -218,42 +281,11 @@ class GeneralizedAlpha {
     v_new_.noalias() += dv_dx * x_k_;
   }
 
-  // Gauss-Newton projection of q_new_ in the metric W = M + K_e of the step's factorisation, then
-  // v_new_, mass-weighted with M factored at the predictor.
-  Status project_with_step_matrix(const SceneT& scene, system::SceneData<SceneT>& data, StepReport& rep) noexcept {
-    double& violation = rep.constraint_violation;
-    if constexpr (SceneT::nc == 0) {
-      violation = 0.0;
-      return Status::ok;
-    } else {
-      const stabilization::ProjectionOptions& opt = opt_.projection;
-      for (int it = 0; it <= opt.max_iterations; ++it) {
-        ++rep.kinematic_evaluations;
-        if (const Status s = system::evaluate_kinematics(scene, data, q_new_, v_new_); s != Status::ok) return s;
-        violation = data.value.cwiseAbs().maxCoeff();
-        if (violation <= opt.tolerance) break;
-        if (it == opt.max_iterations) {
-          if (violation > opt.max_violation) return Status::not_converged;
-          break;
-        }
-        r_c_ = -data.value;
-        r_v_.setZero();
-        if (const Status s = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_); s != Status::ok) return s;
-        system::retract<SceneT>(q_new_, dx_);
-      }
-      system::constraint_rate(data, v_new_, r_c_);
-      r_c_ = -r_c_;
-      r_v_.setZero();
-      if (const Status s = projection_solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_); s != Status::ok) return s;
-      v_new_ += dx_;
-      return Status::ok;
-    }
-  }
-
   Options opt_;
-  Solver solver_;             ///< W = M + K_e, Newton
-  Solver projection_solver_;  ///< M at the predictor, projection
+  Solver solver_;  ///< W = M + K_e in Newton, then M in the projection
   stabilization::ProjectionWorkspace<SceneT> projection_;
+  Carried saved_;
+  State trial_ = State{};
   double alpha_m_ = 0.0, alpha_f_ = 0.0, gamma_ = 0.0, beta_ = 0.0;
   bool started_ = false;
   double t_last_ = 0.0;

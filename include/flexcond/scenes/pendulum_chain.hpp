@@ -3,6 +3,7 @@
 // flexible links, link 0 pinned to the ground at the origin, link k's root (node 0) pinned to
 // link k-1's tip (node 1), revolute axes along global z, gravity along -y.
 #include <boost/hana/tuple.hpp>
+#include <cmath>
 #include <utility>
 
 #include "flexcond/effects/gravity.hpp"
@@ -32,11 +33,16 @@ auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link,
                             boost::hana::make_tuple(effects::Gravity{gravity}));
 }
 
-/// Released at rest with every link along +x (the seed's initial condition).
+/// Released at rest, straight along the direction `angle` (rad, from +x about z; 0 is the seed's
+/// horizontal release, -pi/6 the release 30 deg below the horizontal).
 template <class SceneT>
-system::State<SceneT> chain_initial_state(const SceneT& scene, double length = 1.0) {
+system::State<SceneT> chain_initial_state(const SceneT& scene, double length = 1.0, double angle = 0.0) {
   system::State<SceneT> s = system::initial_state(scene);
-  for (int b = 0; b < SceneT::num_bodies; ++b) s.position(b).x() = b * length;
+  const Eigen::Quaterniond p(Eigen::AngleAxisd(angle, Vector3d::UnitZ()));
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    s.position(b) = b * length * Vector3d(std::cos(angle), std::sin(angle), 0.0);
+    s.set_rotation(b, p);
+  }
   return s;
 }
 

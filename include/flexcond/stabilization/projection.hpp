@@ -3,8 +3,13 @@
 // on Eq. 1 with zero forces (mass-weighted):
 //   M delta + Phi_q^T mu = 0,  Phi_q delta = -c   =>   delta = -M^-1 Phi_q^T S^-1 c,
 // Gauss-Newton on the positions, then one linear step on the velocities (c_dot = Phi_q v -> 0).
-// The positions need only the kinematics (system::evaluate_kinematics) and the masses of the
-// state: a solver factorisation at the projected state.
+// Each correction needs c(q) and Phi_q at the current iterate and a mass metric. With
+// ProjectionMasses::fresh the masses are re-evaluated at every iterate (full evaluations); with
+// ProjectionMasses::held the mass blocks already in `data` (the caller's last full evaluation, at a
+// state within its own tolerance of q) weight every correction and only the kinematics are
+// evaluated. Phi_q is exact either way, so Gauss-Newton converges as fast; the metric differs by
+// O(|q - q_eval|), which changes the projected state and the kinetic energy the velocity
+// projection removes only to that order (measured: tests/system/test_redesign_guards.cpp).
 #include <algorithm>
 
 #include "flexcond/core/status.hpp"
@@ -20,6 +25,8 @@ struct ProjectionOptions {
   int max_iterations = 4;
 };
 
+enum class ProjectionMasses { fresh, held };
+
 /// Scratch of a projection: zero forces, the increment, the multipliers (all in v / c layout).
 template <class SceneT>
 struct ProjectionWorkspace {
@@ -27,24 +34,30 @@ struct ProjectionWorkspace {
                                        delta = Eigen::Matrix<double, SceneT::nv, 1>::Zero();
   Eigen::Matrix<double, SceneT::nc, 1> rhs_c = Eigen::Matrix<double, SceneT::nc, 1>::Zero(),
                                        mu = Eigen::Matrix<double, SceneT::nc, 1>::Zero();
-  int evaluations = 0, factorizations = 0;  ///< of the last project() call
+  int evaluations = 0, kinematic_evaluations = 0, factorizations = 0;  ///< of the last project() call
 };
 
 /// Projects q (positions, Gauss-Newton) then v (velocity, one linear step) in place, each with a
-/// fresh mass-weighted factorisation. Writes the remaining position violation max|c| into
-/// `violation`. data holds the full evaluation of the projected (q, v) afterwards.
+/// mass-weighted factorisation at the current iterate. Writes the remaining position violation
+/// max|c| into `violation`. Afterwards data holds the kinematics of the projected (q, v), and its
+/// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation).
 template <class SceneT, class Solver>
 Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, ProjectionWorkspace<SceneT>& ws,
                Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v, double& violation,
-               const ProjectionOptions& opt = {}) noexcept {
-  ws.evaluations = ws.factorizations = 0;
+               const ProjectionOptions& opt = {}, ProjectionMasses masses = ProjectionMasses::fresh) noexcept {
+  ws.evaluations = ws.kinematic_evaluations = ws.factorizations = 0;
   if constexpr (SceneT::nc == 0) {
     violation = 0.0;
     return Status::ok;
   } else {
     for (int it = 0; it <= opt.max_iterations; ++it) {
-      ++ws.evaluations;
-      if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
+      if (masses == ProjectionMasses::fresh) {
+        ++ws.evaluations;
+        if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
+      } else {
+        ++ws.kinematic_evaluations;
+        if (const Status s = system::evaluate_kinematics(scene, data, q, v); s != Status::ok) return s;
+      }
       violation = data.value.cwiseAbs().maxCoeff();
       if (violation <= opt.tolerance) break;
       if (it == opt.max_iterations) {

@@ -1,0 +1,92 @@
+#pragma once
+// Shared by the step benchmarks (bench_*.cpp, one binary bench_step): the chains they time, a
+// state in motion, and the flop and per-step counters each benchmark reports.
+#include <benchmark/benchmark.h>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/scenes/default_link.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/solvers/condensed.hpp"
+#include "flops.hpp"
+
+namespace flexcond::bench {
+
+template <int N, int NM>
+auto chain() { return scenes::make_pendulum_chain<N, NM>(scenes::default_link<NM>()); }
+
+/// A state in motion: the chain after 0.3 s of free fall from horizontal.
+template <class SceneT>
+system::State<SceneT> moving_state(const SceneT& scene) {
+  system::SceneData<SceneT> data(scene);
+  system::State s = scenes::chain_initial_state(scene);
+  integrators::GeneralizedAlpha<SceneT> ga(scene);
+  for (int i = 0; i < 300; ++i) ga.step(scene, data, s, 1e-3);
+  return s;
+}
+
+inline void report_flops(benchmark::State& bs, double flops) {
+  bs.counters["flops"] = flops;
+  bs.counters["GFLOP/s"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+/// One evaluation + solve with solver SolverT (factor and substitute).
+template <int N, int NM, template <class> class SolverT>
+void evaluate_solve(benchmark::State& bs) {
+  const auto scene = chain<N, NM>();
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  SolverT<SceneT> solver(scene);
+  const system::State s = moving_state(scene);
+  for (auto _ : bs) {
+    system::evaluate(scene, data, s.q, s.v);
+    benchmark::DoNotOptimize(solver.solve(scene, data));
+  }
+  report_flops(bs, evaluate_flops<SceneT>() + solve_flops<SceneT, SolverT<SceneT>>());
+}
+
+/// One generalized-alpha step at 1 ms, with its iterations and evaluations per step. The run
+/// restarts from the moving state every second of simulated time, so every repetition times the
+/// same stretch (t = 0.3 ... 1.3 s of the horizontal release), not the excited motion after the
+/// whip at 4.35 s that needs substeps (tests/integrators/test_generalized_alpha.cpp).
+template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held>
+void genalpha_step(benchmark::State& bs) {
+  const auto scene = chain<N, NM>();
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  const system::State s0 = moving_state(scene);
+  system::State s = s0;
+  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  opt.newton_matrix = NMX;
+  opt.projection_masses = Masses;
+  integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+  long iters = 0, evals = 0, facts = 0, kin = 0, steps = 0, substepped = 0;
+  int since_restart = 0;
+  for (auto _ : bs) {
+    if (++since_restart > 1000) {
+      bs.PauseTiming();
+      s = s0;
+      since_restart = 1;
+      bs.ResumeTiming();
+    }
+    const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
+    substepped += r.substeps > 1;
+    iters += r.iterations;
+    evals += r.evaluations;
+    facts += r.factorizations;
+    kin += r.kinematic_evaluations;
+    ++steps;
+    if (r.status != Status::ok) bs.SkipWithError("step failed");
+  }
+  const double st = double(steps);
+  bs.counters["iterations"] = double(iters) / st;
+  bs.counters["evaluations"] = double(evals) / st;
+  bs.counters["kinematic_evaluations"] = double(kin) / st;
+  bs.counters["factorizations"] = double(facts) / st;
+  bs.counters["substepped"] = double(substepped) / st;
+  report_flops(bs, (double(evals) * evaluate_flops<SceneT>() + double(facts) * factor_flops<SceneT>() +
+                    double(iters + 2) * substitute_flops<SceneT>()) / st);
+}
+
+}  // namespace flexcond::bench

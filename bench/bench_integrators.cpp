@@ -1,0 +1,46 @@
+// One step of each integrator on the ten-link pendulum versus the mode count: generalized-alpha at
+// 1 ms (iterations, evaluations and factorisations per step as counters) and RK4. Part of
+// bench_step (bench/CMakeLists.txt).
+#include "bench_common.hpp"
+
+using namespace flexcond;
+using bench::chain;
+
+template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held>
+static void BM_genalpha_step(benchmark::State& bs) { bench::genalpha_step<N, NM, NMX, Masses>(bs); }
+
+template <int N, int NM>
+static void BM_rk4_step(benchmark::State& bs) {
+  const auto scene = chain<N, NM>();
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  system::State s = bench::moving_state(scene);
+  typename integrators::RK4<SceneT>::Options o;
+  o.check_stability = false;
+  integrators::RK4<SceneT> rk4(scene, o);
+  long evals = 0, facts = 0, steps = 0;
+  for (auto _ : bs) {
+    const integrators::StepReport r = rk4.step(scene, data, s, 2e-5);
+    evals += r.evaluations;
+    facts += r.factorizations;
+    ++steps;
+    if (r.status != Status::ok) bs.SkipWithError("step failed");
+  }
+  bench::report_flops(bs, (double(evals) * bench::evaluate_flops<SceneT>() +
+                           double(facts) * (bench::factor_flops<SceneT>() + bench::substitute_flops<SceneT>())) /
+                              double(steps));
+}
+
+#define FC_NM(NM)                        \
+  BENCHMARK(BM_genalpha_step<10, NM>);   \
+  BENCHMARK(BM_rk4_step<10, NM>);
+FC_NM(0)
+FC_NM(4)
+FC_NM(8)
+FC_NM(16)
+FC_NM(32)
+// Against the defaults above (Newton matrix once per step, projection with held masses): the
+// Newton matrix refactored every iteration (the landed behaviour), and the fresh projection.
+BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_iteration>);
+BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::fresh>);
