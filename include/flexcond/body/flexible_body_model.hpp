@@ -59,4 +59,31 @@ struct FlexibleBodyModel {
   int num_nodes() const noexcept { return static_cast<int>(nodes.size()); }
 };
 
+/// The model in another scalar T, every invariant rounded to T: the set-up wing (FE, reduction)
+/// works in double, and a scene in float is made of cast double models. Set-up code (allocates).
+template <class T, int NM, class S>
+FlexibleBodyModel<NM, T> cast_model(const FlexibleBodyModel<NM, S>& m) {
+  FlexibleBodyModel<NM, T> out;
+  out.mass = static_cast<T>(m.mass);
+  out.first_moment = m.first_moment.template cast<T>();
+  out.C0 = m.C0.template cast<T>();
+  out.M_ua = m.M_ua.template cast<T>();
+  out.J0 = m.J0.template cast<T>();
+  out.H0 = m.H0.template cast<T>();
+  for (int j = 0; j < NM; ++j) {
+    out.C[j] = m.C[j].template cast<T>();
+    out.J1[j] = m.J1[j].template cast<T>();
+    out.J2[j] = m.J2[j].template cast<T>();
+    out.H[j] = m.H[j].template cast<T>();
+  }
+  out.omega2 = m.omega2.template cast<T>();
+  out.damping = m.damping.template cast<T>();
+  out.max_frequency = static_cast<T>(m.max_frequency);
+  out.nodes.reserve(m.nodes.size());
+  for (const AttachmentNode<NM, S>& n : m.nodes)
+    out.nodes.push_back({n.s.template cast<T>(), n.Phi.template cast<T>(), n.Psi.template cast<T>(),
+                         n.frame.template cast<T>()});
+  return out;
+}
+
 }  // namespace flexcond::body

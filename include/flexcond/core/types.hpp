@@ -13,11 +13,25 @@ template <class S> using Vector6 = Eigen::Matrix<S, 6, 1>;
 template <class S> using Matrix3 = Eigen::Matrix<S, 3, 3>;
 template <class S> using Matrix6 = Eigen::Matrix<S, 6, 6>;
 template <class S> using Quaternion = Eigen::Quaternion<S>;
+template <class S> using AngleAxis = Eigen::AngleAxis<S>;
+template <class S, int N> using VectorN = Eigen::Matrix<S, N, 1>;  ///< fixed size from a template parameter
+template <class S> using VectorX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+template <class S> using MatrixX = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
 
 using Vector3d = Vector3<double>;
 using Vector6d = Vector6<double>;
 using Matrix3d = Matrix3<double>;
 using Matrix6d = Matrix6<double>;
+
+/// A tolerance of the run-time wing for scalar S: `tol` (the value the library was tuned with in
+/// double), raised to `ulps` machine epsilons of S where S cannot resolve `tol` (float: 1.2e-7).
+/// Callers pick ulps * 2.2e-16 < tol, so in double the result is exactly `tol` and double runs do
+/// not change.
+template <class S>
+constexpr S tolerance_for(double tol, double ulps) noexcept {
+  const double floor = ulps * static_cast<double>(Eigen::NumTraits<S>::epsilon());
+  return static_cast<S>(tol > floor ? tol : floor);
+}
 
 /// Skew-symmetric cross-product matrix: skew(a) * b == a.cross(b).
 template <class Derived>

@@ -6,21 +6,23 @@
 
 namespace flexcond::effects {
 
+/// g is set-up data in double; it acts on bodies of any scalar S, in S (a no-op cast in double).
 struct Gravity {
   Vector3d g = Vector3d(0.0, -9.81, 0.0);
 
   template <int NM, class S>
   void apply(const body::FlexibleBodyModel<NM, S>& m, body::FlexibleBodyData<NM, S>& d) const noexcept {
-    const Vector3<S> g_body = d.A.transpose() * g;
+    const Vector3<S> g_s = g.template cast<S>();
+    const Vector3<S> g_body = d.A.transpose() * g_s;
     const Vector3<S> s = m.first_moment + m.M_ua * d.a;
-    d.f_y.template head<3>() += m.mass * g;
+    d.f_y.template head<3>() += m.mass * g_s;
     d.f_y.template tail<3>() += s.cross(g_body);
     d.f_a.noalias() += m.M_ua.transpose() * g_body;
   }
   template <int NM, class S>
   S potential(const body::FlexibleBodyModel<NM, S>& m, const body::FlexibleBodyData<NM, S>& d) const noexcept {
     const Vector3<S> s = m.first_moment + m.M_ua * d.a;
-    return -g.dot(m.mass * d.r + d.A * s);
+    return -g.template cast<S>().dot(m.mass * d.r + d.A * s);
   }
 };
 

@@ -9,16 +9,20 @@
 
 namespace flexcond::integrators {
 
-struct StepReport {
+/// In the scene's scalar S (the integrators' step() returns BasicStepReport<SceneT::Scalar>);
+/// StepReport is the double one.
+template <class S>
+struct BasicStepReport {
   Status status = Status::ok;
   /// max |c(q)| after the projection; NaN when the step did not project (not measured).
-  double constraint_violation = std::numeric_limits<double>::quiet_NaN();
+  S constraint_violation = std::numeric_limits<S>::quiet_NaN();
   int iterations = 0;      ///< Newton iterations of an implicit step (0 for explicit methods)
-  double correction = 0.0; ///< last Newton correction in units of its tolerance (<= 1: converged)
+  S correction = S(0);     ///< last Newton correction in units of its tolerance (<= 1: converged)
   int evaluations = 0;     ///< full evaluations (masses, forces, joints) in the step
   int factorizations = 0;  ///< solver factorisations in the step
   int kinematic_evaluations = 0;  ///< evaluations of the kinematics alone (projection checks)
 };
+using StepReport = BasicStepReport<double>;
 
 /// The default solver of every integrator: the condensed structured solve (seed Eq. 1-2).
 template <class SceneT>
@@ -27,8 +31,9 @@ using DefaultSolver = solvers::CondensedStructured<SceneT>;
 /// data.v_dot and data.lambda at (q, v); c_dot_scratch has nc entries (used by Baumgarte only).
 template <class SceneT, class Solver>
 Status accelerations(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver,
-                     const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
-                     const stabilization::Baumgarte& baumgarte, Eigen::Ref<Eigen::VectorXd> c_dot_scratch) noexcept {
+                     const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
+                     const stabilization::BasicBaumgarte<typename SceneT::Scalar>& baumgarte,
+                     Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot_scratch) noexcept {
   if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
   stabilization::apply_baumgarte(data, v, baumgarte, c_dot_scratch);
   return solver.solve(scene, data);
@@ -38,9 +43,10 @@ Status accelerations(const SceneT& scene, system::SceneData<SceneT>& data, Solve
 /// caller commits q_new, v_new to its state; otherwise it returns the status untouched.
 template <class SceneT, class Solver>
 Status finish_step(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver,
-                   stabilization::ProjectionWorkspace<SceneT>& ws, Eigen::Ref<Eigen::VectorXd> q_new,
-                   Eigen::Ref<Eigen::VectorXd> v_new, bool project,
-                   const stabilization::ProjectionOptions& projection, StepReport& rep) noexcept {
+                   stabilization::ProjectionWorkspace<SceneT>& ws, Eigen::Ref<VectorX<typename SceneT::Scalar>> q_new,
+                   Eigen::Ref<VectorX<typename SceneT::Scalar>> v_new, bool project,
+                   const stabilization::BasicProjectionOptions<typename SceneT::Scalar>& projection,
+                   BasicStepReport<typename SceneT::Scalar>& rep) noexcept {
   if (project) {
     const Status s = stabilization::project(scene, data, solver, ws, q_new, v_new, rep.constraint_violation, projection);
     rep.evaluations += ws.evaluations;
@@ -53,8 +59,8 @@ Status finish_step(const SceneT& scene, system::SceneData<SceneT>& data, Solver&
 
 /// The checks every fixed step starts with: a positive finite h and a finite state.
 template <class StateT>
-Status check_step_input(const StateT& state, double h) noexcept {
-  if (!(h > 0.0) || !std::isfinite(h)) return Status::step_too_small;
+Status check_step_input(const StateT& state, typename StateT::Scalar h) noexcept {
+  if (!(h > 0) || !std::isfinite(h)) return Status::step_too_small;
   if (!state.q.allFinite() || !state.v.allFinite()) return Status::non_finite;
   return Status::ok;
 }

@@ -16,30 +16,33 @@ template <class SceneT, class Solver = DefaultSolver<SceneT>>
 class DormandPrince45 {
  public:
   using State = system::State<SceneT>;
+  using Scalar = typename SceneT::Scalar;
   using SolverType = Solver;
   struct Options {
-    double rtol = 1e-8, atol = 1e-10;
-    double h_min = 1e-12;   ///< below this the step reports step_too_small
-    double h_max = 1e-2;
+    /// 1e-8 and 1e-10 in double; float resolves neither (eps 1.2e-7), so there the error
+    /// tolerances are at least 100 float epsilons (1.2e-5), below which the estimate is rounding.
+    Scalar rtol = tolerance_for<Scalar>(1e-8, 100.0), atol = tolerance_for<Scalar>(1e-10, 100.0);
+    Scalar h_min = Scalar(1e-12);   ///< below this the step reports step_too_small
+    Scalar h_max = Scalar(1e-2);
     int max_rejections = 30;
     bool project = false;
-    stabilization::ProjectionOptions projection{};
-    stabilization::Baumgarte baumgarte{};
+    stabilization::BasicProjectionOptions<Scalar> projection{};
+    stabilization::BasicBaumgarte<Scalar> baumgarte{};
   };
   struct Report {
     Status status = Status::ok;
-    double h_used = 0.0;       ///< accepted step
-    double h_next = 0.0;       ///< suggested next step
+    Scalar h_used = Scalar(0);       ///< accepted step
+    Scalar h_next = Scalar(0);       ///< suggested next step
     int rejected = 0;
-    double error_norm = 0.0;   ///< scaled RMS error of the accepted step (<= 1)
-    double constraint_violation = 0.0;
+    Scalar error_norm = Scalar(0);   ///< scaled RMS error of the accepted step (<= 1)
+    Scalar constraint_violation = Scalar(0);
   };
 
   explicit DormandPrince45(const SceneT& scene, Options opt = {}) : opt_(opt), solver_(scene) {}
   Solver& solver() noexcept { return solver_; }
 
   /// One accepted step starting with the trial step h (use the previous report's h_next).
-  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
     Report rep;
     if (!state.q.allFinite() || !state.v.allFinite()) {  // no step size can fix the input
       rep.status = Status::non_finite;
@@ -52,11 +55,11 @@ class DormandPrince45 {
         return rep;
       }
       const Status s = attempt(scene, data, state, h, rep.error_norm);
-      const bool ok = s == Status::ok && rep.error_norm <= 1.0;
+      const bool ok = s == Status::ok && rep.error_norm <= Scalar(1);
       // Standard controller: safety 0.9, growth limited to [0.2, 5]; non-finite trial -> shrink.
-      const double factor = (s == Status::ok && rep.error_norm > 0.0)
-                                ? std::clamp(0.9 * std::pow(rep.error_norm, -0.2), 0.2, 5.0)
-                                : (s == Status::ok ? 5.0 : 0.2);
+      const Scalar factor = (s == Status::ok && rep.error_norm > Scalar(0))
+                                ? std::clamp(Scalar(0.9) * std::pow(rep.error_norm, Scalar(-0.2)), Scalar(0.2), Scalar(5))
+                                : (s == Status::ok ? Scalar(5) : Scalar(0.2));
       if (ok) {
         if (opt_.project) {
           rep.status = stabilization::project(scene, data, solver_, projection_, q_new_, v_new_, rep.constraint_violation,
@@ -83,7 +86,8 @@ class DormandPrince45 {
   }
 
  private:
-  // Dormand-Prince coefficients (Hairer, Norsett & Wanner, Table II.5.2).
+  // Dormand-Prince coefficients (Hairer, Norsett & Wanner, Table II.5.2), in double and rounded
+  // once to Scalar where they are used.
   static constexpr double c_[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
   static constexpr double a_[7][6] = {
       {0, 0, 0, 0, 0, 0},
@@ -97,15 +101,15 @@ class DormandPrince45 {
   static constexpr double e_[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525,
                                    -1.0 / 40};
 
-  Status attempt(const SceneT& scene, system::SceneData<SceneT>& data, const State& state, double h,
-                 double& err) noexcept {
+  Status attempt(const SceneT& scene, system::SceneData<SceneT>& data, const State& state, Scalar h,
+                 Scalar& err) noexcept {
     for (int s = 0; s < 7; ++s) {
       q_stage_ = state.q;
       v_stage_ = state.v;
       for (int j = 0; j < s; ++j) {
         if (a_[s][j] == 0.0) continue;
-        q_stage_.noalias() += (h * a_[s][j]) * kq_[j];
-        v_stage_.noalias() += (h * a_[s][j]) * kv_[j];
+        q_stage_.noalias() += (h * Scalar(a_[s][j])) * kq_[j];
+        v_stage_.noalias() += (h * Scalar(a_[s][j])) * kv_[j];
       }
       if (s > 0) system::normalize_quaternions<SceneT>(q_stage_);
       if (s == 6) {  // the 7th stage is evaluated at the 5th-order solution
@@ -121,19 +125,19 @@ class DormandPrince45 {
     eq_.setZero();
     ev_.setZero();
     for (int s = 0; s < 7; ++s) {
-      eq_.noalias() += (h * e_[s]) * kq_[s];
-      ev_.noalias() += (h * e_[s]) * kv_[s];
+      eq_.noalias() += (h * Scalar(e_[s])) * kq_[s];
+      ev_.noalias() += (h * Scalar(e_[s])) * kv_[s];
     }
-    double sum = 0.0;
+    Scalar sum = Scalar(0);
     for (Eigen::Index i = 0; i < eq_.size(); ++i) {
-      const double sc = opt_.atol + opt_.rtol * std::max(std::abs(state.q[i]), std::abs(q_new_[i]));
+      const Scalar sc = opt_.atol + opt_.rtol * std::max(std::abs(state.q[i]), std::abs(q_new_[i]));
       sum += (eq_[i] / sc) * (eq_[i] / sc);
     }
     for (Eigen::Index i = 0; i < ev_.size(); ++i) {
-      const double sc = opt_.atol + opt_.rtol * std::max(std::abs(state.v[i]), std::abs(v_new_[i]));
+      const Scalar sc = opt_.atol + opt_.rtol * std::max(std::abs(state.v[i]), std::abs(v_new_[i]));
       sum += (ev_[i] / sc) * (ev_[i] / sc);
     }
-    err = std::sqrt(sum / static_cast<double>(eq_.size() + ev_.size()));
+    err = std::sqrt(sum / static_cast<Scalar>(eq_.size() + ev_.size()));
     if (!std::isfinite(err) || !q_new_.allFinite() || !v_new_.allFinite()) return Status::non_finite;
     return Status::ok;
   }
@@ -143,7 +147,7 @@ class DormandPrince45 {
   stabilization::ProjectionWorkspace<SceneT> projection_;
   typename State::PositionVector kq_[7], q_stage_, q_new_, eq_;
   typename State::VelocityVector kv_[7], v_stage_, v_new_, ev_;
-  Eigen::Matrix<double, SceneT::nc, 1> c_dot_ = Eigen::Matrix<double, SceneT::nc, 1>::Zero();
+  VectorN<Scalar, SceneT::nc> c_dot_ = VectorN<Scalar, SceneT::nc>::Zero();
 };
 
 }  // namespace flexcond::integrators

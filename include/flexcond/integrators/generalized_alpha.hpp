@@ -50,19 +50,24 @@ template <class SceneT, class Solver = DefaultSolver<SceneT>>
 class GeneralizedAlpha {
  public:
   using State = system::State<SceneT>;
+  using Scalar = typename SceneT::Scalar;
+  using Report = BasicStepReport<Scalar>;
   using SolverType = Solver;
   using VelocityVector = typename State::VelocityVector;
   using PositionVector = typename State::PositionVector;
-  using ConstraintVector = Eigen::Matrix<double, SceneT::nc, 1>;
+  using ConstraintVector = VectorN<Scalar, SceneT::nc>;
 
   struct Options {
-    double rho_inf = 0.8;  ///< spectral radius at infinite frequency, [0, 1]; 1: no numerical damping
+    Scalar rho_inf = Scalar(0.8);  ///< spectral radius at infinite frequency, [0, 1]; 1: no numerical damping
     /// Newton stops when every acceleration correction |dx_dd_i| <= atol + rtol |x_dd_i|. An
     /// acceleration error d moves the positions by h^2 beta' d and the velocities by h gamma' d
     /// (3e-11 m and 6e-8 m/s at 1 ms for d = 1e-4). Measured on the ten-link pendulum (2 s, 1 ms,
     /// docs/performance.md): the tip moves 4e-9 m against atol 1e-6 / rtol 1e-8, four orders below
     /// the step's own truncation error (3e-5 m), for 2.8 instead of 4.0 iterations per step.
-    double newton_rtol = 1e-6, newton_atol = 1e-4;
+    /// In float the relative tolerance is at least 100 float epsilons (1.2e-5): a solve there
+    /// resolves the accelerations to a few epsilons times the condition, so 1e-6 would only
+    /// count rounding noise as non-convergence. atol is unchanged (1e-4 is far above float noise).
+    Scalar newton_rtol = tolerance_for<Scalar>(1e-6, 100.0), newton_atol = Scalar(1e-4);
     int max_iterations = 25;  ///< measured: 3 per step typical, more in the whip of the horizontal release
     NewtonMatrix newton_matrix = NewtonMatrix::per_step;
     /// Newton's starting guess for x_dd_{n+1}: linear extrapolation 2 x_dd_n - x_dd_{n-1} (the
@@ -77,21 +82,21 @@ class GeneralizedAlpha {
     /// position iteration can stall above max_violation in the whip of the horizontal release
     /// (step 8280 of 10 s), so it is not the default.
     bool fresh_projection = true;
-    stabilization::ProjectionOptions projection{};
-    stabilization::Baumgarte baumgarte{};
+    stabilization::BasicProjectionOptions<Scalar> projection{};
+    stabilization::BasicBaumgarte<Scalar> baumgarte{};
   };
 
   explicit GeneralizedAlpha(const SceneT& scene, Options opt = {})
       : opt_(opt), solver_(scene), projection_solver_(scene) {
-    if (!(opt.rho_inf >= 0.0 && opt.rho_inf <= 1.0))
+    if (!(opt.rho_inf >= Scalar(0) && opt.rho_inf <= Scalar(1)))
       setup_error("flexcond: generalized-alpha rho_inf must lie in [0, 1]");
-    if (!(opt.newton_rtol >= 0.0) || !(opt.newton_atol > 0.0) || opt.max_iterations < 1)
+    if (!(opt.newton_rtol >= Scalar(0)) || !(opt.newton_atol > Scalar(0)) || opt.max_iterations < 1)
       setup_error("flexcond: generalized-alpha needs newton_atol > 0, newton_rtol >= 0, max_iterations >= 1");
-    const double r = opt.rho_inf;
-    alpha_m_ = (2.0 * r - 1.0) / (r + 1.0);
-    alpha_f_ = r / (r + 1.0);
-    gamma_ = 0.5 + alpha_f_ - alpha_m_;
-    beta_ = 0.25 * (gamma_ + 0.5) * (gamma_ + 0.5);
+    const Scalar r = opt.rho_inf;
+    alpha_m_ = (Scalar(2) * r - Scalar(1)) / (r + Scalar(1));
+    alpha_f_ = r / (r + Scalar(1));
+    gamma_ = Scalar(0.5) + alpha_f_ - alpha_m_;
+    beta_ = Scalar(0.25) * (gamma_ + Scalar(0.5)) * (gamma_ + Scalar(0.5));
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b) + 6;
       const auto& m = system::hana::at_c<b>(scene.bodies);
@@ -102,18 +107,18 @@ class GeneralizedAlpha {
 
   const Options& options() const noexcept { return opt_; }
   Solver& solver() noexcept { return solver_; }
-  double alpha_m() const noexcept { return alpha_m_; }
-  double alpha_f() const noexcept { return alpha_f_; }
-  double gamma() const noexcept { return gamma_; }
-  double beta() const noexcept { return beta_; }
+  Scalar alpha_m() const noexcept { return alpha_m_; }
+  Scalar alpha_f() const noexcept { return alpha_f_; }
+  Scalar gamma() const noexcept { return gamma_; }
+  Scalar beta() const noexcept { return beta_; }
 
   /// Forget the accelerations carried between steps; the next step restarts from a solve at
   /// its state. Done automatically when the state passed in is not the one this object left.
   void reset() noexcept { started_ = false; }
 
   /// Advances state by h. `data` is scratch, as for RK4::step().
-  StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
-    StepReport rep;
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
+    Report rep;
     if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
     const bool same_state = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
     if (!same_state) {  // consistent start: x_dd_0 from the equations, a_0 = x_dd_0
@@ -129,14 +134,14 @@ class GeneralizedAlpha {
       lambda_prev_ = lambda_last_;
     }
     // a_{n+1} = c_a x_dd_{n+1} + (alpha_f x_dd_n - alpha_m a_n) / (1 - alpha_m)
-    const double c_a = (1.0 - alpha_f_) / (1.0 - alpha_m_);
-    const double dq_dx = h * h * beta_ * c_a, dv_dx = h * gamma_ * c_a;  // 1/beta', gamma'/beta'
+    const Scalar c_a = (Scalar(1) - alpha_f_) / (Scalar(1) - alpha_m_);
+    const Scalar dq_dx = h * h * beta_ * c_a, dv_dx = h * gamma_ * c_a;  // 1/beta', gamma'/beta'
     incr_ = h * state.v;
-    incr_.noalias() += (h * h * (0.5 - beta_) - h * h * beta_ * alpha_m_ / (1.0 - alpha_m_)) * acc_;
-    incr_.noalias() += (h * h * beta_ * alpha_f_ / (1.0 - alpha_m_)) * x_dd_;
+    incr_.noalias() += (h * h * (Scalar(0.5) - beta_) - h * h * beta_ * alpha_m_ / (Scalar(1) - alpha_m_)) * acc_;
+    incr_.noalias() += (h * h * beta_ * alpha_f_ / (Scalar(1) - alpha_m_)) * x_dd_;
     v_base_ = state.v;
-    v_base_.noalias() += (h * (1.0 - gamma_) - h * gamma_ * alpha_m_ / (1.0 - alpha_m_)) * acc_;
-    v_base_.noalias() += (h * gamma_ * alpha_f_ / (1.0 - alpha_m_)) * x_dd_;
+    v_base_.noalias() += (h * (Scalar(1) - gamma_) - h * gamma_ * alpha_m_ / (Scalar(1) - alpha_m_)) * acc_;
+    v_base_.noalias() += (h * gamma_ * alpha_f_ / (Scalar(1) - alpha_m_)) * x_dd_;
     k_e_ = dq_dx * stiff_ + dv_dx * damp_;
 
     x_k_ = x_dd_;
@@ -146,7 +151,7 @@ class GeneralizedAlpha {
       lambda_k_ += lambda_last_ - lambda_prev_;
     }
     bool converged = false;
-    double previous = 0.0;
+    Scalar previous = Scalar(0);
     for (int it = 1; it <= opt_.max_iterations && !converged; ++it) {
       rep.iterations = it;
       position_and_velocity(state, dq_dx, dv_dx);
@@ -165,12 +170,13 @@ class GeneralizedAlpha {
       if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
       x_k_ += dx_;
       lambda_k_ += dlambda_;
-      rep.correction = 0.0;
+      rep.correction = Scalar(0);
       for (Eigen::Index i = 0; i < x_k_.size(); ++i)
         rep.correction =
             std::max(rep.correction, std::abs(dx_[i]) / (opt_.newton_atol + opt_.newton_rtol * std::abs(x_k_[i])));
-      const double theta = it > 1 ? rep.correction / previous : 1.0;
-      converged = rep.correction <= 1.0 || (theta < 0.5 && theta / (1.0 - theta) * rep.correction <= 1.0);
+      const Scalar theta = it > 1 ? rep.correction / previous : Scalar(1);
+      converged = rep.correction <= Scalar(1) ||
+                  (theta < Scalar(0.5) && theta / (Scalar(1) - theta) * rep.correction <= Scalar(1));
       previous = rep.correction;
     }
     if (!converged) {
@@ -188,7 +194,7 @@ class GeneralizedAlpha {
       return rep;
     }
     // Commit: pseudo-acceleration recurrence, then the state.
-    acc_ = (alpha_f_ * x_dd_ - alpha_m_ * acc_ + (1.0 - alpha_f_) * x_k_) / (1.0 - alpha_m_);
+    acc_ = (alpha_f_ * x_dd_ - alpha_m_ * acc_ + (Scalar(1) - alpha_f_) * x_k_) / (Scalar(1) - alpha_m_);
     x_dd_prev_ = x_dd_;
     lambda_prev_ = lambda_last_;
     x_dd_ = x_k_;
@@ -209,7 +215,7 @@ class GeneralizedAlpha {
   const ConstraintVector& multipliers_at_end() const noexcept { return lambda_last_; }
 
  private:
-  void position_and_velocity(const State& state, double dq_dx, double dv_dx) noexcept {
+  void position_and_velocity(const State& state, Scalar dq_dx, Scalar dv_dx) noexcept {
     q_new_ = state.q;
     v_new_ = incr_;  // v_new_ as scratch for the tangent increment
     v_new_.noalias() += dq_dx * x_k_;
@@ -220,13 +226,13 @@ class GeneralizedAlpha {
 
   // Gauss-Newton projection of q_new_ in the metric W = M + K_e of the step's factorisation, then
   // v_new_, mass-weighted with M factored at the predictor.
-  Status project_with_step_matrix(const SceneT& scene, system::SceneData<SceneT>& data, StepReport& rep) noexcept {
-    double& violation = rep.constraint_violation;
+  Status project_with_step_matrix(const SceneT& scene, system::SceneData<SceneT>& data, Report& rep) noexcept {
+    Scalar& violation = rep.constraint_violation;
     if constexpr (SceneT::nc == 0) {
-      violation = 0.0;
+      violation = Scalar(0);
       return Status::ok;
     } else {
-      const stabilization::ProjectionOptions& opt = opt_.projection;
+      const stabilization::BasicProjectionOptions<Scalar>& opt = opt_.projection;
       for (int it = 0; it <= opt.max_iterations; ++it) {
         ++rep.kinematic_evaluations;
         if (const Status s = system::evaluate_kinematics(scene, data, q_new_, v_new_); s != Status::ok) return s;
@@ -254,9 +260,9 @@ class GeneralizedAlpha {
   Solver solver_;             ///< W = M + K_e, Newton
   Solver projection_solver_;  ///< M at the predictor, projection
   stabilization::ProjectionWorkspace<SceneT> projection_;
-  double alpha_m_ = 0.0, alpha_f_ = 0.0, gamma_ = 0.0, beta_ = 0.0;
+  Scalar alpha_m_ = Scalar(0), alpha_f_ = Scalar(0), gamma_ = Scalar(0), beta_ = Scalar(0);
   bool started_ = false;
-  double t_last_ = 0.0;
+  Scalar t_last_ = Scalar(0);
   PositionVector q_new_ = PositionVector::Zero(), q_last_ = PositionVector::Zero();
   VelocityVector v_new_ = VelocityVector::Zero(), v_last_ = VelocityVector::Zero(), x_dd_ = VelocityVector::Zero(),
                  acc_ = VelocityVector::Zero(), x_k_ = VelocityVector::Zero(), dx_ = VelocityVector::Zero(),

@@ -13,27 +13,30 @@ template <class SceneT, class Solver = DefaultSolver<SceneT>>
 class RK4 {
  public:
   using State = system::State<SceneT>;
+  using Scalar = typename SceneT::Scalar;
+  using Report = BasicStepReport<Scalar>;
   using SolverType = Solver;
   struct Options {
     bool project = true;
-    stabilization::ProjectionOptions projection{};
-    stabilization::Baumgarte baumgarte{};
+    stabilization::BasicProjectionOptions<Scalar> projection{};
+    stabilization::BasicBaumgarte<Scalar> baumgarte{};
     bool check_stability = true;  ///< refuse h > rk4_step_limit(scene) with step_unstable
   };
 
-  explicit RK4(const SceneT& scene, Options opt = {}) : opt_(opt), h_limit_(rk4_step_limit(scene)), solver_(scene) {}
+  explicit RK4(const SceneT& scene, Options opt = {})
+      : opt_(opt), h_limit_(static_cast<Scalar>(rk4_step_limit(scene))), solver_(scene) {}
 
   const Options& options() const noexcept { return opt_; }
   Solver& solver() noexcept { return solver_; }
   /// Largest step the stability check accepts (s).
-  double step_limit() const noexcept { return h_limit_; }
+  Scalar step_limit() const noexcept { return h_limit_; }
 
   /// Advances state by h. `data` is scratch for the step: afterwards it holds the last stage's
   /// or the projection's quantities, not those of the new state; call system::evaluate() before
   /// reading energies or accelerations of the new state.
-  StepReport step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, double h) noexcept {
-    StepReport rep;
-    if (!(h > 0.0) || !std::isfinite(h)) {
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
+    Report rep;
+    if (!(h > 0) || !std::isfinite(h)) {
       rep.status = Status::step_too_small;
       return rep;
     }
@@ -41,7 +44,7 @@ class RK4 {
       rep.status = Status::step_unstable;
       return rep;
     }
-    const double c[4] = {0.0, 0.5, 0.5, 1.0};
+    const Scalar c[4] = {Scalar(0), Scalar(0.5), Scalar(0.5), Scalar(1)};
     for (int s = 0; s < 4; ++s) {
       q_stage_ = state.q;
       v_stage_ = state.v;
@@ -56,8 +59,8 @@ class RK4 {
     }
     q_new_ = state.q;
     v_new_ = state.v;
-    q_new_.noalias() += (h / 6.0) * (kq_[0] + 2.0 * kq_[1] + 2.0 * kq_[2] + kq_[3]);
-    v_new_.noalias() += (h / 6.0) * (kv_[0] + 2.0 * kv_[1] + 2.0 * kv_[2] + kv_[3]);
+    q_new_.noalias() += (h / Scalar(6)) * (kq_[0] + Scalar(2) * kq_[1] + Scalar(2) * kq_[2] + kq_[3]);
+    v_new_.noalias() += (h / Scalar(6)) * (kv_[0] + Scalar(2) * kv_[1] + Scalar(2) * kv_[2] + kv_[3]);
     system::normalize_quaternions<SceneT>(q_new_);
     if ((rep.status = finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project, opt_.projection, rep)) !=
         Status::ok)
@@ -82,12 +85,12 @@ class RK4 {
   }
 
   Options opt_;
-  double h_limit_;
+  Scalar h_limit_;
   Solver solver_;
   stabilization::ProjectionWorkspace<SceneT> projection_;
   PositionVector kq_[4], q_stage_, q_new_;
   VelocityVector kv_[4], v_stage_, v_new_;
-  Eigen::Matrix<double, SceneT::nc, 1> c_dot_ = Eigen::Matrix<double, SceneT::nc, 1>::Zero();
+  VectorN<Scalar, SceneT::nc> c_dot_ = VectorN<Scalar, SceneT::nc>::Zero();
 };
 
 }  // namespace flexcond::integrators

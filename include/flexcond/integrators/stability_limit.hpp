@@ -7,6 +7,7 @@
 // negative real axis and at least 2.616 in between (at zeta ~ 0.53). Hence per body
 // h |lambda|_max <= 2.78 for zeta <= 0.3 and <= 2.61 otherwise, with |lambda|_max = omega for
 // zeta <= 1 and omega (zeta + sqrt(zeta^2 - 1)) for overdamped modes.
+// Computed in double whatever the scene's scalar: it runs once, when an integrator is made.
 #include <algorithm>
 #include <cmath>
 #include <limits>

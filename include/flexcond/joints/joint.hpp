@@ -15,22 +15,24 @@ constexpr int joint_rows(JointKind k) {
   return k == JointKind::spherical ? 3 : k == JointKind::fixed ? 6 : 5;
 }
 
-/// A joint of kind K between side i (body BI or ground) and side j (body BJ or ground).
-template <JointKind K, int BI, int BJ>
+/// A joint of kind K between side i (body BI or ground) and side j (body BJ or ground), in the
+/// scalar S of the scene's bodies.
+template <JointKind K, int BI, int BJ, class S = double>
 struct Joint {
   static_assert(BI >= ground && BJ >= ground, "flexcond: joint body index must be >= 0 or joints::ground");
   static_assert(BI != BJ, "flexcond: a joint must connect two different sides");
   static constexpr JointKind kind = K;
   static constexpr int body_i = BI, body_j = BJ;
   static constexpr int rows = joint_rows(K);
+  using Scalar = S;
   int node_i = 0, node_j = 0;        ///< attachment node index on each body side
-  GroundAnchor<double> anchor{};     ///< world point and frame of a ground side
+  GroundAnchor<S> anchor{};          ///< world point and frame of a ground side
 };
 
-template <int BI, int BJ> using Revolute = Joint<JointKind::revolute, BI, BJ>;
-template <int BI, int BJ> using Spherical = Joint<JointKind::spherical, BI, BJ>;
-template <int BI, int BJ> using Fixed = Joint<JointKind::fixed, BI, BJ>;
-template <int BI, int BJ> using Prismatic = Joint<JointKind::prismatic, BI, BJ>;
+template <int BI, int BJ, class S = double> using Revolute = Joint<JointKind::revolute, BI, BJ, S>;
+template <int BI, int BJ, class S = double> using Spherical = Joint<JointKind::spherical, BI, BJ, S>;
+template <int BI, int BJ, class S = double> using Fixed = Joint<JointKind::fixed, BI, BJ, S>;
+template <int BI, int BJ, class S = double> using Prismatic = Joint<JointKind::prismatic, BI, BJ, S>;
 
 /// Constraint rows of one joint: value c(q), Jacobian blocks per side (c_dot = sum J v), and
 /// gamma with J v_dot = gamma (theory brief section 6).
@@ -80,9 +82,8 @@ void put_separation(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVec
 }  // namespace detail
 
 /// Evaluates a joint given two sides. A side provides point() and direction(h0) as NodeVectors.
-template <JointKind K, int BI, int BJ, class SideI, class SideJ, class B>
-void evaluate_joint(const Joint<K, BI, BJ>&, const SideI& si, const SideJ& sj, B& out) noexcept {
-  using S = double;
+template <JointKind K, int BI, int BJ, class S, class SideI, class SideJ, class B>
+void evaluate_joint(const Joint<K, BI, BJ, S>&, const SideI& si, const SideJ& sj, B& out) noexcept {
   const Vector3<S> ex = Vector3<S>::UnitX(), ey = Vector3<S>::UnitY(), ez = Vector3<S>::UnitZ();
   if constexpr (K == JointKind::spherical) {
     detail::put_point(out, 0, si.point(), sj.point());

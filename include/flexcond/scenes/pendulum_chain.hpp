@@ -3,6 +3,7 @@
 // flexible links, link 0 pinned to the ground at the origin, link k's root (node 0) pinned to
 // link k-1's tip (node 1), revolute axes along global z, gravity along -y.
 #include <boost/hana/tuple.hpp>
+#include <type_traits>
 #include <utility>
 
 #include "flexcond/effects/gravity.hpp"
@@ -12,31 +13,40 @@
 namespace flexcond::scenes {
 
 namespace detail {
-template <int NM, std::size_t... I>
-auto chain_bodies(const body::FlexibleBodyModel<NM, double>& link, std::index_sequence<I...>) {
+template <int NM, class S, std::size_t... I>
+auto chain_bodies(const body::FlexibleBodyModel<NM, S>& link, std::index_sequence<I...>) {
   return boost::hana::make_tuple(((void)I, link)...);
 }
-template <std::size_t... I>
+template <class S, std::size_t... I>
 auto chain_joints(std::index_sequence<I...>) {
-  return boost::hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}},
-                                 joints::Revolute<static_cast<int>(I), static_cast<int>(I) + 1>{1, 0, {}}...);
+  return boost::hana::make_tuple(joints::Revolute<joints::ground, 0, S>{0, 0, {}},
+                                 joints::Revolute<static_cast<int>(I), static_cast<int>(I) + 1, S>{1, 0, {}}...);
+}
+template <int N, int NM, class S>
+auto chain_scene(const body::FlexibleBodyModel<NM, S>& link, const Vector3d& gravity) {
+  return system::make_scene(chain_bodies(link, std::make_index_sequence<N>{}),
+                            chain_joints<S>(std::make_index_sequence<N - 1>{}),
+                            boost::hana::make_tuple(effects::Gravity{gravity}));
 }
 }  // namespace detail
 
-template <int N, int NM>
+/// The chain in scalar S (default double) from a link made by the set-up wing (double); for
+/// another S the link is cast once (body::cast_model) and every link is a copy of the cast model.
+template <int N, int NM, class S = double>
 auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link,
                          const Vector3d& gravity = Vector3d(0.0, -9.81, 0.0)) {
   static_assert(N >= 1, "flexcond: a chain needs at least one link");
-  return system::make_scene(detail::chain_bodies(link, std::make_index_sequence<N>{}),
-                            detail::chain_joints(std::make_index_sequence<N - 1>{}),
-                            boost::hana::make_tuple(effects::Gravity{gravity}));
+  if constexpr (std::is_same_v<S, double>)
+    return detail::chain_scene<N>(link, gravity);
+  else
+    return detail::chain_scene<N>(body::cast_model<S>(link), gravity);
 }
 
 /// Released at rest with every link along +x (the seed's initial condition).
 template <class SceneT>
-system::State<SceneT> chain_initial_state(const SceneT& scene, double length = 1.0) {
+system::State<SceneT> chain_initial_state(const SceneT& scene, typename SceneT::Scalar length = 1) {
   system::State<SceneT> s = system::initial_state(scene);
-  for (int b = 0; b < SceneT::num_bodies; ++b) s.position(b).x() = b * length;
+  for (int b = 0; b < SceneT::num_bodies; ++b) s.position(b).x() = static_cast<typename SceneT::Scalar>(b) * length;
   return s;
 }
 

@@ -17,6 +17,7 @@ namespace flexcond::solvers {
 template <class SceneT>
 class BlockCholesky {
  public:
+  using Scalar = typename SceneT::Scalar;
   static constexpr int NJ = SceneT::num_joints;
   static constexpr SchurPattern<SceneT::num_bodies, NJ> pattern =
       make_schur_pattern<SceneT::num_bodies, NJ>(SceneT::side_i, SceneT::side_j);
@@ -24,7 +25,7 @@ class BlockCholesky {
 
   /// Zero every stored block before assembly.
   void clear() noexcept {
-    for (Matrix6d& b : blocks_) b.setZero();
+    for (Matrix6<Scalar>& b : blocks_) b.setZero();
   }
 
   /// Adds X (rows of joint A x rows of joint B) into S(A, B); joints by their scene index, sharing a body.
@@ -69,7 +70,7 @@ class BlockCholesky {
   }
 
   /// Solves S x = b in place; b holds the multipliers in scene row order.
-  void solve(Eigen::Ref<Eigen::VectorXd> b) noexcept {
+  void solve(Eigen::Ref<VectorX<typename SceneT::Scalar>> b) noexcept {
     static_for<NJ>([&](auto kc) {
       constexpr int k = decltype(kc)::value, Rk = rows_at(k);
       auto y = b.template segment<Rk>(offset_at(k));
@@ -103,7 +104,7 @@ class BlockCholesky {
     return blocks_[pattern.block[I * M + K]].template topLeftCorner<rows_at(I), rows_at(K)>();
   }
 
-  std::array<Matrix6d, (pattern.num_blocks > 0 ? pattern.num_blocks : 1)> blocks_{};
+  std::array<Matrix6<Scalar>, (pattern.num_blocks > 0 ? pattern.num_blocks : 1)> blocks_{};
 };
 
 }  // namespace flexcond::solvers

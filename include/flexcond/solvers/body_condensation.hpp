@@ -16,27 +16,28 @@ template <class SceneT, int B>
 struct BodyCondensation {
   static constexpr int NM = SceneT::nm[B];
   static constexpr int R = SceneT::body_rows(B);
-  using ModalVector = Eigen::Matrix<double, NM, 1>;
-  using RowVector = Eigen::Matrix<double, R, 1>;
+  using Scalar = typename SceneT::Scalar;
+  using ModalVector = Eigen::Matrix<Scalar, NM, 1>;
+  using RowVector = Eigen::Matrix<Scalar, R, 1>;
 
   ModalVector scale = ModalVector::Ones();                           ///< S = (1 + shift)^-1/2
-  Eigen::Matrix<double, 6, NM> M_ya = Eigen::Matrix<double, 6, NM>::Zero();   ///< M_ya S
-  Eigen::Matrix<double, R, 6> Phi_y = Eigen::Matrix<double, R, 6>::Zero();    ///< joint rows on y
-  Eigen::Matrix<double, R, NM> Phi_a = Eigen::Matrix<double, R, NM>::Zero();  ///< joint rows on a, times S
-  Matrix6d condensed_mass = Matrix6d::Zero();                        ///< M_i
-  Matrix6d condensed_mass_L = Matrix6d::Identity();                  ///< its Cholesky factor (lower)
-  Eigen::Matrix<double, R, 6> Phi_bar = Eigen::Matrix<double, R, 6>::Zero();
+  Eigen::Matrix<Scalar, 6, NM> M_ya = Eigen::Matrix<Scalar, 6, NM>::Zero();   ///< M_ya S
+  Eigen::Matrix<Scalar, R, 6> Phi_y = Eigen::Matrix<Scalar, R, 6>::Zero();    ///< joint rows on y
+  Eigen::Matrix<Scalar, R, NM> Phi_a = Eigen::Matrix<Scalar, R, NM>::Zero();  ///< joint rows on a, times S
+  Matrix6<Scalar> condensed_mass = Matrix6<Scalar>::Zero();                        ///< M_i
+  Matrix6<Scalar> condensed_mass_L = Matrix6<Scalar>::Identity();                  ///< its Cholesky factor (lower)
+  Eigen::Matrix<Scalar, R, 6> Phi_bar = Eigen::Matrix<Scalar, R, 6>::Zero();
   /// Y = L_i^-1 Phi_bar^T with M_i = L_i L_i^T, so Phi_bar M_i^-1 Phi_bar^T = Y^T Y.
-  Eigen::Matrix<double, 6, R> Y = Eigen::Matrix<double, 6, R>::Zero();
-  Eigen::Matrix<double, R, R> N_bar = Eigen::Matrix<double, R, R>::Zero();           ///< Phi_a_s Phi_a_s^T
-  Eigen::Matrix<double, R, R> local_schur = Eigen::Matrix<double, R, R>::Zero();     ///< Y^T Y + N_bar
+  Eigen::Matrix<Scalar, 6, R> Y = Eigen::Matrix<Scalar, 6, R>::Zero();
+  Eigen::Matrix<Scalar, R, R> N_bar = Eigen::Matrix<Scalar, R, R>::Zero();           ///< Phi_a_s Phi_a_s^T
+  Eigen::Matrix<Scalar, R, R> local_schur = Eigen::Matrix<Scalar, R, R>::Zero();     ///< Y^T Y + N_bar
   // Substitution scratch.
-  Vector6d f = Vector6d::Zero();            ///< f_i
-  Vector6d g = Vector6d::Zero();            ///< L_i^-1 f_i
+  Vector6<Scalar> f = Vector6<Scalar>::Zero();            ///< f_i
+  Vector6<Scalar> g = Vector6<Scalar>::Zero();            ///< L_i^-1 f_i
   ModalVector f_a = ModalVector::Zero();    ///< S r_a
   RowVector rhs = RowVector::Zero();        ///< Y^T L_i^-1 f_i + Phi_a_s S r_a = Phi_bar M_i^-1 f_i + ...
   RowVector lambda = RowVector::Zero();     ///< multipliers of the attached rows
-  Vector6d alpha = Vector6d::Zero();        ///< [r_ddot; omega_dot']
+  Vector6<Scalar> alpha = Vector6<Scalar>::Zero();        ///< [r_ddot; omega_dot']
 };
 
 template <class SceneT, class Idx>
@@ -78,7 +79,7 @@ Status condense_body(const system::SceneData<SceneT>& data, BodyCondensation<Sce
   });
   if constexpr (NM > 0) {
     if (shift) {
-      c.scale = (1.0 + shift->template segment<NM>(SceneT::v_offset(B) + 6).array()).rsqrt().matrix();
+      c.scale = (typename SceneT::Scalar(1) + shift->template segment<NM>(SceneT::v_offset(B) + 6).array()).rsqrt().matrix();
       c.M_ya = d.M_ya * c.scale.asDiagonal();
       c.Phi_a = c.Phi_a * c.scale.asDiagonal();
     } else {
@@ -105,7 +106,7 @@ Status condense_body(const system::SceneData<SceneT>& data, BodyCondensation<Sce
 
 /// Right-hand side of body B: f_i and S r_a from rhs_v (v layout).
 template <class SceneT, int B>
-void condense_rhs(BodyCondensation<SceneT, B>& c, const Eigen::Ref<const Eigen::VectorXd>& rhs_v) noexcept {
+void condense_rhs(BodyCondensation<SceneT, B>& c, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_v) noexcept {
   constexpr int NM = SceneT::nm[B], o = SceneT::v_offset(B);
   c.f_a = c.scale.cwiseProduct(rhs_v.template segment<NM>(o + 6));
   c.f = rhs_v.template segment<6>(o);
@@ -114,10 +115,10 @@ void condense_rhs(BodyCondensation<SceneT, B>& c, const Eigen::Ref<const Eigen::
 
 /// Eq. 2 for body B given c.alpha and c.lambda: writes [alpha; a_ddot] into x (v layout).
 template <class SceneT, int B>
-void modal_recovery(const BodyCondensation<SceneT, B>& c, Eigen::Ref<Eigen::VectorXd> x) noexcept {
+void modal_recovery(const BodyCondensation<SceneT, B>& c, Eigen::Ref<VectorX<typename SceneT::Scalar>> x) noexcept {
   constexpr int NM = SceneT::nm[B], o = SceneT::v_offset(B);
   x.template segment<6>(o) = c.alpha;
-  Eigen::Matrix<double, NM, 1> t = c.f_a;
+  VectorN<typename SceneT::Scalar, NM> t = c.f_a;
   t.noalias() -= c.M_ya.transpose().lazyProduct(c.alpha);
   t.noalias() -= c.Phi_a.transpose().lazyProduct(c.lambda);
   x.template segment<NM>(o + 6) = c.scale.cwiseProduct(t);
@@ -125,7 +126,7 @@ void modal_recovery(const BodyCondensation<SceneT, B>& c, Eigen::Ref<Eigen::Vect
 
 /// Copies body B's share of the multipliers (scene row order) into c.lambda.
 template <class SceneT, int B>
-void gather_multipliers(BodyCondensation<SceneT, B>& c, const Eigen::Ref<const Eigen::VectorXd>& lambda) noexcept {
+void gather_multipliers(BodyCondensation<SceneT, B>& c, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& lambda) noexcept {
   for_each_attached<SceneT, B>([&](auto jc, auto lc, auto) {
     constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
     c.lambda.template segment<R>(decltype(lc)::value) = lambda.template segment<R>(SceneT::row_offset(j));

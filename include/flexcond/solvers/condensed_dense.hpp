@@ -14,9 +14,10 @@ template <class SceneT>
 class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
  public:
   static constexpr const char* name = "condensed_dense";
+  using Scalar = typename SceneT::Scalar;
   static constexpr int N = SceneT::num_bodies, nc = SceneT::nc, n = 6 * N + nc;
   explicit CondensedDense(const SceneT&)
-      : matrix_(Eigen::MatrixXd::Zero(n, n)), rhs_(Eigen::VectorXd::Zero(n)), solution_(Eigen::VectorXd::Zero(n)),
+      : matrix_(MatrixX<Scalar>::Zero(n, n)), rhs_(VectorX<Scalar>::Zero(n)), solution_(VectorX<Scalar>::Zero(n)),
         lu_(n) {}
 
   Status factor(const SceneT&, const system::SceneData<SceneT>& data,
@@ -45,9 +46,9 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
     return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;
   }
 
-  Status substitute(const SceneT&, const Eigen::Ref<const Eigen::VectorXd>& rhs_v,
-                    const Eigen::Ref<const Eigen::VectorXd>& rhs_c, Eigen::Ref<Eigen::VectorXd> x,
-                    Eigen::Ref<Eigen::VectorXd> lambda) noexcept {
+  Status substitute(const SceneT&, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_v,
+                    const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_c, Eigen::Ref<VectorX<typename SceneT::Scalar>> x,
+                    Eigen::Ref<VectorX<typename SceneT::Scalar>> lambda) noexcept {
     rhs_.template tail<nc>() = rhs_c;
     static_for<N>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
@@ -75,9 +76,9 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
 
  private:
   BodyCondensationTuple<SceneT> bodies_;
-  Eigen::MatrixXd matrix_;  // 6N + nc: dense by design, allocated once here
-  Eigen::VectorXd rhs_, solution_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  MatrixX<Scalar> matrix_;  // 6N + nc: dense by design, allocated once here
+  VectorX<Scalar> rhs_, solution_;
+  Eigen::PartialPivLU<MatrixX<Scalar>> lu_;
 };
 
 }  // namespace flexcond::solvers

@@ -38,9 +38,9 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
     return Status::ok;
   }
 
-  Status substitute(const SceneT&, const Eigen::Ref<const Eigen::VectorXd>& rhs_v,
-                    const Eigen::Ref<const Eigen::VectorXd>& rhs_c, Eigen::Ref<Eigen::VectorXd> x,
-                    Eigen::Ref<Eigen::VectorXd> lambda) noexcept {
+  Status substitute(const SceneT&, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_v,
+                    const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_c, Eigen::Ref<VectorX<typename SceneT::Scalar>> x,
+                    Eigen::Ref<VectorX<typename SceneT::Scalar>> lambda) noexcept {
     lambda = -rhs_c;
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value;

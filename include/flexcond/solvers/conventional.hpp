@@ -13,9 +13,10 @@ template <class SceneT>
 class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
  public:
   static constexpr const char* name = "conventional";
+  using Scalar = typename SceneT::Scalar;
   static constexpr int nv = SceneT::nv, nc = SceneT::nc, n = nv + nc;
   explicit Conventional(const SceneT&)
-      : matrix_(Eigen::MatrixXd::Zero(n, n)), rhs_(Eigen::VectorXd::Zero(n)), solution_(Eigen::VectorXd::Zero(n)),
+      : matrix_(MatrixX<Scalar>::Zero(n, n)), rhs_(VectorX<Scalar>::Zero(n)), solution_(VectorX<Scalar>::Zero(n)),
         lu_(n) {}
 
   Status factor(const SceneT&, const system::SceneData<SceneT>& data,
@@ -44,9 +45,9 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
     return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;
   }
 
-  Status substitute(const SceneT&, const Eigen::Ref<const Eigen::VectorXd>& rhs_v,
-                    const Eigen::Ref<const Eigen::VectorXd>& rhs_c, Eigen::Ref<Eigen::VectorXd> x,
-                    Eigen::Ref<Eigen::VectorXd> lambda) noexcept {
+  Status substitute(const SceneT&, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_v,
+                    const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_c, Eigen::Ref<VectorX<typename SceneT::Scalar>> x,
+                    Eigen::Ref<VectorX<typename SceneT::Scalar>> lambda) noexcept {
     rhs_.template head<nv>() = rhs_v;
     rhs_.template tail<nc>() = rhs_c;
     solution_.noalias() = lu_.solve(rhs_);
@@ -57,9 +58,9 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
   }
 
  private:
-  Eigen::MatrixXd matrix_;  // dense by design (the baseline), allocated once here
-  Eigen::VectorXd rhs_, solution_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  MatrixX<Scalar> matrix_;  // dense by design (the baseline), allocated once here
+  VectorX<Scalar> rhs_, solution_;
+  Eigen::PartialPivLU<MatrixX<Scalar>> lu_;
 };
 
 }  // namespace flexcond::solvers

@@ -2,13 +2,17 @@
 // Regularity test of a dense LU factorisation, shared by the two dense solvers.
 #include <Eigen/LU>
 
+#include "flexcond/solvers/small_cholesky.hpp"
+
 namespace flexcond::solvers::detail {
 
-/// Smallest LU pivot relative to the largest: below ~eps the system is numerically singular.
-inline bool lu_is_regular(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) noexcept {
-  const double dmax = lu.matrixLU().diagonal().cwiseAbs().maxCoeff();
-  const double dmin = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
-  return dmax > 0.0 && dmin > 1e-14 * dmax;
+/// Smallest LU pivot relative to the largest: below ~eps the system is numerically singular
+/// (the same relative tolerance as the block Cholesky pivots).
+template <class S>
+bool lu_is_regular(const Eigen::PartialPivLU<MatrixX<S>>& lu) noexcept {
+  const S dmax = lu.matrixLU().diagonal().cwiseAbs().maxCoeff();
+  const S dmin = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
+  return dmax > S(0) && dmin > relative_pivot_tolerance<S> * dmax;
 }
 
 }  // namespace flexcond::solvers::detail

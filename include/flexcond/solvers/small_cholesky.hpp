@@ -4,24 +4,36 @@
 // (triangular_solve_matrix) that it picks for matrix right-hand sides.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+
+#include "flexcond/core/types.hpp"
 
 namespace flexcond::solvers {
 
 namespace detail {
+template <class Blk>
+using ScalarOf = typename std::decay_t<Blk>::Scalar;
+
+/// Smallest accepted pivot relative to the largest diagonal entry: 1e-14 in double (~45 eps);
+/// in float 1e-14 is far below the rounding of the pivots themselves, so there it is 32 eps.
+template <class S>
+inline constexpr S relative_pivot_tolerance = tolerance_for<S>(1e-14, 32.0);
+
 /// In-place lower Cholesky of a fixed R x R block. False when a pivot is not positive relative to
 /// the block's scale (near-dependent rows leave a tiny positive pivot: rejected as singular).
 template <int R, class Blk>
 bool cholesky_in_place(Blk&& A) noexcept {
-  double dmax = 0.0;
-  for (int j = 0; j < R; ++j) dmax = std::max(dmax, std::abs(A(j, j)));
+  using S = ScalarOf<Blk>;
+  S dmax = S(0);
+  for (int j = 0; j < R; ++j) dmax = std::max(dmax, S(std::abs(A(j, j))));
   for (int j = 0; j < R; ++j) {
-    double d = A(j, j);
+    S d = A(j, j);
     for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    if (!(d > 1e-14 * dmax)) return false;
-    const double l = std::sqrt(d);
+    if (!(d > relative_pivot_tolerance<S> * dmax)) return false;
+    const S l = std::sqrt(d);
     A(j, j) = l;
     for (int i = j + 1; i < R; ++i) {
-      double s = A(i, j);
+      S s = A(i, j);
       for (int k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
       A(i, j) = s / l;
     }
@@ -32,7 +44,7 @@ bool cholesky_in_place(Blk&& A) noexcept {
 template <int R, class Blk, class Vec>
 void forward_substitute(const Blk& L, Vec&& y) noexcept {
   for (int i = 0; i < R; ++i) {
-    double s = y[i];
+    ScalarOf<Vec> s = y[i];
     for (int k = 0; k < i; ++k) s -= L(i, k) * y[k];
     y[i] = s / L(i, i);
   }
@@ -41,7 +53,7 @@ void forward_substitute(const Blk& L, Vec&& y) noexcept {
 template <int R, class Blk, class Vec>
 void backward_substitute(const Blk& L, Vec&& x) noexcept {
   for (int i = R - 1; i >= 0; --i) {
-    double s = x[i];
+    ScalarOf<Vec> s = x[i];
     for (int k = i + 1; k < R; ++k) s -= L(k, i) * x[k];
     x[i] = s / L(i, i);
   }
@@ -51,7 +63,7 @@ template <int C, int R, class Blk, class X>
 void solve_right_transpose(const Blk& L, X&& x) noexcept {
   for (int r = 0; r < C; ++r)
     for (int i = 0; i < R; ++i) {
-      double s = x(r, i);
+      ScalarOf<X> s = x(r, i);
       for (int k = 0; k < i; ++k) s -= L(i, k) * x(r, k);
       x(r, i) = s / L(i, i);
     }

@@ -17,11 +17,11 @@
 namespace flexcond::solvers {
 
 template <class SceneT>
-using ShiftVector = Eigen::Matrix<double, SceneT::nv, 1>;
+using ShiftVector = VectorN<typename SceneT::Scalar, SceneT::nv>;
 
 /// Generalized forces of the last evaluation in v layout: per body [f_y; f_a].
 template <class SceneT>
-void gather_forces(const system::SceneData<SceneT>& data, Eigen::Ref<Eigen::VectorXd> f) noexcept {
+void gather_forces(const system::SceneData<SceneT>& data, Eigen::Ref<VectorX<typename SceneT::Scalar>> f) noexcept {
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, o = SceneT::v_offset(b);
     const auto& d = system::hana::at_c<b>(data.bodies);
@@ -34,6 +34,7 @@ void gather_forces(const system::SceneData<SceneT>& data, Eigen::Ref<Eigen::Vect
 template <class SceneT, class Derived>
 class SolverBase {
  public:
+  using Scalar = typename SceneT::Scalar;
   Status solve(const SceneT& scene, system::SceneData<SceneT>& data) noexcept {
     Derived& self = static_cast<Derived&>(*this);
     if (const Status s = self.factor(scene, data); s != Status::ok) return s;

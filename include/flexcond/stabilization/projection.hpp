@@ -14,19 +14,28 @@
 
 namespace flexcond::stabilization {
 
-struct ProjectionOptions {
-  double tolerance = 1e-12;      ///< max |c| (m or rad-equivalent) to stop position iterations
-  double max_violation = 1e-8;   ///< above this after max_iterations the projection fails
+/// In the scene's scalar S; ProjectionOptions is the double one. The double defaults (1e-12 and
+/// 1e-8) lie far below what float resolves: positions of a ten-metre chain round at 2^-20 ~ 1e-6 m
+/// there, so c(q) cannot get below that (measured: max |c| = 9.5e-7 m after the float ten-link
+/// pendulum's projections, tests/system/test_float_scene.cpp). The defaults are therefore at
+/// least 32 and 1000 float epsilons (3.8e-6 and 1.2e-4) in float, and exactly 1e-12 and 1e-8 in
+/// double.
+template <class S>
+struct BasicProjectionOptions {
+  S tolerance = tolerance_for<S>(1e-12, 32.0);       ///< max |c| (m or rad-equivalent) to stop position iterations
+  S max_violation = tolerance_for<S>(1e-8, 1000.0);  ///< above this after max_iterations the projection fails
   int max_iterations = 4;
 };
+using ProjectionOptions = BasicProjectionOptions<double>;
 
 /// Scratch of a projection: zero forces, the increment, the multipliers (all in v / c layout).
 template <class SceneT>
 struct ProjectionWorkspace {
-  Eigen::Matrix<double, SceneT::nv, 1> zero_v = Eigen::Matrix<double, SceneT::nv, 1>::Zero(),
-                                       delta = Eigen::Matrix<double, SceneT::nv, 1>::Zero();
-  Eigen::Matrix<double, SceneT::nc, 1> rhs_c = Eigen::Matrix<double, SceneT::nc, 1>::Zero(),
-                                       mu = Eigen::Matrix<double, SceneT::nc, 1>::Zero();
+  using Scalar = typename SceneT::Scalar;
+  using VelocityVector = VectorN<Scalar, SceneT::nv>;
+  using ConstraintVector = VectorN<Scalar, SceneT::nc>;
+  VelocityVector zero_v = VelocityVector::Zero(), delta = VelocityVector::Zero();
+  ConstraintVector rhs_c = ConstraintVector::Zero(), mu = ConstraintVector::Zero();
   int evaluations = 0, factorizations = 0;  ///< of the last project() call
 };
 
@@ -35,11 +44,11 @@ struct ProjectionWorkspace {
 /// `violation`. data holds the full evaluation of the projected (q, v) afterwards.
 template <class SceneT, class Solver>
 Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, ProjectionWorkspace<SceneT>& ws,
-               Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v, double& violation,
-               const ProjectionOptions& opt = {}) noexcept {
+               Eigen::Ref<VectorX<typename SceneT::Scalar>> q, Eigen::Ref<VectorX<typename SceneT::Scalar>> v, typename SceneT::Scalar& violation,
+               const BasicProjectionOptions<typename SceneT::Scalar>& opt = {}) noexcept {
   ws.evaluations = ws.factorizations = 0;
   if constexpr (SceneT::nc == 0) {
-    violation = 0.0;
+    violation = 0;
     return Status::ok;
   } else {
     for (int it = 0; it <= opt.max_iterations; ++it) {

@@ -6,18 +6,21 @@
 
 namespace flexcond::system {
 
-struct Energy {
-  double kinetic = 0.0, strain = 0.0, potential = 0.0;
-  double total() const noexcept { return kinetic + strain + potential; }
+/// In the scene's scalar S; Energy is the double one.
+template <class S>
+struct BasicEnergy {
+  S kinetic = S(0), strain = S(0), potential = S(0);
+  S total() const noexcept { return kinetic + strain + potential; }
 };
+using Energy = BasicEnergy<double>;
 
 template <class E, class M, class D>
 concept HasPotential = requires(const E& e, const M& m, const D& d) { e.potential(m, d); };
 
 template <class SceneT>
-Energy energy(const SceneT& scene, const SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-              const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
-  Energy e;
+BasicEnergy<typename SceneT::Scalar> energy(const SceneT& scene, const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
+                                            const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
+  BasicEnergy<typename SceneT::Scalar> e;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];
     const auto& m = hana::at_c<b>(scene.bodies);
@@ -35,16 +38,17 @@ Energy energy(const SceneT& scene, const SceneData<SceneT>& data, const Eigen::R
 
 /// Linear momentum P and angular momentum L about the global origin.
 template <class SceneT>
-void momentum(const SceneT& scene, const SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& v,
-              Vector3d& P, Vector3d& L) noexcept {
+void momentum(const SceneT& scene, const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
+              Vector3<typename SceneT::Scalar>& P, Vector3<typename SceneT::Scalar>& L) noexcept {
+  using S = typename SceneT::Scalar;
   P.setZero();
   L.setZero();
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];
     const auto& d = hana::at_c<b>(data.bodies);
-    const Eigen::Matrix<double, 6 + NM, 1> vb = v.template segment<6 + NM>(SceneT::v_offset(b));
+    const VectorN<S, 6 + NM> vb = v.template segment<6 + NM>(SceneT::v_offset(b));
     // Generalized momentum M v: the first three rows are A p_u (global), the next three p_w (body).
-    Vector6d p = d.M_yy * vb.template head<6>();
+    Vector6<S> p = d.M_yy * vb.template head<6>();
     p.noalias() += d.M_ya * vb.template tail<NM>();
     P += p.template head<3>();
     L += d.r.cross(p.template head<3>()) + d.A * p.template tail<3>();

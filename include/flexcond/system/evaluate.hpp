@@ -23,10 +23,10 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
     auto side = [&](auto bc, int node) {
       constexpr int b = decltype(bc)::value;
       if constexpr (b < 0) {
-        return joints::GroundSide<double>{joint.anchor};
+        return joints::GroundSide<typename SceneT::Scalar>{joint.anchor};
       } else {
         const auto& model = hana::at_c<b>(scene.bodies);
-        return joints::BodySide<SceneT::nm[b], double>{model.nodes[node], hana::at_c<b>(data.bodies)};
+        return joints::BodySide<SceneT::nm[b], typename SceneT::Scalar>{model.nodes[node], hana::at_c<b>(data.bodies)};
       }
     };
     joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
@@ -38,8 +38,8 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
 }  // namespace detail
 
 template <class SceneT>
-Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
+                const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
   if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value;
@@ -57,8 +57,8 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
 }
 
 template <class SceneT>
-Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                           const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
+                           const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
   if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];

@@ -28,8 +28,8 @@ void for_each_joint_side(const SceneData<SceneT>& data, F&& f) noexcept {
 
 /// c_dot = Phi_q v for the rows evaluated last.
 template <class SceneT>
-void constraint_rate(const SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& v,
-                     Eigen::Ref<Eigen::VectorXd> c_dot) noexcept {
+void constraint_rate(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
+                     Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot) noexcept {
   c_dot.setZero();
   detail::for_each_joint_side(data, [&](auto rc, auto gc, const auto& Jy, const auto& Ja, auto oc, auto nmc) {
     constexpr int R = decltype(rc)::value, g = decltype(gc)::value, o = decltype(oc)::value, NM = decltype(nmc)::value;
@@ -40,14 +40,15 @@ void constraint_rate(const SceneData<SceneT>& data, const Eigen::Ref<const Eigen
 
 /// r_v = f - M x - Phi_q^T lambda and r_c = gamma - Phi_q x at the state evaluated last.
 template <class SceneT>
-void dynamic_residual(const SceneData<SceneT>& data, const Eigen::Ref<const Eigen::VectorXd>& x,
-                      const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::Ref<Eigen::VectorXd> r_v,
-                      Eigen::Ref<Eigen::VectorXd> r_c) noexcept {
+void dynamic_residual(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& x,
+                      const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& lambda, Eigen::Ref<VectorX<typename SceneT::Scalar>> r_v,
+                      Eigen::Ref<VectorX<typename SceneT::Scalar>> r_c) noexcept {
+  using S = typename SceneT::Scalar;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b);
     const auto& d = hana::at_c<b>(data.bodies);
-    const Vector6d y = x.template segment<6>(o);
-    const Eigen::Matrix<double, NM, 1> a = x.template segment<NM>(o + 6);
+    const Vector6<S> y = x.template segment<6>(o);
+    const VectorN<S, NM> a = x.template segment<NM>(o + 6);
     r_v.template segment<6>(o) = d.f_y;
     r_v.template segment<6>(o).noalias() -= d.M_yy * y;
     r_v.template segment<6>(o).noalias() -= d.M_ya * a;
@@ -57,7 +58,7 @@ void dynamic_residual(const SceneData<SceneT>& data, const Eigen::Ref<const Eige
   r_c = data.gamma;
   detail::for_each_joint_side(data, [&](auto rc, auto gc, const auto& Jy, const auto& Ja, auto oc, auto nmc) {
     constexpr int R = decltype(rc)::value, g = decltype(gc)::value, o = decltype(oc)::value, NM = decltype(nmc)::value;
-    const Eigen::Matrix<double, R, 1> l = lambda.template segment<R>(g);
+    const VectorN<S, R> l = lambda.template segment<R>(g);
     r_c.template segment<R>(g).noalias() -= Jy * x.template segment<6>(o);
     r_c.template segment<R>(g).noalias() -= Ja * x.template segment<NM>(o + 6);
     r_v.template segment<6>(o).noalias() -= Jy.transpose() * l;

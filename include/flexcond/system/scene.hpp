@@ -4,6 +4,8 @@
 #include <array>
 #include <boost/hana/tuple.hpp>
 #include <cstdio>
+#include <tuple>
+#include <type_traits>
 
 #include "flexcond/body/flexible_body_model.hpp"
 #include "flexcond/core/setup_error.hpp"
@@ -26,6 +28,13 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   static_assert(((J::body_i < num_bodies) && ...), "flexcond: a joint's body_i names a body the scene does not have");
   static_assert(((J::body_j < num_bodies) && ...), "flexcond: a joint's body_j names a body the scene does not have");
   static_assert(((J::rows <= 6) && ...), "flexcond: joint blocks are at most 6 rows (solvers::BlockCholesky::Block)");
+  /// The scene's scalar, that of its bodies: every run-time type of the step (state, scene data,
+  /// solver and integrator workspaces) uses it. The set-up wing stays double (body::cast_model).
+  using Scalar = typename std::tuple_element_t<0, std::tuple<B..., body::FlexibleBodyModel<0>>>::Scalar;
+  static_assert((std::is_same_v<typename B::Scalar, Scalar> && ...),
+                "flexcond: all bodies of a scene must share one scalar type");
+  static_assert((std::is_same_v<typename J::Scalar, Scalar> && ...),
+                "flexcond: every joint must use the scalar of the scene's bodies (Joint<K, BI, BJ, S>)");
 
   static constexpr std::array<int, num_bodies> nm{B::nm...};
   static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> rows{J::rows...};

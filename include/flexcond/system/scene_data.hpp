@@ -18,11 +18,12 @@ struct SceneData<Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>>>
   using SceneT = Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>>;
   static constexpr int N = SceneT::num_bodies, NJ = SceneT::num_joints;
   static constexpr int nv = SceneT::nv, nc = SceneT::nc;
-  using ConstraintVector = Eigen::Matrix<double, nc, 1>;
-  using VelocityVector = Eigen::Matrix<double, nv, 1>;
+  using Scalar = typename SceneT::Scalar;
+  using ConstraintVector = VectorN<Scalar, nc>;
+  using VelocityVector = VectorN<Scalar, nv>;
 
-  hana::tuple<body::FlexibleBodyData<B::nm, double>...> bodies;
-  hana::tuple<joints::JointBlocks<J::rows, SceneT::nm_of(J::body_i), SceneT::nm_of(J::body_j)>...> joints;
+  hana::tuple<body::FlexibleBodyData<B::nm, Scalar>...> bodies;
+  hana::tuple<joints::JointBlocks<J::rows, SceneT::nm_of(J::body_i), SceneT::nm_of(J::body_j), Scalar>...> joints;
 
   ConstraintVector value = ConstraintVector::Zero();   ///< c(q)
   ConstraintVector gamma = ConstraintVector::Zero();   ///< Phi_q v_dot = gamma

@@ -11,23 +11,25 @@ namespace flexcond::system {
 template <class SceneT>
 struct State {
   using Scene = SceneT;
-  using Scalar = double;
-  using PositionVector = Eigen::Matrix<double, SceneT::nq, 1>;
-  using VelocityVector = Eigen::Matrix<double, SceneT::nv, 1>;
-  template <int B> using ModalVector = Eigen::Matrix<double, SceneT::nm[B], 1>;
+  using Scalar = typename SceneT::Scalar;
+  using PositionVector = VectorN<Scalar, SceneT::nq>;
+  using VelocityVector = VectorN<Scalar, SceneT::nv>;
+  template <int B> using ModalVector = VectorN<Scalar, SceneT::nm[B]>;
 
-  double t = 0.0;
+  /// Time in the scene's scalar too: the integrators advance it by their step h, which they take in
+  /// that scalar (in float it resolves t to 6e-8 t, ~1e-6 s after 10 s).
+  Scalar t = Scalar(0);
   PositionVector q = PositionVector::Zero();
   VelocityVector v = VelocityVector::Zero();
 
   // Body b's parts of q and v (fixed-size segments).
   auto position(int b) noexcept { return q.template segment<3>(SceneT::q_offset(b)); }
   auto position(int b) const noexcept { return q.template segment<3>(SceneT::q_offset(b)); }
-  Quaternion<double> rotation(int b) const noexcept {
+  Quaternion<Scalar> rotation(int b) const noexcept {
     const int o = SceneT::q_offset(b) + 3;
-    return Quaternion<double>(q[o], q[o + 1], q[o + 2], q[o + 3]);
+    return Quaternion<Scalar>(q[o], q[o + 1], q[o + 2], q[o + 3]);
   }
-  void set_rotation(int b, const Quaternion<double>& p) noexcept {
+  void set_rotation(int b, const Quaternion<Scalar>& p) noexcept {
     const int o = SceneT::q_offset(b) + 3;
     q[o] = p.w();
     q.template segment<3>(o + 1) = p.vec();
@@ -48,21 +50,23 @@ struct State {
 template <class SceneT>
 State<SceneT> initial_state(const SceneT&) {
   State<SceneT> s;
-  for (int b = 0; b < SceneT::num_bodies; ++b) s.set_rotation(b, Quaternion<double>::Identity());
+  for (int b = 0; b < SceneT::num_bodies; ++b) s.set_rotation(b, Quaternion<typename SceneT::Scalar>::Identity());
   return s;
 }
 
 template <class SceneT>
-void position_rate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
-                   Eigen::Ref<Eigen::VectorXd> q_dot) noexcept {
+void position_rate(const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
+                   const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
+                   Eigen::Ref<VectorX<typename SceneT::Scalar>> q_dot) noexcept {
+  using S = typename SceneT::Scalar;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
     q_dot.template segment<3>(oq) = v.template segment<3>(ov);
-    const Eigen::Quaterniond p(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]);
-    const Eigen::Quaterniond w(0.0, v[ov + 3], v[ov + 4], v[ov + 5]);
-    const Eigen::Quaterniond pd = p * w;
-    q_dot[oq + 3] = 0.5 * pd.w();
-    q_dot.template segment<3>(oq + 4) = 0.5 * pd.vec();
+    const Quaternion<S> p(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]);
+    const Quaternion<S> w(S(0), v[ov + 3], v[ov + 4], v[ov + 5]);
+    const Quaternion<S> pd = p * w;
+    q_dot[oq + 3] = S(0.5) * pd.w();
+    q_dot.template segment<3>(oq + 4) = S(0.5) * pd.vec();
     q_dot.template segment<nm>(oq + 7) = v.template segment<nm>(ov + 6);
   });
 }
@@ -70,16 +74,18 @@ void position_rate(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<
 /// q <- q (+) delta with delta = [delta r; delta pi' (body frame); delta a] per body.
 /// A non-finite rotation increment makes the quaternion non-finite (never silently the identity).
 template <class SceneT>
-void retract(Eigen::Ref<Eigen::VectorXd> q, const Eigen::Ref<const Eigen::VectorXd>& delta) noexcept {
+void retract(Eigen::Ref<VectorX<typename SceneT::Scalar>> q,
+             const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& delta) noexcept {
+  using S = typename SceneT::Scalar;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
     q.template segment<3>(oq) += delta.template segment<3>(ov);
-    const Eigen::Vector3d dpi = delta.template segment<3>(ov + 3);
-    const double angle = dpi.norm();
-    Eigen::Quaterniond dq = Eigen::Quaterniond::Identity();
-    if (angle > 0.0) dq = Eigen::Quaterniond(Eigen::AngleAxisd(angle, dpi / angle));
-    else if (!(angle == 0.0)) dq.coeffs().setConstant(angle);  // NaN stays NaN
-    const Eigen::Quaterniond p = (Eigen::Quaterniond(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]) * dq).normalized();
+    const Vector3<S> dpi = delta.template segment<3>(ov + 3);
+    const S angle = dpi.norm();
+    Quaternion<S> dq = Quaternion<S>::Identity();
+    if (angle > S(0)) dq = Quaternion<S>(AngleAxis<S>(angle, dpi / angle));
+    else if (!(angle == S(0))) dq.coeffs().setConstant(angle);  // NaN stays NaN
+    const Quaternion<S> p = (Quaternion<S>(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]) * dq).normalized();
     q[oq + 3] = p.w();
     q.template segment<3>(oq + 4) = p.vec();
     q.template segment<nm>(oq + 7) += delta.template segment<nm>(ov + 6);
@@ -88,7 +94,7 @@ void retract(Eigen::Ref<Eigen::VectorXd> q, const Eigen::Ref<const Eigen::Vector
 
 /// Unit quaternions again after an update that does not preserve the norm.
 template <class SceneT>
-void normalize_quaternions(Eigen::Ref<Eigen::VectorXd> q) noexcept {
+void normalize_quaternions(Eigen::Ref<VectorX<typename SceneT::Scalar>> q) noexcept {
   static_for<SceneT::num_bodies>(
       [&](auto bc) { q.template segment<4>(SceneT::q_offset(decltype(bc)::value) + 3).normalize(); });
 }
