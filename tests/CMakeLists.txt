@@ -40,6 +40,8 @@ target_compile_options(test_no_allocation PRIVATE -Wno-mismatched-new-delete)
 flexcond_dynamics_test(test_joint_jacobians joints/test_joint_jacobians.cpp)
 # Guards for the speed redesign: momentum, signed energy, solver trajectories, tip regression.
 flexcond_dynamics_test(test_redesign_guards system/test_redesign_guards.cpp)
+# A float scene through the whole step, against the same runs in double.
+flexcond_dynamics_test(test_float_scene system/test_float_scene.cpp)
 # Malloc-level allocation count (operator new and malloc/calloc/realloc/aligned allocations),
 # with NDEBUG so Eigen's own malloc assertion is off and only the counters decide.
 flexcond_dynamics_test(test_no_allocation_ndebug system/test_no_allocation_ndebug.cpp)

@@ -1,0 +1,130 @@
+// A float scene through the whole step: the ten-link pendulum (default link, 8 modes) cast from
+// the double set-up wing, run 0.2 s with RK4 and with generalized-alpha, against the same runs in
+// double. Every run-time type is float (checked at compile time); the accuracy of float as such
+// is not the subject here, only that the scalar flows through and the result is float-close.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+#include <type_traits>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/scenes/default_link.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/solvers/condensed.hpp"
+
+using namespace flexcond;
+
+namespace {
+
+// Bounds on |tip(float) - tip(double)| after 0.2 s. Measured: 5.3e-7 m (RK4, h = 2e-4) and
+// 8.2e-7 m (generalized-alpha, h = 1e-3), i.e. below one float ulp of the tip's x ~ 10 m
+// (2^-20 = 9.5e-7 m): what is left is the rounding of the positions and the float projection
+// tolerance (3.8e-6 m on |c|). The bounds are about five times the measured values (2.6 and 4.1
+// float ulps at 10 m), so a float path that lost precision somewhere (a double constant rounded
+// twice, a tolerance never met) fails while rounding noise does not.
+constexpr double rk4_bound = 2.5e-6, ga_bound = 4e-6;
+
+using FloatChain = decltype(scenes::make_pendulum_chain<10, 8, float>(scenes::default_link<8>()));
+using DoubleChain = decltype(scenes::make_pendulum_chain<10, 8>(scenes::default_link<8>()));
+
+static_assert(std::is_same_v<FloatChain::Scalar, float> && std::is_same_v<DoubleChain::Scalar, double>);
+static_assert(std::is_same_v<system::State<FloatChain>::PositionVector::Scalar, float>);
+static_assert(std::is_same_v<decltype(system::State<FloatChain>::t), float>);
+static_assert(std::is_same_v<system::SceneData<FloatChain>::ConstraintVector::Scalar, float>);
+using FloatData = system::SceneData<FloatChain>;
+static_assert(std::is_same_v<decltype(boost::hana::at_c<8>(std::declval<FloatData>().joints).Jy_i)::Scalar, float>);
+static_assert(std::is_same_v<decltype(boost::hana::at_c<9>(std::declval<FloatData>().bodies).M_yy)::Scalar, float>);
+static_assert(std::is_same_v<integrators::DefaultSolver<FloatChain>::Scalar, float>);
+static_assert(std::is_same_v<solvers::CondensedDense<FloatChain>::Scalar, float>);
+static_assert(std::is_same_v<solvers::Conventional<FloatChain>::Scalar, float>);
+static_assert(std::is_same_v<integrators::RK4<FloatChain>::Report, integrators::BasicStepReport<float>>);
+static_assert(std::is_same_v<integrators::GeneralizedAlpha<FloatChain>::Report, integrators::BasicStepReport<float>>);
+
+/// Global position of the tip (node 1) of the last link, r + A (s + Phi a), in double.
+template <class SceneT>
+Vector3d tip(const SceneT& scene, const system::State<SceneT>& s) {
+  using S = typename SceneT::Scalar;
+  constexpr int b = SceneT::num_bodies - 1, o = SceneT::q_offset(b);
+  const auto& node = boost::hana::at_c<b>(scene.bodies).nodes[1];
+  const VectorN<S, SceneT::nm[b]> a = s.q.template segment<SceneT::nm[b]>(o + 7);
+  const Vector3<S> x = node.s + node.Phi * a;
+  const Vector3<S> r = s.q.template segment<3>(o) + s.rotation(b).normalized().toRotationMatrix() * x;
+  return r.template cast<double>();
+}
+
+struct Run {
+  Vector3d tip;
+  int failed = 0;            ///< steps that did not return ok
+  double max_violation = 0;  ///< largest |c| after a step's projection
+  int iterations = 0;        ///< Newton iterations in all (implicit)
+  int evaluations = 0;       ///< full evaluations in all
+};
+
+template <class Integrator, class SceneT>
+Run run(const SceneT& scene, typename SceneT::Scalar h, int steps) {
+  system::SceneData<SceneT> data(scene);
+  system::State<SceneT> s = scenes::chain_initial_state(scene);
+  Integrator integrator(scene);
+  Run out;
+  for (int i = 0; i < steps; ++i) {
+    const typename Integrator::Report rep = integrator.step(scene, data, s, h);
+    if (rep.status != Status::ok) ++out.failed;
+    out.max_violation = std::max(out.max_violation, static_cast<double>(rep.constraint_violation));
+    out.iterations += rep.iterations;
+    out.evaluations += rep.evaluations;
+  }
+  out.tip = tip(scene, s);
+  return out;
+}
+
+void compare(const std::string& name, const Run& d, const Run& f, double bound) {
+  CHECK(d.failed == 0);
+  CHECK(f.failed == 0);
+  const double diff = (f.tip - d.tip).norm();
+  MESSAGE(name << ": tip (double) " << d.tip.transpose() << ", |float - double| = " << diff << " m; max |c| "
+               << d.max_violation << " (double), " << f.max_violation << " (float); Newton iterations "
+               << d.iterations << " (double), " << f.iterations << " (float); evaluations " << d.evaluations
+               << " (double), " << f.evaluations << " (float)");
+  CHECK(diff < bound);
+}
+
+}  // namespace
+
+TEST_CASE("float scene: ten-link pendulum, 0.2 s with RK4 and generalized-alpha, close to double") {
+  const body::FlexibleBodyModel<8> link = scenes::default_link<8>();
+  const DoubleChain sd = scenes::make_pendulum_chain<10, 8>(link);
+  const FloatChain sf = scenes::make_pendulum_chain<10, 8, float>(link);
+
+  compare("RK4", run<integrators::RK4<DoubleChain>>(sd, 2e-4, 1000), run<integrators::RK4<FloatChain>>(sf, 2e-4f, 1000),
+          rk4_bound);
+  compare("GA", run<integrators::GeneralizedAlpha<DoubleChain>>(sd, 1e-3, 200),
+          run<integrators::GeneralizedAlpha<FloatChain>>(sf, 1e-3f, 200), ga_bound);
+}
+
+TEST_CASE("float scene: the three solvers give the double accelerations at a moving state") {
+  const body::FlexibleBodyModel<8> link = scenes::default_link<8>();
+  const DoubleChain sd = scenes::make_pendulum_chain<10, 8>(link);
+  const FloatChain sf = scenes::make_pendulum_chain<10, 8, float>(link);
+  // A moving, deformed state: the double RK4 run of 0.05 s, rounded to float.
+  system::SceneData<DoubleChain> dd(sd);
+  system::State<DoubleChain> s = scenes::chain_initial_state(sd);
+  integrators::RK4<DoubleChain> rk4(sd);
+  for (int i = 0; i < 250; ++i) REQUIRE(rk4.step(sd, dd, s, 2e-4).status == Status::ok);
+  REQUIRE(system::evaluate(sd, dd, s.q, s.v) == Status::ok);
+  REQUIRE(solvers::solve(sd, dd, solvers::Solver::condensed_structured) == Status::ok);
+  system::SceneData<FloatChain> df(sf);
+  const system::State<FloatChain>::PositionVector qf = s.q.cast<float>();
+  const system::State<FloatChain>::VelocityVector vf = s.v.cast<float>();
+  for (const solvers::Solver sv :
+       {solvers::Solver::conventional, solvers::Solver::condensed_dense, solvers::Solver::condensed_structured}) {
+    REQUIRE(system::evaluate(sf, df, qf, vf) == Status::ok);
+    REQUIRE(solvers::solve(sf, df, sv) == Status::ok);
+    const double rel = (df.v_dot.cast<double>() - dd.v_dot).norm() / dd.v_dot.norm();
+    MESSAGE(std::string(solvers::to_string(sv)) << ": |a(float) - a(double)| / |a| = " << rel);
+    // Measured 1.5e-4 (conventional), 2.2e-4 (condensed dense), 2.3e-4 (condensed structured):
+    // the float state itself is rounded, and the stiff modal rows amplify it. Bound ~5x that.
+    CHECK(rel < 1e-3);
+  }
+}
