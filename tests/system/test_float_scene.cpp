@@ -1,6 +1,6 @@
 // A float scene through the whole step: the ten-link pendulum (default link, 8 modes) cast from
-// the double set-up wing, run 0.2 s with RK4 and with generalized-alpha, against the same runs in
-// double. Every run-time type is float (checked at compile time); the accuracy of float as such
+// the double set-up wing, run 0.2 s with RK4 and with generalized-alpha (and 0.05 s with adaptive
+// Dormand-Prince), against the same runs in double; the three solvers at one state. Every run-time type is float (checked at compile time); the accuracy of float as such
 // is not the subject here, only that the scalar flows through and the result is float-close.
 #include <doctest/doctest.h>
 
@@ -8,6 +8,7 @@
 #include <string>
 #include <type_traits>
 
+#include "flexcond/integrators/dopri5.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/default_link.hpp"
@@ -127,4 +128,44 @@ TEST_CASE("float scene: the three solvers give the double accelerations at a mov
     // the float state itself is rounded, and the stiff modal rows amplify it. Bound ~5x that.
     CHECK(rel < 1e-3);
   }
+}
+
+struct AdaptiveRun {
+  Vector3d tip;
+  int failed = 0, steps = 0, rejected = 0;
+};
+
+/// Adaptive Dormand-Prince with its default options up to t_end.
+template <class SceneT>
+AdaptiveRun run_dopri5(const SceneT& scene, typename SceneT::Scalar t_end) {
+  using S = typename SceneT::Scalar;
+  system::SceneData<SceneT> data(scene);
+  system::State<SceneT> s = scenes::chain_initial_state(scene);
+  integrators::DormandPrince45<SceneT> dp(scene);
+  AdaptiveRun out;
+  S h = S(1e-5);
+  while (s.t < t_end && out.failed == 0) {
+    const typename integrators::DormandPrince45<SceneT>::Report rep = dp.step(scene, data, s, std::min(h, t_end - s.t));
+    if (rep.status != Status::ok) ++out.failed;
+    out.rejected += rep.rejected;
+    ++out.steps;
+    h = rep.h_next;
+  }
+  out.tip = tip(scene, s);
+  return out;
+}
+
+TEST_CASE("float scene: adaptive Dormand-Prince with the float default tolerances, 0.05 s") {
+  const body::FlexibleBodyModel<8> link = scenes::default_link<8>();
+  const AdaptiveRun d = run_dopri5(scenes::make_pendulum_chain<10, 8>(link), 0.05);
+  const AdaptiveRun f = run_dopri5(scenes::make_pendulum_chain<10, 8, float>(link), 0.05f);
+  CHECK(d.failed == 0);
+  CHECK(f.failed == 0);
+  const double diff = (f.tip - d.tip).norm();
+  MESSAGE("DOPRI5: steps " << d.steps << " (double), " << f.steps << " (float); rejected " << d.rejected << ", "
+                           << f.rejected << "; |tip(float) - tip(double)| = " << diff << " m");
+  // Measured 2.5e-5 m (328 float steps, 16 rejected; 2428 double steps): the float defaults
+  // rtol = atol = 1.2e-5 make a coarser run than double's 1e-8 / 1e-10, and its error is of that
+  // order. Bound 4x the measurement.
+  CHECK(diff < 1e-4);
 }

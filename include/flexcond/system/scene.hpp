@@ -30,6 +30,8 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   static_assert(((J::rows <= 6) && ...), "flexcond: joint blocks are at most 6 rows (solvers::BlockCholesky::Block)");
   /// The scene's scalar, that of its bodies: every run-time type of the step (state, scene data,
   /// solver and integrator workspaces) uses it. The set-up wing stays double (body::cast_model).
+  /// (The trailing rigid model only keeps the expression well-formed without bodies, which the
+  /// static_assert above rejects.)
   using Scalar = typename std::tuple_element_t<0, std::tuple<B..., body::FlexibleBodyModel<0>>>::Scalar;
   static_assert((std::is_same_v<typename B::Scalar, Scalar> && ...),
                 "flexcond: all bodies of a scene must share one scalar type");
