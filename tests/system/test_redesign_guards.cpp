@@ -531,3 +531,45 @@ TEST_CASE("regression: ten-link pendulum tip over 2 s equals the pre-redesign re
   }
   MESSAGE("conventional vs condensed_structured, 51 samples over 0.5 s: max tip difference " << dconv << " m");
 }
+
+TEST_CASE("accuracy: generalized-alpha at 1 ms follows the RK4 0.2 ms reference tip; issue 8's defaults cost nothing") {
+  // The real-time configuration (defaults: Newton matrix once per step, tolerance 1e-4 / 1e-6,
+  // extrapolated predictor, projection with held masses) against the settings before issue 8
+  // (Newton matrix every iteration, 1e-6 / 1e-8, no extrapolation, fresh masses), both against the
+  // stored RK4 0.2 ms tip. Measured: 5.86e-5 m max over the 0.1 s samples (3.10e-5 m at 2 s) for
+  // both, which is the 1 ms step's truncation error; the two settings agree to far below that.
+  constexpr int NM = 8;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  namespace ref = test::pendulum_tip_reference;
+  auto tips = [&](const typename GA::Options& opt) {
+    system::SceneData<SceneT> data(scene);
+    test::StateOf<SceneT> s = scenes::chain_initial_state(scene);
+    GA ga(scene, opt);
+    std::vector<Vector3d> out{test::node_position<SceneT::num_bodies - 1>(scene, s, 1)};
+    for (int k = 1; k < ref::samples; ++k) {
+      for (int i = 0; i < 100; ++i) REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
+      out.push_back(test::node_position<SceneT::num_bodies - 1>(scene, s, 1));
+    }
+    return out;
+  };
+  typename GA::Options before;
+  before.newton_matrix = integrators::NewtonMatrix::per_iteration;
+  before.newton_atol = 1e-6;
+  before.newton_rtol = 1e-8;
+  before.extrapolate = false;
+  before.projection_masses = stabilization::ProjectionMasses::fresh;
+  const std::vector<Vector3d> now = tips({}), old = tips(before);
+  double err_now = 0.0, err_old = 0.0, between = 0.0;
+  for (int k = 0; k < ref::samples; ++k) {
+    const Vector3d r(ref::tip[k][0], ref::tip[k][1], ref::tip[k][2]);
+    err_now = std::max(err_now, (now[k] - r).norm());
+    err_old = std::max(err_old, (old[k] - r).norm());
+    between = std::max(between, (now[k] - old[k]).norm());
+  }
+  MESSAGE("GA 1 ms vs RK4 0.2 ms reference, max over 2 s: defaults " << err_now << " m, settings before issue 8 "
+                                                                     << err_old << " m; between them " << between << " m");
+  CHECK(err_now <= 1e-4);              // the 1 ms truncation error, measured 5.9e-5 m
+  CHECK(between <= 0.01 * err_old);    // the cheaper defaults change the tip by < 1 % of it
+}
