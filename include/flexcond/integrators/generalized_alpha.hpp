@@ -160,10 +160,10 @@ class GeneralizedAlpha {
   }
 
  private:
-  /// One step of h without substeps.
+  /// One step of h without substeps; step() has checked state and h (substeps start from a state
+  /// a successful attempt produced, with h / 2^k > 0).
   Report attempt(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
     Report rep;
-    if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
     const bool same_state = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
     if (!same_state) {  // consistent start: x_dd_0 from the equations, a_0 = x_dd_0
       started_ = false;  // x_dd_, acc_ belong to no committed state until this step succeeds
