@@ -51,6 +51,9 @@ endif()
 if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES OR FLEXCOND_BUILD_BENCH)
   add_library(flexcond_link_models OBJECT support/link_models.cpp)
   target_link_libraries(flexcond_link_models PUBLIC flexcond::flexcond PRIVATE flexcond_warnings)
+  # Set-up code runs once per link (milliseconds) but is the slowest unit to compile, and its time
+  # is front-end work that -O3 only adds to: -O1 saves a fifth of it (78 -> 62 s, native Release).
+  target_compile_options(flexcond_link_models PRIVATE -O1)
 endif()
 
 if(FLEXCOND_BUILD_TESTS)

@@ -24,12 +24,17 @@ double evaluate_flops() {
 
 /// Condensation and factorisation of the structured solver (per body: M_i, its Cholesky,
 /// Phi_bar, M_i^-1 Phi_bar^T, N_bar and the local Schur block; per joint: the block Cholesky).
-template <class SceneT>
+/// Gram-form bodies (P = 6 x attached joints node rows): M_i from the 3 x n rotational coupling,
+/// Phi_bar through N M_ya^T (P x 6), N_bar from the P x P Gram blocks, independent of n.
+template <class SceneT, solvers::CondensationForm F = solvers::CondensationForm::automatic>
 double structured_factor_flops() {
   double f = 0.0;
   for (int b = 0; b < SceneT::num_bodies; ++b) {
-    const double n = SceneT::nm[b], R = SceneT::body_rows(b);
-    f += 72.0 * n + 12.0 * R * n + 2.0 * R * R * n + 72.0 * R + 12.0 * R * R + 150.0;
+    const double n = SceneT::nm[b], R = SceneT::body_rows(b), P = 6.0 * SceneT::num_attached(b);
+    if (solvers::takes_gram(SceneT::nm[b], SceneT::num_attached(b), F))
+      f += 36.0 * n + 6.0 * P * n + 18.0 * P + 72.0 * R + 12.0 * R * P + 6.0 * R * R + 72.0 * R + 12.0 * R * R + 150.0;
+    else
+      f += 72.0 * n + 12.0 * R * n + 2.0 * R * R * n + 72.0 * R + 12.0 * R * R + 150.0;
   }
   for (int j = 0; j < SceneT::num_joints; ++j) {
     const double r = SceneT::rows[j];
@@ -38,12 +43,15 @@ double structured_factor_flops() {
   return f;
 }
 
-template <class SceneT>
+template <class SceneT, solvers::CondensationForm F = solvers::CondensationForm::automatic>
 double structured_substitute_flops() {
   double f = 0.0;
   for (int b = 0; b < SceneT::num_bodies; ++b) {
-    const double n = SceneT::nm[b], R = SceneT::body_rows(b);
-    f += 24.0 * n + 4.0 * R * n + 24.0 * R + 150.0;
+    const double n = SceneT::nm[b], R = SceneT::body_rows(b), P = 6.0 * SceneT::num_attached(b);
+    if (solvers::takes_gram(SceneT::nm[b], SceneT::num_attached(b), F))
+      f += 24.0 * n + 4.0 * P * n + 48.0 * R + 150.0;
+    else
+      f += 24.0 * n + 4.0 * R * n + 24.0 * R + 150.0;
   }
   for (int j = 0; j < SceneT::num_joints; ++j) {
     const double r = SceneT::rows[j];

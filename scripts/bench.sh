@@ -6,7 +6,7 @@ source "$(dirname "$0")/common.sh"
 flexcond_install_deps
 cd "$FLEXCOND_ROOT"
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXCOND_BUILD_TESTS=OFF -DFLEXCOND_BUILD_BENCH=ON \
-  -DFLEXCOND_NATIVE=ON $(flexcond_cmake_args) >/dev/null
+  -DFLEXCOND_NATIVE=ON $(flexcond_cmake_args build/release) >/dev/null
 start=$(date +%s)
 cmake --build build/release -j "$FLEXCOND_JOBS" --target bench_step
 echo "flexcond: bench build $(( $(date +%s) - start )) s"

@@ -15,7 +15,7 @@ fi
 cp bench/baseline/bench_step_ef06030.cpp "$base/src/bench/bench_step.cpp"
 cmake -S "$base/src" -B "$base/build" -DCMAKE_BUILD_TYPE=Release -DFLEXCOND_BUILD_TESTS=OFF \
   -DFLEXCOND_BUILD_EXAMPLES=OFF -DFLEXCOND_BUILD_BENCH=ON -DCMAKE_CXX_FLAGS="-march=native -Wno-maybe-uninitialized -Wno-uninitialized" \
-  $(flexcond_cmake_args) >/dev/null
+  $(flexcond_cmake_args "$base/build") >/dev/null
 cmake --build "$base/build" -j "$FLEXCOND_JOBS" --target bench_step
 mkdir -p results
 "$base/build/bench/bench_step" --benchmark_repetitions=5 --benchmark_min_time=0.2 \

@@ -21,7 +21,10 @@ measure() {  # name, build dir, target, cmake args...
   rm -f "$FLEXCOND_TU_LOG"
   cmake -S . -B "$dir" "${gen[@]}" -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" "$@" >/dev/null
   local start=$(date +%s)
-  cmake --build "$dir" -j "$FLEXCOND_JOBS" ${target:+--target "$target"} >/dev/null
+  if ! cmake --build "$dir" -j "$FLEXCOND_JOBS" ${target:+--target "$target"} > "results/build_times_$name.log" 2>&1; then
+    echo "flexcond: $name build failed (results/build_times_$name.log)" >&2
+    exit 1
+  fi
   local wall=$(( $(date +%s) - start ))
   {
     echo "# $name build: $wall s wall on $FLEXCOND_JOBS jobs, $(nproc) cores; per translation unit: wall s, peak KiB, object"

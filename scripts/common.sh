@@ -2,7 +2,7 @@
 # parallel level that fits a 2-core machine.
 set -euo pipefail
 FLEXCOND_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-FLEXCOND_PACKAGES=(cmake g++ make libeigen3-dev libboost-dev doctest-dev libbenchmark-dev libspectra-dev ccache gnuplot-nox)
+FLEXCOND_PACKAGES=(cmake g++ make libeigen3-dev libboost-dev doctest-dev libbenchmark-dev libspectra-dev ccache ninja-build gnuplot-nox)
 
 flexcond_install_deps() {
   local missing=()
@@ -21,13 +21,19 @@ flexcond_install_deps() {
   fi
 }
 
+# flexcond_cmake_args <build dir>: Ninja for a new build directory (it schedules the Eigen-heavy
+# units better than make); an existing directory keeps the generator it was made with.
 flexcond_cmake_args() {
   local args=(-DCMAKE_EXPORT_COMPILE_COMMANDS=ON)
+  if [ -n "${1:-}" ] && [ ! -f "$1/CMakeCache.txt" ] && command -v ninja >/dev/null 2>&1; then
+    args+=(-G Ninja)
+  fi
   if command -v ccache >/dev/null 2>&1; then
-    export CCACHE_DIR="${CCACHE_DIR:-$FLEXCOND_ROOT/.ccache}"
     args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   fi
   echo "${args[@]}"
 }
 
+# Exported here, not inside flexcond_cmake_args: that runs in a command substitution's subshell.
+export CCACHE_DIR="${CCACHE_DIR:-$FLEXCOND_ROOT/.ccache}"
 FLEXCOND_JOBS="${FLEXCOND_JOBS:-$(nproc 2>/dev/null || echo 2)}"

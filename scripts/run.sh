@@ -7,7 +7,7 @@ flexcond_install_deps
 cd "$FLEXCOND_ROOT"
 # -march=native: the program runs on the machine that builds it (FLEXCOND_NATIVE, CMakeLists.txt).
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXCOND_BUILD_TESTS=OFF -DFLEXCOND_BUILD_BENCH=OFF -DFLEXCOND_NATIVE=ON \
-  $(flexcond_cmake_args) >/dev/null
+  $(flexcond_cmake_args build/release) >/dev/null
 cmake --build build/release -j "$FLEXCOND_JOBS" --target ten_body_pendulum
 mkdir -p results
 ./build/release/examples/ten_body_pendulum "$@"

@@ -42,11 +42,17 @@ flexcond_dynamics_test(test_joint_jacobians joints/test_joint_jacobians.cpp)
 flexcond_dynamics_test(test_redesign_guards system/test_redesign_guards.cpp)
 # A float scene through the whole step, against the same runs in double.
 flexcond_dynamics_test(test_float_scene system/test_float_scene.cpp)
+# The Gram form of the body condensation against the direct form, both condensed solvers.
+flexcond_dynamics_test(test_gram_condensation system/test_gram_condensation.cpp)
 # Malloc-level allocation count (operator new and malloc/calloc/realloc/aligned allocations),
 # with NDEBUG so Eigen's own malloc assertion is off and only the counters decide.
 flexcond_dynamics_test(test_no_allocation_ndebug system/test_no_allocation_ndebug.cpp)
 target_compile_definitions(test_no_allocation_ndebug PRIVATE NDEBUG)
 target_compile_options(test_no_allocation_ndebug PRIVATE -Wno-mismatched-new-delete)
+# The same check on the float scene and the Gram-form condensation, in its own unit.
+flexcond_dynamics_test(test_no_allocation_variants system/test_no_allocation_variants.cpp)
+target_compile_definitions(test_no_allocation_variants PRIVATE NDEBUG)
+target_compile_options(test_no_allocation_variants PRIVATE -Wno-mismatched-new-delete)
 # Generator of support/pendulum_tip_reference.hpp (run once, by hand; see the header).
 add_executable(make_pendulum_tip_reference EXCLUDE_FROM_ALL tools/make_pendulum_tip_reference.cpp
                $<TARGET_OBJECTS:flexcond_link_models>)

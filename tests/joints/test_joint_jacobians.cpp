@@ -212,6 +212,21 @@ SideJacobian<R, NM> fd_jacobian(const BodyConfig<NM>& c, ValueFn&& value) {
   return J;
 }
 
+/// The factored modal block: Ja = Ca [Phi_k; Psi_k] (what the Gram form of the condensation
+/// reads instead of Ja), to round-off: both are the same products in another order.
+template <int R, int NM>
+void check_modal_factor(const Eigen::Matrix<double, R, NM>& Ja, const Eigen::Matrix<double, R, 6>& Ca,
+                        const BodyConfig<NM>& c) {
+  if constexpr (NM > 0) {
+    const body::AttachmentNode<NM, double>& node = c.model->nodes[c.node];
+    Eigen::Matrix<double, 6, NM> modes;
+    modes << node.Phi, node.Psi;
+    const Eigen::Matrix<double, R, NM> factored = Ca * modes;
+    INFO("Ja =\n" << Ja << "\nCa [Phi_k; Psi_k] =\n" << factored);
+    CHECK((Ja - factored).norm() <= 1e-13 * std::max(1.0, Ja.norm()));
+  }
+}
+
 /// (a): returns the larger relative discrepancy of the two sides' Jacobians.
 template <JointKind K, class CI, class CJ>
 double check_jacobians(const CI& ci, const CJ& cj) {
@@ -222,6 +237,7 @@ double check_jacobians(const CI& ci, const CJ& cj) {
     SideJacobian<R, CI::nm> J;
     J.template leftCols<6>() = b.Jy_i;
     J.template rightCols<CI::nm>() = b.Ja_i;
+    check_modal_factor<R>(b.Ja_i, b.Ca_i, ci);
     const SideJacobian<R, CI::nm> fd =
         fd_jacobian<R>(ci, [&](const CI& c) -> RowVector<R> { return evaluate<K>(c, cj).value; });
     const double err = (J - fd).norm() / J.norm();
@@ -233,6 +249,7 @@ double check_jacobians(const CI& ci, const CJ& cj) {
     SideJacobian<R, CJ::nm> J;
     J.template leftCols<6>() = b.Jy_j;
     J.template rightCols<CJ::nm>() = b.Ja_j;
+    check_modal_factor<R>(b.Ja_j, b.Ca_j, cj);
     const SideJacobian<R, CJ::nm> fd =
         fd_jacobian<R>(cj, [&](const CJ& c) -> RowVector<R> { return evaluate<K>(ci, c).value; });
     const double err = (J - fd).norm() / J.norm();

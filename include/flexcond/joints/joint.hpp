@@ -35,13 +35,16 @@ template <int BI, int BJ, class S = double> using Fixed = Joint<JointKind::fixed
 template <int BI, int BJ, class S = double> using Prismatic = Joint<JointKind::prismatic, BI, BJ, S>;
 
 /// Constraint rows of one joint: value c(q), Jacobian blocks per side (c_dot = sum J v), and
-/// gamma with J v_dot = gamma (theory brief section 6).
+/// gamma with J v_dot = gamma (theory brief section 6). Each side's modal block also comes
+/// factored through the mode rows of its node k: Ja = Ca [Phi_k; Psi_k], Ca being R x 6 at any
+/// mode count (solvers/body_condensation.hpp, Gram form).
 template <int R, int NMI, int NMJ, class S = double>
 struct JointBlocks {
   Eigen::Matrix<S, R, 1> value = Eigen::Matrix<S, R, 1>::Zero();
   Eigen::Matrix<S, R, 6> Jy_i = Eigen::Matrix<S, R, 6>::Zero(), Jy_j = Eigen::Matrix<S, R, 6>::Zero();
   Eigen::Matrix<S, R, NMI> Ja_i = Eigen::Matrix<S, R, NMI>::Zero();
   Eigen::Matrix<S, R, NMJ> Ja_j = Eigen::Matrix<S, R, NMJ>::Zero();
+  Eigen::Matrix<S, R, 6> Ca_i = Eigen::Matrix<S, R, 6>::Zero(), Ca_j = Eigen::Matrix<S, R, 6>::Zero();
   Eigen::Matrix<S, R, 1> gamma = Eigen::Matrix<S, R, 1>::Zero();
 };
 
@@ -53,6 +56,8 @@ void put_point(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVector<N
   out.Ja_i.template middleRows<3>(row) = pi.J_a;
   out.Jy_j.template middleRows<3>(row) = -pj.J_y;
   out.Ja_j.template middleRows<3>(row) = -pj.J_a;
+  out.Ca_i.template middleRows<3>(row) = pi.C_a;
+  out.Ca_j.template middleRows<3>(row) = -pj.C_a;
   out.gamma.template segment<3>(row) = pj.bias - pi.bias;
 }
 template <class B, int NMI, int NMJ, class S>
@@ -64,6 +69,8 @@ void put_perpendicular(B& out, int row, const NodeDirection<NMI, S>& hi, const N
   out.Jy_j.row(row).template head<3>().setZero();
   out.Jy_j.row(row).template tail<3>().noalias() = hi.value.transpose() * fj.J_w;
   out.Ja_j.row(row) = fj.row_a(hi.value);
+  out.Ca_i.row(row) = hi.row_factor(fj.value);
+  out.Ca_j.row(row) = fj.row_factor(hi.value);
   out.gamma[row] = -(fj.value.dot(hi.bias) + hi.value.dot(fj.bias) + S(2) * hi.rate.dot(fj.rate));
 }
 template <class B, int NMI, int NMJ, class S>
@@ -77,6 +84,9 @@ void put_separation(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVec
   out.Ja_i.row(row).noalias() -= hi.value.transpose() * pi.J_a;
   out.Jy_j.row(row).noalias() = hi.value.transpose() * pj.J_y;
   out.Ja_j.row(row).noalias() = hi.value.transpose() * pj.J_a;
+  out.Ca_i.row(row) = hi.row_factor(d);
+  out.Ca_i.row(row).noalias() -= hi.value.transpose() * pi.C_a;
+  out.Ca_j.row(row).noalias() = hi.value.transpose() * pj.C_a;
   out.gamma[row] = -(hi.value.dot(pj.bias - pi.bias) + d.dot(hi.bias) + S(2) * d_dot.dot(hi.rate));
 }
 }  // namespace detail

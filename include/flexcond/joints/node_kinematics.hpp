@@ -8,11 +8,14 @@
 namespace flexcond::joints {
 
 /// A vector quantity x of one side: value, x_dot = J v, x_ddot = J v_dot + bias.
+/// The modal block also comes factored through the node's mode rows, J_a = C_a [Phi_k; Psi_k]
+/// (C_a is 3 x 6 whatever NM is), which the Gram form of the condensation works with.
 template <int NM, class S>
 struct NodeVector {
   Vector3<S> value = Vector3<S>::Zero();
   Eigen::Matrix<S, 3, 6> J_y = Eigen::Matrix<S, 3, 6>::Zero();
   Eigen::Matrix<S, 3, NM> J_a = Eigen::Matrix<S, 3, NM>::Zero();
+  Eigen::Matrix<S, 3, 6> C_a = Eigen::Matrix<S, 3, 6>::Zero();
   Vector3<S> rate = Vector3<S>::Zero();
   Vector3<S> bias = Vector3<S>::Zero();
 };
@@ -28,6 +31,7 @@ NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body
   out.J_y.template leftCols<3>().setIdentity();
   out.J_y.template rightCols<3>().noalias() = -d.A * skew(x);
   out.J_a.noalias() = d.A * node.Phi;
+  out.C_a.template leftCols<3>() = d.A;
   out.rate = d.rdot + d.A * (d.w.cross(x) + phi_adot);
   out.bias = d.A * (d.w.cross(d.w.cross(x)) + S(2) * d.w.cross(phi_adot));
   return out;
@@ -53,6 +57,12 @@ struct NodeDirection {
       const Eigen::Matrix<S, 1, 3> wL = w.transpose() * L;
       return wL.lazyProduct(*Psi);
     }
+  }
+  /// The same row factored through the node's mode rows: w^T J_a = [0, w^T L] [Phi_k; Psi_k].
+  Eigen::Matrix<S, 1, 6> row_factor(const Vector3<S>& w) const noexcept {
+    Eigen::Matrix<S, 1, 6> out = Eigen::Matrix<S, 1, 6>::Zero();
+    out.template tail<3>().noalias() = w.transpose() * L;
+    return out;
   }
 };
 

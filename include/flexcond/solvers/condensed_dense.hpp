@@ -10,8 +10,9 @@
 
 namespace flexcond::solvers {
 
-template <class SceneT>
-class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
+/// F: how the bodies' modal constraint rows enter (CondensationForm, body_condensation.hpp).
+template <class SceneT, CondensationForm F = CondensationForm::automatic>
+class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
  public:
   static constexpr const char* name = "condensed_dense";
   using Scalar = typename SceneT::Scalar;
@@ -20,7 +21,7 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
       : matrix_(MatrixX<Scalar>::Zero(n, n)), rhs_(VectorX<Scalar>::Zero(n)), solution_(VectorX<Scalar>::Zero(n)),
         lu_(n) {}
 
-  Status factor(const SceneT&, const system::SceneData<SceneT>& data,
+  Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr) noexcept {
     Status status = Status::ok;
     matrix_.setZero();
@@ -28,7 +29,7 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body<SceneT, b>(data, c, shift)) != Status::ok) return;
+      if ((status = condense_body(scene, data, c, shift)) != Status::ok) return;
       matrix_.template block<6, 6>(6 * b, 6 * b) = c.condensed_mass;
       for_each_attached<SceneT, b>([&](auto pc, auto lp, auto) {
         constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
@@ -55,7 +56,8 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
       auto& c = system::hana::at_c<b>(bodies_);
       condense_rhs<SceneT, b>(c, rhs_v);
       rhs_.template segment<6>(6 * b) = c.f;
-      c.rhs.noalias() = c.Phi_a.lazyProduct(c.f_a);
+      c.rhs.setZero();
+      add_modal_rhs(c, c.rhs);
       for_each_attached<SceneT, b>([&](auto jc, auto lc, auto) {
         constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
         rhs_.template segment<R>(6 * N + SceneT::row_offset(j)) -= c.rhs.template segment<R>(decltype(lc)::value);
@@ -75,7 +77,7 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT>> {
   }
 
  private:
-  BodyCondensationTuple<SceneT> bodies_;
+  BodyCondensationTuple<SceneT, F> bodies_;
   MatrixX<Scalar> matrix_;  // 6N + nc: dense by design, allocated once here
   VectorX<Scalar> rhs_, solution_;
   Eigen::PartialPivLU<MatrixX<Scalar>> lu_;

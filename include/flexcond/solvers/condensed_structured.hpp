@@ -10,13 +10,14 @@
 
 namespace flexcond::solvers {
 
-template <class SceneT>
-class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT>> {
+/// F: how the bodies' modal constraint rows enter (CondensationForm, body_condensation.hpp).
+template <class SceneT, CondensationForm F = CondensationForm::automatic>
+class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT, F>> {
  public:
   static constexpr const char* name = "condensed_structured";
   explicit CondensedStructured(const SceneT&) {}
 
-  Status factor(const SceneT&, const system::SceneData<SceneT>& data,
+  Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr) noexcept {
     Status status = Status::ok;
     schur_.clear();
@@ -24,7 +25,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body<SceneT, b>(data, c, shift)) != Status::ok) return;
+      if ((status = condense_body(scene, data, c, shift)) != Status::ok) return;
       for_each_attached<SceneT, b>([&](auto pc, auto lp, auto) {
         constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
         for_each_attached<SceneT, b>([&](auto qc, auto lq, auto) {
@@ -49,7 +50,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       c.g = c.f;
       detail::forward_substitute<6>(c.condensed_mass_L, c.g);
       c.rhs.noalias() = c.Y.transpose().lazyProduct(c.g);
-      c.rhs.noalias() += c.Phi_a.lazyProduct(c.f_a);
+      add_modal_rhs(c, c.rhs);
       for_each_attached<SceneT, b>([&](auto jc, auto lc, auto) {
         constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
         lambda.template segment<R>(SceneT::row_offset(j)) += c.rhs.template segment<R>(decltype(lc)::value);
@@ -74,7 +75,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
   const BlockCholesky<SceneT>& schur() const noexcept { return schur_; }
 
  private:
-  BodyCondensationTuple<SceneT> bodies_;
+  BodyCondensationTuple<SceneT, F> bodies_;
   BlockCholesky<SceneT> schur_;
 };
 

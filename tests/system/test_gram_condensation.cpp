@@ -1,0 +1,133 @@
+// The Gram form of the body condensation (solvers/body_condensation.hpp) against the direct form:
+// the same equations with the products taken in another order, so both condensed solvers must
+// give the same accelerations and multipliers with either form, to round-off, on chains, a closed
+// loop and a chain of every joint kind, with and without the generalized-alpha modal shift, and
+// when the shift changes between factorisations (the Gram blocks are formed again only then).
+#include <doctest/doctest.h>
+
+#include <random>
+
+#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/solvers/condensed.hpp"
+#include "flexcond/system/evaluate.hpp"
+#include "support/random_state.hpp"
+
+using namespace flexcond;
+using solvers::CondensationForm;
+
+namespace {
+
+template <class SceneT>
+solvers::ShiftVector<SceneT> random_shift(unsigned seed) {
+  // Zero on the reference coordinates; on the modes what generalized-alpha adds (beta' h^2 omega^2
+  // + gamma' h d is 0.1 .. 50 for these links at h = 1 ms).
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.1, 50.0);
+  solvers::ShiftVector<SceneT> shift = solvers::ShiftVector<SceneT>::Zero();
+  for (int b = 0; b < SceneT::num_bodies; ++b)
+    for (int i = 0; i < SceneT::nm[b]; ++i) shift[SceneT::v_offset(b) + 6 + i] = u(gen);
+  return shift;
+}
+
+struct Solution {
+  Eigen::VectorXd x, lambda;
+};
+
+template <class Solver, class SceneT>
+Solution solve_with(Solver& solver, const SceneT& scene, system::SceneData<SceneT>& data,
+                    const solvers::ShiftVector<SceneT>* shift) {
+  Eigen::VectorXd f(SceneT::nv);
+  solvers::gather_forces(data, f);
+  Solution out{Eigen::VectorXd::Zero(SceneT::nv), Eigen::VectorXd::Zero(SceneT::nc)};
+  REQUIRE(solver.factor(scene, data, shift) == Status::ok);
+  REQUIRE(solver.substitute(scene, f, data.gamma, out.x, out.lambda) == Status::ok);
+  return out;
+}
+
+// The forms differ only in the order of the products that form N_bar, Phi_bar and M_i, so they
+// differ by rounding amplified by the condition of the system. Bound: 1e-12 (the issue's), or
+// four times the most that two exact solvers of the direct form (block Cholesky and dense LU)
+// differ by on the same scene, whichever is larger: that is the rounding floor of the system.
+// Measured: 2.2e-13 at 16 and 32 modes (floor 1.3e-13); forced at 4 modes with the shift,
+// 4.3e-12 against a floor of 4.6e-12 (there `automatic` keeps the direct form).
+constexpr double tol = 1e-12;
+
+/// Both condensed solvers in both forms at random states; shifts none, A, B, none in turn on one
+/// solver object each, so a stale Gram block would show.
+template <class SceneT>
+void check_forms_agree(const SceneT& scene, int trials = 3) {
+  system::SceneData<SceneT> data(scene);
+  solvers::CondensedStructured<SceneT, CondensationForm::direct> sd(scene);
+  solvers::CondensedStructured<SceneT, CondensationForm::gram> sg(scene);
+  solvers::CondensedDense<SceneT, CondensationForm::direct> dd(scene);
+  solvers::CondensedDense<SceneT, CondensationForm::gram> dg(scene);
+  const solvers::ShiftVector<SceneT> shift_a = random_shift<SceneT>(7), shift_b = random_shift<SceneT>(8);
+  const solvers::ShiftVector<SceneT>* shifts[4] = {nullptr, &shift_a, &shift_b, nullptr};
+  double worst = 0.0, worst_floor = 0.0;
+  for (int t = 0; t < trials; ++t) {
+    const system::State s = test::random_state(scene, 300 + t);
+    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    for (int k = 0; k < 4; ++k) {
+      INFO("trial " << t << ", shift " << k);
+      // Like with like: the structured (block Cholesky) and dense (LU) solvers differ from each
+      // other by their own factorisation's rounding (test_solvers_agree, 1e-10).
+      const Solution pairs[2][2] = {{solve_with(sd, scene, data, shifts[k]), solve_with(sg, scene, data, shifts[k])},
+                                    {solve_with(dd, scene, data, shifts[k]), solve_with(dg, scene, data, shifts[k])}};
+      const auto difference = [](const Solution& a, const Solution& b) {
+        const double ex = (a.x - b.x).norm() / b.x.norm();
+        return SceneT::nc > 0 ? std::max(ex, (a.lambda - b.lambda).norm() / b.lambda.norm()) : ex;
+      };
+      const double floor = difference(pairs[1][0], pairs[0][0]);
+      for (const auto& [ref, c] : pairs) {
+        worst = std::max(worst, difference(c, ref));
+        worst_floor = std::max(worst_floor, floor);
+      }
+    }
+  }
+  CHECK(worst <= std::max(tol, 4.0 * worst_floor));
+  MESSAGE("largest relative difference, Gram vs direct form: " << worst << " (dense vs structured, direct form: "
+                                                                << worst_floor << ")");
+}
+
+}  // namespace
+
+TEST_CASE("Gram form: automatic takes it from gram_min_modes modes on, never on a rigid body") {
+  using Chain8 = decltype(scenes::make_pendulum_chain<2, 8>(body::FlexibleBodyModel<8, double>{}));
+  using Chain32 = decltype(scenes::make_pendulum_chain<2, 32>(body::FlexibleBodyModel<32, double>{}));
+  using Rigid = decltype(scenes::make_pendulum_chain<2, 0>(body::FlexibleBodyModel<0, double>{}));
+  static_assert(solvers::gram_min_modes > 8 && solvers::gram_min_modes <= 32);
+  CHECK_FALSE(solvers::uses_gram<Chain8, 0, CondensationForm::automatic>);
+  CHECK(solvers::uses_gram<Chain32, 0, CondensationForm::automatic>);
+  CHECK(solvers::uses_gram<Chain8, 1, CondensationForm::gram>);
+  CHECK_FALSE(solvers::uses_gram<Chain32, 1, CondensationForm::direct>);
+  CHECK_FALSE(solvers::uses_gram<Rigid, 0, CondensationForm::gram>);
+}
+
+TEST_CASE("Gram form equals the direct form: ten-link chains, 4, 16 and 32 modes") {
+  check_forms_agree(scenes::make_pendulum_chain<10, 4>(scenes::make_link<4>({})));
+  check_forms_agree(scenes::make_pendulum_chain<10, 16>(scenes::make_link<16>({})));
+  check_forms_agree(scenes::make_pendulum_chain<10, 32>(scenes::make_link<32>({})));
+}
+
+TEST_CASE("Gram form equals the direct form: closed loop, every joint kind, mixed mode counts") {
+  namespace hana = boost::hana;
+  using joints::ground;
+  const body::FlexibleBodyModel<16, double> link16 = scenes::make_link<16>({});
+  const body::FlexibleBodyModel<4, double> link4 = scenes::make_link<4>({});
+  const body::FlexibleBodyModel<0, double> rigid = scenes::make_link<0>({});
+  joints::GroundAnchor<double> far_pivot;
+  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
+  // Spatial RSSR four-bar: the closure joint (to the ground, side j) is eliminated last.
+  check_forms_agree(system::make_scene(
+      hana::make_tuple(link16, link4, link16),
+      hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
+                       joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
+      hana::make_tuple(effects::Gravity{})));
+  // Revolute, prismatic, fixed and spherical rows on flexible bodies, and a rigid end body.
+  check_forms_agree(system::make_scene(
+      hana::make_tuple(link16, link16, link16, rigid),
+      hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Prismatic<0, 1>{1, 0, {}},
+                       joints::Fixed<1, 2>{1, 0, {}}, joints::Spherical<2, 3>{1, 0, {}}),
+      hana::make_tuple(effects::Gravity{})));
+}
