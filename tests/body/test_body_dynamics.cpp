@@ -113,3 +113,21 @@ TEST_CASE_TEMPLATE("power identity v^T Q_v + 1/2 v^T M_dot v = 0 at random state
     CHECK(std::abs(power + half) <= 1e-7 * (std::abs(power) + std::abs(half) + 1.0));
   }
 }
+
+TEST_CASE("body model input errors: unknown node, frame not a rotation, more nodes than the model holds") {
+  const Fixture& fx = fixture();
+  using Spec = reduction::AttachmentSpec;
+  CHECK_THROWS_WITH_AS(reduction::make_body_model<4>(fx.fe, fx.basis, {{21}}),
+                       doctest::Contains("attachment node 21 is not an FE node"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reduction::make_body_model<4>(fx.fe, fx.basis, {Spec{3, 2.0 * Matrix3d::Identity()}}),
+                       doctest::Contains("not a rotation matrix"), std::invalid_argument);
+  const std::vector<Spec> too_many(body::max_attachment_nodes + 1, Spec{0});
+  CHECK_THROWS_WITH_AS(reduction::make_body_model<4>(fx.fe, fx.basis, too_many),
+                       doctest::Contains("more than FLEXCOND_MAX_ATTACHMENT_NODES"), std::invalid_argument);
+  // At the capacity the model holds every node, in order, in place (no heap: copying it cannot allocate).
+  std::vector<Spec> full;
+  for (int k = 0; k < body::max_attachment_nodes; ++k) full.push_back(Spec{k});
+  const body::FlexibleBodyModel<4, double> model = reduction::make_body_model<4>(fx.fe, fx.basis, full);
+  REQUIRE(model.num_nodes() == body::max_attachment_nodes);
+  for (int k = 0; k < body::max_attachment_nodes; ++k) CHECK(model.nodes[k].s == fx.fe.nodes[k]);
+}

@@ -5,11 +5,19 @@
 // NM = 0 is a rigid body on the same code path. Produced by the set-up wing
 // (reduction/inertia_invariants.hpp); the run-time wing only reads it.
 #include <array>
-#include <vector>
 
+#include "flexcond/core/fixed_vector.hpp"
 #include "flexcond/core/types.hpp"
 
+#ifndef FLEXCOND_MAX_ATTACHMENT_NODES
+/// Attachment nodes a body model holds at most (stored in place: a model never allocates).
+/// Define it higher before including flexcond for bodies with more joint or load nodes.
+#define FLEXCOND_MAX_ATTACHMENT_NODES 8
+#endif
+
 namespace flexcond::body {
+
+inline constexpr int max_attachment_nodes = FLEXCOND_MAX_ATTACHMENT_NODES;
 
 /// A node of the body where joints and loads attach (theory brief section 6).
 template <int NM, class S = double>
@@ -54,7 +62,7 @@ struct FlexibleBodyModel {
   /// gravity or rotation is not included. Explicit integrators check h against it.
   /// Filled by the set-up wing; 0 for a rigid body.
   S max_frequency = S(0);
-  std::vector<Node> nodes;                       ///< attachment nodes, indexed by joints
+  FixedVector<Node, max_attachment_nodes> nodes; ///< attachment nodes, indexed by joints
 
   int num_nodes() const noexcept { return static_cast<int>(nodes.size()); }
 };
@@ -79,7 +87,6 @@ FlexibleBodyModel<NM, T> cast_model(const FlexibleBodyModel<NM, S>& m) {
   out.omega2 = m.omega2.template cast<T>();
   out.damping = m.damping.template cast<T>();
   out.max_frequency = static_cast<T>(m.max_frequency);
-  out.nodes.reserve(m.nodes.size());
   for (const AttachmentNode<NM, S>& n : m.nodes)
     out.nodes.push_back({n.s.template cast<T>(), n.Phi.template cast<T>(), n.Psi.template cast<T>(),
                          n.frame.template cast<T>()});

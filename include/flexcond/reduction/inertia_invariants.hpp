@@ -100,6 +100,10 @@ body::FlexibleBodyModel<NM, double> make_body_model(const fem::FEModel& fe, cons
       throw std::invalid_argument("flexcond: free-reference modal frequencies could not be computed");
     m.max_frequency = std::sqrt(std::max(0.0, lambda_max));
   }
+  if (nodes.size() > static_cast<std::size_t>(body::max_attachment_nodes))
+    throw std::invalid_argument("flexcond: body has " + std::to_string(nodes.size()) +
+                                " attachment nodes, more than FLEXCOND_MAX_ATTACHMENT_NODES (" +
+                                std::to_string(body::max_attachment_nodes) + "); define it higher");
   for (const AttachmentSpec& a : nodes) {
     if (a.fe_node < 0 || a.fe_node >= nn)
       throw std::invalid_argument("flexcond: attachment node " + std::to_string(a.fe_node) + " is not an FE node");

@@ -57,11 +57,14 @@ template <class S, int R, int NM, int NA>
 struct ModalRows<S, R, NM, NA, true> {
   static constexpr int P = 6 * NA;
   Eigen::Matrix<S, R, 6> Ca = Eigen::Matrix<S, R, 6>::Zero();      ///< rows of joint m on its node's [Phi_k; Psi_k]
-  Eigen::Matrix<S, P, NM> modes = Eigen::Matrix<S, P, NM>::Zero(); ///< rows 6m..6m+5: [Phi_k; Psi_k] S of joint m's node
-  Eigen::Matrix<S, P, P> gram = Eigen::Matrix<S, P, P>::Zero();    ///< modes modes^T
-  Eigen::Matrix<S, P, 3> gram_u = Eigen::Matrix<S, P, 3>::Zero();  ///< modes (M_ua S)^T
+  /// N^T: columns 6m..6m+5 are ([Phi_k; Psi_k] S)^T of joint m's node. Stored transposed so every
+  /// product over the modes is a contiguous (vectorised) inner product or column update.
+  Eigen::Matrix<S, NM, P> modes_t = Eigen::Matrix<S, NM, P>::Zero();
+  Eigen::Matrix<S, P, P> gram = Eigen::Matrix<S, P, P>::Zero();    ///< G = N N^T
+  Eigen::Matrix<S, P, 3> gram_u = Eigen::Matrix<S, P, 3>::Zero();  ///< N (M_ua S)^T
   Matrix3<S> mass_uu = Matrix3<S>::Zero();                         ///< M_ua S^2 M_ua^T
-  Eigen::Matrix<S, P, 6> Z = Eigen::Matrix<S, P, 6>::Zero();       ///< modes M_ya_s^T
+  Eigen::Matrix<S, P, 6> Z = Eigen::Matrix<S, P, 6>::Zero();       ///< N M_ya_s^T
+  Eigen::Matrix<S, NM, 3> Mw_t = Eigen::Matrix<S, NM, 3>::Zero();  ///< (M_wa S)^T
   /// The scaling and the scene the blocks above were formed for (NaN: not yet).
   Eigen::Matrix<S, NM, 1> formed_scale = Eigen::Matrix<S, NM, 1>::Constant(std::numeric_limits<S>::quiet_NaN());
   const void* formed_scene = nullptr;
@@ -130,13 +133,13 @@ void form_gram_blocks(const SceneT& scene, BodyCondensation<SceneT, B, F>& c) no
     constexpr int j = decltype(jc)::value, m = attachment_index<SceneT>(j, B);
     const auto& joint = system::hana::at_c<j>(scene.joints);
     const auto& node = model.nodes[static_cast<std::size_t>(decltype(is_i)::value ? joint.node_i : joint.node_j)];
-    g.modes.template middleRows<3>(6 * m) = node.Phi * c.scale.asDiagonal();
-    g.modes.template middleRows<3>(6 * m + 3) = node.Psi * c.scale.asDiagonal();
+    g.modes_t.template middleCols<3>(6 * m) = c.scale.asDiagonal() * node.Phi.transpose();
+    g.modes_t.template middleCols<3>(6 * m + 3) = c.scale.asDiagonal() * node.Psi.transpose();
   });
-  const Eigen::Matrix<typename SceneT::Scalar, 3, SceneT::nm[B]> M_ua_s = model.M_ua * c.scale.asDiagonal();
-  g.gram.noalias() = g.modes.lazyProduct(g.modes.transpose());
-  g.gram_u.noalias() = g.modes.lazyProduct(M_ua_s.transpose());
-  g.mass_uu.noalias() = M_ua_s.lazyProduct(M_ua_s.transpose());
+  const Eigen::Matrix<typename SceneT::Scalar, SceneT::nm[B], 3> M_ua_st = c.scale.asDiagonal() * model.M_ua.transpose();
+  g.gram.noalias() = g.modes_t.transpose().lazyProduct(g.modes_t);
+  g.gram_u.noalias() = g.modes_t.transpose().lazyProduct(M_ua_st);
+  g.mass_uu.noalias() = M_ua_st.transpose().lazyProduct(M_ua_st);
   g.formed_scale = c.scale;
   g.formed_scene = &scene;
 }
@@ -180,12 +183,13 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
   c.condensed_mass = d.M_yy;
   if constexpr (gram) {
     // M_ya_s = [A M_ua S; M_wa S]: the translational block from the constant M_ua S^2 M_ua^T.
-    const Eigen::Matrix<S, 3, NM> Mu = c.M_ya.template topRows<3>(), Mw = c.M_ya.template bottomRows<3>();
-    const Matrix3<S> uw = Mu.lazyProduct(Mw.transpose());
+    const Eigen::Matrix<S, NM, 3> Mu_t = c.M_ya.template topRows<3>().transpose();
+    mr.Mw_t = c.M_ya.template bottomRows<3>().transpose();
+    const Matrix3<S> uw = Mu_t.transpose().lazyProduct(mr.Mw_t);
     c.condensed_mass.template topLeftCorner<3, 3>().noalias() -= d.A * mr.mass_uu * d.A.transpose();
     c.condensed_mass.template topRightCorner<3, 3>() -= uw;
     c.condensed_mass.template bottomLeftCorner<3, 3>() -= uw.transpose();
-    c.condensed_mass.template bottomRightCorner<3, 3>().noalias() -= Mw.lazyProduct(Mw.transpose());
+    c.condensed_mass.template bottomRightCorner<3, 3>().noalias() -= mr.Mw_t.transpose().lazyProduct(mr.Mw_t);
   } else {
     c.condensed_mass.noalias() -= c.M_ya.lazyProduct(c.M_ya.transpose());
   }
@@ -195,7 +199,7 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
   if constexpr (gram) {
     // Phi_a_s M_ya_s^T = Ca (N M_ya_s^T), N M_ya_s^T = [N (M_ua S)^T A^T, N (M_wa S)^T].
     mr.Z.template leftCols<3>().noalias() = mr.gram_u * d.A.transpose();
-    mr.Z.template rightCols<3>().noalias() = mr.modes.lazyProduct(c.M_ya.template bottomRows<3>().transpose());
+    mr.Z.template rightCols<3>().noalias() = mr.modes_t.transpose().lazyProduct(mr.Mw_t);
     for_each_attached<SceneT, B>([&](auto jc, auto lc, auto) {
       constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
       constexpr int m = attachment_index<SceneT>(j, B);
@@ -239,7 +243,7 @@ void add_modal_rhs(const BodyCondensation<SceneT, B, F>& c,
                    Eigen::Matrix<typename SceneT::Scalar, SceneT::body_rows(B), 1>& out) noexcept {
   const auto& mr = c.modal_rows;
   if constexpr (BodyCondensation<SceneT, B, F>::gram) {
-    const Eigen::Matrix<typename SceneT::Scalar, 6 * SceneT::num_attached(B), 1> w = mr.modes.lazyProduct(c.f_a);
+    const Eigen::Matrix<typename SceneT::Scalar, 6 * SceneT::num_attached(B), 1> w = mr.modes_t.transpose().lazyProduct(c.f_a);
     for_each_attached<SceneT, B>([&](auto jc, auto lc, auto) {
       constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
       out.template segment<R>(L).noalias() +=
@@ -276,7 +280,7 @@ void modal_recovery(const BodyCondensation<SceneT, B, F>& c, Eigen::Ref<VectorX<
       w.template segment<6>(6 * attachment_index<SceneT>(j, B)).noalias() =
           mr.Ca.template middleRows<R>(L).transpose().lazyProduct(c.lambda.template segment<R>(L));
     });
-    t.noalias() -= mr.modes.transpose().lazyProduct(w);
+    t.noalias() -= mr.modes_t * w;
   } else if constexpr (NM > 0) {
     t.noalias() -= mr.Phi_a.transpose().lazyProduct(c.lambda);
   }
