@@ -49,8 +49,8 @@ Solution solve_with(Solver& solver, const SceneT& scene, system::SceneData<Scene
 // differ by rounding amplified by the condition of the system. Bound: 1e-12 (the issue's), or
 // four times the most that two exact solvers of the direct form (block Cholesky and dense LU)
 // differ by on the same scene, whichever is larger: that is the rounding floor of the system.
-// Measured: 2.2e-13 at 16 and 32 modes (floor 1.3e-13); forced at 4 modes with the shift,
-// 4.3e-12 against a floor of 4.6e-12 (there `automatic` keeps the direct form).
+// Measured: 8.3e-13 at 16 and 32 modes (floor 1.3e-13); forced at 4 modes with the shift,
+// 4.4e-12 against a floor of 4.6e-12 (there `automatic` keeps the direct form).
 constexpr double tol = 1e-12;
 
 /// Both condensed solvers in both forms at random states; shifts none, A, B, none in turn on one
