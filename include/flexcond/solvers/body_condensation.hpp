@@ -20,7 +20,9 @@ namespace flexcond::solvers {
 ///  gram:      the joint rows are factored through the mode rows of their nodes, Ja = Ca [Phi_k; Psi_k]
 ///             (joints/joint.hpp), so with G = N N^T, N the stacked [Phi_k; Psi_k] S of the attached
 ///             nodes, N_bar = Ca G Ca^T costs the same at any NM; G (and N M_ua^T) change only with S,
-///             and are formed again only then. What stays O(NM) is the a-dependent coupling M_wa(a).
+///             and are formed again only then (the scene is known by its address: a solver object
+///             serves the scene object it is used with; build a new solver for a new scene). What
+///             stays O(NM) is the a-dependent coupling M_wa(a).
 ///  automatic: gram from gram_min_modes modes on, direct below (where the 6 x 6 node blocks cost
 ///             more than the products they replace).
 enum class CondensationForm { direct, gram, automatic };
