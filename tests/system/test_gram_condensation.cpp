@@ -5,6 +5,7 @@
 // when the shift changes between factorisations (the Gram blocks are formed again only then).
 #include <doctest/doctest.h>
 
+#include <optional>
 #include <random>
 
 #include "flexcond/scenes/link_spec.hpp"
@@ -130,4 +131,34 @@ TEST_CASE("Gram form equals the direct form: closed loop, every joint kind, mixe
       hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Prismatic<0, 1>{1, 0, {}},
                        joints::Fixed<1, 2>{1, 0, {}}, joints::Spherical<2, 3>{1, 0, {}}),
       hana::make_tuple(effects::Gravity{})));
+}
+
+TEST_CASE("Gram form: a new scene at the address of an old one gets its own Gram blocks") {
+  // The Gram blocks are cached per scene; a scene destroyed and another built in its place (same
+  // address, other links) must not reuse them. Scene::instance_id keys the cache.
+  const body::FlexibleBodyModel<16, double> short_link = scenes::make_link<16>({});
+  scenes::LinkSpec long_spec;
+  long_spec.length = 1.5;
+  const body::FlexibleBodyModel<16, double> long_link = scenes::make_link<16>(long_spec);
+  using SceneT = decltype(scenes::make_pendulum_chain<3, 16>(short_link));
+  std::optional<SceneT> slot;
+  slot.emplace(scenes::make_pendulum_chain<3, 16>(short_link));
+  const SceneT* first_address = &*slot;
+  solvers::CondensedStructured<SceneT, CondensationForm::gram> reused(*slot);
+  {
+    system::SceneData<SceneT> data(*slot);
+    const system::State s = test::random_state(*slot, 11);
+    REQUIRE(system::evaluate(*slot, data, s.q, s.v) == Status::ok);
+    solve_with(reused, *slot, data, nullptr);
+  }
+  slot.reset();
+  slot.emplace(scenes::make_pendulum_chain<3, 16>(long_link));
+  REQUIRE(&*slot == first_address);
+  system::SceneData<SceneT> data(*slot);
+  const system::State s = test::random_state(*slot, 12);
+  REQUIRE(system::evaluate(*slot, data, s.q, s.v) == Status::ok);
+  solvers::CondensedStructured<SceneT, CondensationForm::direct> fresh(*slot);
+  const Solution a = solve_with(reused, *slot, data, nullptr), b = solve_with(fresh, *slot, data, nullptr);
+  CHECK((a.x - b.x).norm() <= tol * b.x.norm());
+  CHECK((a.lambda - b.lambda).norm() <= tol * b.lambda.norm());
 }

@@ -7,6 +7,7 @@
 //   a_ddot_i = S (S r_a - M_ya_s^T alpha_i - Phi_a_s^T lambda_i)                        (Eq. 2).
 // The joint rows of the body are gathered from the joint blocks at compile-time offsets.
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "flexcond/solvers/small_cholesky.hpp"
@@ -20,8 +21,7 @@ namespace flexcond::solvers {
 ///  gram:      the joint rows are factored through the mode rows of their nodes, Ja = Ca [Phi_k; Psi_k]
 ///             (joints/joint.hpp), so with G = N N^T, N the stacked [Phi_k; Psi_k] S of the attached
 ///             nodes, N_bar = Ca G Ca^T costs the same at any NM; G (and N M_ua^T) change only with S,
-///             and are formed again only then (the scene is known by its address: a solver object
-///             serves the scene object it is used with; build a new solver for a new scene). What
+///             and are formed again only then or for another scene (Scene::instance_id). What
 ///             stays O(NM) is the a-dependent coupling M_wa(a).
 ///  automatic: gram from gram_min_modes modes on, direct below (where the 6 x 6 node blocks cost
 ///             more than the products they replace).
@@ -69,7 +69,7 @@ struct ModalRows<S, R, NM, NA, true> {
   Eigen::Matrix<S, NM, 3> Mw_t = Eigen::Matrix<S, NM, 3>::Zero();  ///< (M_wa S)^T
   /// The scaling and the scene the blocks above were formed for (NaN: not yet).
   Eigen::Matrix<S, NM, 1> formed_scale = Eigen::Matrix<S, NM, 1>::Constant(std::numeric_limits<S>::quiet_NaN());
-  const void* formed_scene = nullptr;
+  std::uint64_t formed_scene = 0;  ///< Scene::instance_id (ids start at 1)
 };
 }  // namespace detail
 
@@ -129,7 +129,7 @@ namespace detail {
 template <class SceneT, int B, CondensationForm F>
 void form_gram_blocks(const SceneT& scene, BodyCondensation<SceneT, B, F>& c) noexcept {
   auto& g = c.modal_rows;
-  if (g.formed_scene == &scene && g.formed_scale == c.scale) return;
+  if (g.formed_scene == scene.instance_id.value() && g.formed_scale == c.scale) return;
   const auto& model = system::hana::at_c<B>(scene.bodies);
   for_each_attached<SceneT, B>([&](auto jc, auto, auto is_i) {
     constexpr int j = decltype(jc)::value, m = attachment_index<SceneT>(j, B);
@@ -143,7 +143,7 @@ void form_gram_blocks(const SceneT& scene, BodyCondensation<SceneT, B, F>& c) no
   g.gram_u.noalias() = g.modes_t.transpose().lazyProduct(M_ua_st);
   g.mass_uu.noalias() = M_ua_st.transpose().lazyProduct(M_ua_st);
   g.formed_scale = c.scale;
-  g.formed_scene = &scene;
+  g.formed_scene = scene.instance_id.value();
 }
 }  // namespace detail
 

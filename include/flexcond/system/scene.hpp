@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "flexcond/body/flexible_body_model.hpp"
+#include "flexcond/core/instance_id.hpp"
 #include "flexcond/core/setup_error.hpp"
 #include "flexcond/core/static_for.hpp"
 #include "flexcond/joints/joint.hpp"
@@ -90,6 +91,10 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   hana::tuple<B...> bodies;
   hana::tuple<J...> joints;
   hana::tuple<E...> effects;
+  /// Unique per scene object (a copy gets its own): solver caches formed from the scene key on
+  /// it. A scene's bodies and joints are set-up data: changing them in place after a solver has
+  /// run on the scene needs a fresh solver (or a copy of the scene).
+  InstanceId instance_id;
 
   Scene(hana::tuple<B...> b, hana::tuple<J...> j, hana::tuple<E...> e)
       : bodies(std::move(b)), joints(std::move(j)), effects(std::move(e)) {
