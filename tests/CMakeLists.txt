@@ -85,3 +85,7 @@ target_compile_definitions(test_runtime_wing PRIVATE FLEXCOND_RUNTIME_ONLY)
 target_compile_options(test_runtime_wing PRIVATE -fno-exceptions -fno-rtti)
 add_test(NAME test_runtime_wing COMMAND test_runtime_wing)
 set_tests_properties(test_runtime_wing PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "runtime wing: ok")
+# Applied loads, actuators, spring-dampers and sensors against closed-form mechanics.
+flexcond_dynamics_test(test_loads_and_sensors effects/test_loads_and_sensors.cpp)
+# Modal damping effects: logarithmic decrement of an uncoupled mode, every integrator.
+flexcond_dynamics_test(test_damping effects/test_damping.cpp)

@@ -2,16 +2,19 @@
 // Uniform gravity as the gradient of V = -g^T (m r + A s(a)), s(a) = S0 + M_ua a the body's
 // first moment (consistent FE mass), so it is exactly conservative:
 //   Q = [m g;  s(a) x (A^T g);  M_ua^T A^T g].
-#include "flexcond/body/flexible_body_data.hpp"
+#include "flexcond/effects/effect.hpp"
 
 namespace flexcond::effects {
 
-/// g is set-up data in double; it acts on bodies of any scalar S, in S (a no-op cast in double).
+/// A body effect on every body. g is set-up data in double; it acts in the bodies' scalar S.
 struct Gravity {
   Vector3d g = Vector3d(0.0, -9.81, 0.0);
 
-  template <int NM, class S>
-  void apply(const body::FlexibleBodyModel<NM, S>& m, body::FlexibleBodyData<NM, S>& d) const noexcept {
+  template <class T>
+  void apply(T& t) const noexcept {
+    using S = typename T::Scalar;
+    const auto& m = t.model;
+    auto& d = t.data;
     const Vector3<S> g_s = g.template cast<S>();
     const Vector3<S> g_body = d.A.transpose() * g_s;
     const Vector3<S> s = m.first_moment + m.M_ua * d.a;

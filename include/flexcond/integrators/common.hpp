@@ -29,12 +29,13 @@ using StepReport = BasicStepReport<double>;
 template <class SceneT>
 using DefaultSolver = solvers::CondensedStructured<SceneT>;
 
-/// data.v_dot and data.lambda at (q, v); c_dot_scratch has nc entries (used by Baumgarte only).
+/// data.v_dot and data.lambda at (t, q, v); c_dot_scratch has nc entries (used by Baumgarte only).
 template <class SceneT, class Solver>
-Status accelerations(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver,
+Status accelerations(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, typename SceneT::Scalar t,
                      const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
                      const stabilization::BasicBaumgarte<typename SceneT::Scalar>& baumgarte,
                      Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot_scratch) noexcept {
+  data.time = t;
   if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
   stabilization::apply_baumgarte(data, v, baumgarte, c_dot_scratch);
   return solver.solve(scene, data);

@@ -116,7 +116,8 @@ class DormandPrince45 {
         q_new_ = q_stage_;
         v_new_ = v_stage_;
       }
-      if (const Status st = accelerations(scene, data, solver_, q_stage_, v_stage_, opt_.baumgarte, c_dot_);
+      if (const Status st = accelerations(scene, data, solver_, state.t + Scalar(c_[s]) * h, q_stage_, v_stage_, opt_.baumgarte,
+                                          c_dot_);
           st != Status::ok)
         return st;
       system::position_rate<SceneT>(q_stage_, v_stage_, kq_[s]);

@@ -38,6 +38,7 @@
 #include <cmath>
 
 #include "flexcond/core/setup_error.hpp"
+#include "flexcond/effects/damping.hpp"
 #include "flexcond/integrators/common.hpp"
 
 namespace flexcond::integrators {
@@ -106,7 +107,7 @@ class GeneralizedAlpha {
       constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b) + 6;
       const auto& m = system::hana::at_c<b>(scene.bodies);
       stiff_.template segment<NM>(o) = m.omega2;
-      damp_.template segment<NM>(o) = m.damping;
+      damp_.template segment<NM>(o) = effects::total_modal_damping<b>(scene);  // model + damping effects
     });
   }
 
@@ -169,7 +170,7 @@ class GeneralizedAlpha {
       started_ = false;  // x_dd_, acc_ belong to no committed state until this step succeeds
       ++rep.evaluations;
       ++rep.factorizations;
-      if ((rep.status = accelerations(scene, data, solver_, state.q, state.v, opt_.baumgarte, c_dot_)) != Status::ok)
+      if ((rep.status = accelerations(scene, data, solver_, state.t, state.q, state.v, opt_.baumgarte, c_dot_)) != Status::ok)
         return rep;
       x_dd_ = data.v_dot;
       acc_ = x_dd_;
@@ -200,6 +201,7 @@ class GeneralizedAlpha {
       rep.iterations = it;
       position_and_velocity(state, dq_dx, dv_dx);
       ++rep.evaluations;
+      data.time = state.t + h;
       if ((rep.status = system::evaluate(scene, data, q_new_, v_new_)) != Status::ok) return rep;
       stabilization::apply_baumgarte(data, v_new_, opt_.baumgarte, c_dot_);
       if (it == 1 || opt_.newton_matrix == NewtonMatrix::per_iteration) {

@@ -55,7 +55,7 @@ class RK4 {
       }
       rep.evaluations++;
       rep.factorizations++;
-      if ((rep.status = rates(scene, data, q_stage_, v_stage_, kq_[s], kv_[s])) != Status::ok) return rep;
+      if ((rep.status = rates(scene, data, state.t + c[s] * h, q_stage_, v_stage_, kq_[s], kv_[s])) != Status::ok) return rep;
     }
     q_new_ = state.q;
     v_new_ = state.v;
@@ -75,9 +75,9 @@ class RK4 {
   using PositionVector = typename State::PositionVector;
   using VelocityVector = typename State::VelocityVector;
 
-  Status rates(const SceneT& scene, system::SceneData<SceneT>& data, const PositionVector& q, const VelocityVector& v,
+  Status rates(const SceneT& scene, system::SceneData<SceneT>& data, Scalar t, const PositionVector& q, const VelocityVector& v,
                PositionVector& q_dot, VelocityVector& v_dot) noexcept {
-    if (const Status s = accelerations(scene, data, solver_, q, v, opt_.baumgarte, c_dot_); s != Status::ok)
+    if (const Status s = accelerations(scene, data, solver_, t, q, v, opt_.baumgarte, c_dot_); s != Status::ok)
       return s;
     system::position_rate<SceneT>(q, v, q_dot);
     v_dot = data.v_dot;

@@ -12,16 +12,18 @@
 #include <cmath>
 #include <limits>
 
+#include "flexcond/effects/damping.hpp"
 #include "flexcond/system/scene.hpp"
 
 namespace flexcond::integrators {
 
-/// Largest modal damping ratio zeta = D_ii / (2 omega_i) of a body (0 for a rigid body).
+/// Largest modal damping ratio zeta = D_ii / (2 omega_i) of a body (0 for a rigid body), with D
+/// its whole modal damping (the model's and the scene's damping effects, effects/damping.hpp).
 template <class Model>
-double max_damping_ratio(const Model& m) noexcept {
+double max_damping_ratio(const Model& m, const typename Model::ModalVector& damping) noexcept {
   double zeta = 0.0;
   for (int i = 0; i < Model::nm; ++i)
-    if (m.omega2[i] > 0.0) zeta = std::max(zeta, static_cast<double>(m.damping[i]) / (2.0 * std::sqrt(m.omega2[i])));
+    if (m.omega2[i] > 0.0) zeta = std::max(zeta, static_cast<double>(damping[i]) / (2.0 * std::sqrt(m.omega2[i])));
   return zeta;
 }
 
@@ -30,8 +32,9 @@ template <class SceneT>
 double rk4_step_limit(const SceneT& scene) noexcept {
   double h = std::numeric_limits<double>::infinity();
   static_for<SceneT::num_bodies>([&](auto bc) {
-    const auto& m = system::hana::at_c<decltype(bc)::value>(scene.bodies);
-    const double w = static_cast<double>(m.max_frequency), zeta = max_damping_ratio(m);
+    constexpr int b = decltype(bc)::value;
+    const auto& m = system::hana::at_c<b>(scene.bodies);
+    const double w = static_cast<double>(m.max_frequency), zeta = max_damping_ratio(m, effects::total_modal_damping<b>(scene));
     if (!(w > 0.0)) return;
     const double lambda = zeta > 1.0 ? w * (zeta + std::sqrt(zeta * zeta - 1.0)) : w;
     h = std::min(h, (zeta <= 0.3 ? 2.78 : 2.61) / lambda);

@@ -23,24 +23,30 @@ auto chain_joints(std::index_sequence<I...>) {
   return boost::hana::make_tuple(joints::Revolute<joints::ground, 0, S>{0, 0, {}},
                                  joints::Revolute<static_cast<int>(I), static_cast<int>(I) + 1, S>{1, 0, {}}...);
 }
-template <int N, int NM, class S>
-auto chain_scene(const body::FlexibleBodyModel<NM, S>& link, const Vector3d& gravity) {
+template <int N, int NM, class S, class Effects>
+auto chain_scene(const body::FlexibleBodyModel<NM, S>& link, Effects effects) {
   return system::make_scene(chain_bodies(link, std::make_index_sequence<N>{}),
-                            chain_joints<S>(std::make_index_sequence<N - 1>{}),
-                            boost::hana::make_tuple(effects::Gravity{gravity}));
+                            chain_joints<S>(std::make_index_sequence<N - 1>{}), std::move(effects));
 }
 }  // namespace detail
+
+/// The chain with the effects given (a hana tuple: gravity, loads, actuators; effects/*.hpp).
+/// Joint 0 pins link 0 to the ground, joint k (k >= 1) pins link k to link k - 1.
+template <int N, int NM, class S = double, class... E>
+auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link, boost::hana::tuple<E...> effects) {
+  static_assert(N >= 1, "flexcond: a chain needs at least one link");
+  if constexpr (std::is_same_v<S, double>)
+    return detail::chain_scene<N>(link, std::move(effects));
+  else
+    return detail::chain_scene<N>(body::cast_model<S>(link), std::move(effects));
+}
 
 /// The chain in scalar S (default double) from a link made by the set-up wing (double); for
 /// another S the link is cast once (body::cast_model) and every link is a copy of the cast model.
 template <int N, int NM, class S = double>
 auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link,
                          const Vector3d& gravity = Vector3d(0.0, -9.81, 0.0)) {
-  static_assert(N >= 1, "flexcond: a chain needs at least one link");
-  if constexpr (std::is_same_v<S, double>)
-    return detail::chain_scene<N>(link, gravity);
-  else
-    return detail::chain_scene<N>(body::cast_model<S>(link), gravity);
+  return make_pendulum_chain<N, NM, S>(link, boost::hana::make_tuple(effects::Gravity{gravity}));
 }
 
 /// Released at rest, straight along the direction `angle` (rad, from +x about z; 0 is the seed's

@@ -17,6 +17,9 @@ using Energy = BasicEnergy<double>;
 template <class E, class M, class D>
 concept HasPotential = requires(const E& e, const M& m, const D& d) { e.potential(m, d); };
 
+template <class E, class SceneT, class D>
+concept HasScenePotential = requires(const E& e, const SceneT& s, const D& d) { e.potential_scene(s, d); };
+
 template <class SceneT>
 BasicEnergy<typename SceneT::Scalar> energy(const SceneT& scene, const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
                                             const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
@@ -32,6 +35,11 @@ BasicEnergy<typename SceneT::Scalar> energy(const SceneT& scene, const SceneData
       if constexpr (HasPotential<std::decay_t<decltype(eff)>, std::decay_t<decltype(m)>, std::decay_t<decltype(d)>>)
         e.potential += eff.potential(m, d);
     });
+  });
+  static_for<SceneT::num_effects>([&](auto ec) {
+    const auto& eff = hana::at_c<decltype(ec)::value>(scene.effects);
+    if constexpr (HasScenePotential<std::decay_t<decltype(eff)>, SceneT, SceneData<SceneT>>)
+      e.potential += eff.potential_scene(scene, data);
   });
   return e;
 }

@@ -49,8 +49,30 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
     body::body_dynamics(model, d, q.template segment<nq_b>(SceneT::q_offset(b)),
                         v.template segment<nv_b>(SceneT::v_offset(b)));
     static_for<SceneT::num_effects>([&](auto ec) {
-      hana::at_c<decltype(ec)::value>(scene.effects).apply(model, d);
+      constexpr int e = decltype(ec)::value;
+      const auto& effect = hana::at_c<e>(scene.effects);
+      using Inputs = Eigen::Map<const VectorN<typename SceneT::Scalar, SceneT::input_sizes[e]>>;
+      const Inputs in(data.inputs.data() + SceneT::input_offset(e));
+      effects::BodyTerms<b, std::decay_t<decltype(model)>, std::decay_t<decltype(d)>, Inputs> terms{model, d, data.time, in};
+      using E = std::decay_t<decltype(effect)>;
+      if constexpr (effects::BodyEffect<E, decltype(terms)>) effect.apply(terms);
     });
+  });
+  // Effects that couple bodies, once every body's own terms are in.
+  static_for<SceneT::num_effects>([&](auto ec) {
+    constexpr int e = decltype(ec)::value;
+    const auto& effect = hana::at_c<e>(scene.effects);
+    using E = std::decay_t<decltype(effect)>;
+    using Inputs = Eigen::Map<const VectorN<typename SceneT::Scalar, SceneT::input_sizes[e]>>;
+    const Inputs in(data.inputs.data() + SceneT::input_offset(e));
+    constexpr bool body_effect = effects::BodyEffect<E, effects::BodyTerms<0, std::decay_t<decltype(hana::at_c<0>(scene.bodies))>,
+                                                                           std::decay_t<decltype(hana::at_c<0>(data.bodies))>, Inputs>>;
+    if constexpr (effects::SceneEffect<E, SceneT, SceneData<SceneT>, Inputs>) {
+      effect.apply_scene(scene, data, in);
+    } else {
+      static_assert(body_effect, "flexcond: an effect must provide apply(body_terms) or apply_scene(scene, data, inputs) "
+                                 "(effects/effect.hpp)");
+    }
   });
   detail::evaluate_joints(scene, data);
   return Status::ok;

@@ -11,6 +11,7 @@
 #include "flexcond/core/instance_id.hpp"
 #include "flexcond/core/setup_error.hpp"
 #include "flexcond/core/static_for.hpp"
+#include "flexcond/effects/effect.hpp"
 #include "flexcond/joints/joint.hpp"
 
 namespace flexcond::system {
@@ -83,6 +84,16 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
       if (side_i[i] == b || side_j[i] == b) out[n++] = i;
     return out;
   }
+
+  /// The caller's input block: effect e reads input_sizes[e] entries from input_offset(e)
+  /// (effects/effect.hpp); effects without inputs take none, so a scene without any has none.
+  static constexpr std::array<int, (num_effects > 0 ? num_effects : 1)> input_sizes{effects::input_size_of<E>()...};
+  static constexpr int input_offset(int e) {
+    int o = 0;
+    for (int i = 0; i < e; ++i) o += input_sizes[i];
+    return o;
+  }
+  static constexpr int num_inputs = input_offset(num_effects);
 
   static constexpr int nq = q_offset(num_bodies);
   static constexpr int nv = v_offset(num_bodies);

@@ -30,6 +30,23 @@ struct SceneData<Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>>>
   ConstraintVector lambda = ConstraintVector::Zero();  ///< multipliers of the last solve
   VelocityVector v_dot = VelocityVector::Zero();       ///< accelerations of the last solve
 
+  /// The caller's inputs to the scene's effects (joint torques, node loads), written between steps
+  /// and only read by the step; Scene::input_offset(e) says where effect e's part starts.
+  VectorN<Scalar, SceneT::num_inputs> inputs = VectorN<Scalar, SceneT::num_inputs>::Zero();
+  /// Time of the evaluation in progress: the integrators set it to each stage's time before
+  /// evaluating, and time-dependent effects read it.
+  Scalar time = Scalar(0);
+
+  /// Effect e's inputs (a fixed-size segment of `inputs`).
+  template <int e>
+  auto input() noexcept {
+    return inputs.template segment<SceneT::input_sizes[e]>(SceneT::input_offset(e));
+  }
+  template <int e>
+  auto input() const noexcept {
+    return inputs.template segment<SceneT::input_sizes[e]>(SceneT::input_offset(e));
+  }
+
   explicit SceneData(const SceneT&) {}
 };
 
