@@ -89,3 +89,7 @@ set_tests_properties(test_runtime_wing PROPERTIES LABELS unit PASS_REGULAR_EXPRE
 flexcond_dynamics_test(test_loads_and_sensors effects/test_loads_and_sensors.cpp)
 # Modal damping effects: logarithmic decrement of an uncoupled mode, every integrator.
 flexcond_dynamics_test(test_damping effects/test_damping.cpp)
+# A joint type defined in the test (not in include/) through all three solvers.
+flexcond_dynamics_test(test_user_joint joints/test_user_joint.cpp)
+# Driven (rheonomic) revolute and prismatic joints.
+flexcond_dynamics_test(test_driven_joint joints/test_driven_joint.cpp)

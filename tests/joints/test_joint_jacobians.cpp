@@ -175,11 +175,22 @@ void with_side(const GroundConfig& g, F&& f) {
 template <JointKind K, class CI, class CJ>
 using Blocks = joints::JointBlocks<joints::joint_rows(K), CI::nm, CJ::nm>;
 
+/// The joint's own frames and point offsets (identity and zero unless a test case sets them).
+struct JointGeometry {
+  Matrix3d frame_i = Matrix3d::Identity(), frame_j = Matrix3d::Identity();
+  Vector3d offset_i = Vector3d::Zero(), offset_j = Vector3d::Zero();
+};
+JointGeometry joint_geometry;
+
 template <JointKind K, class CI, class CJ>
 Blocks<K, CI, CJ> evaluate(const CI& ci, const CJ& cj) {
   constexpr int BI = CI::is_body ? 0 : joints::ground;
   constexpr int BJ = CJ::is_body ? BI + 1 : joints::ground;
-  const joints::Joint<K, BI, BJ> joint{};
+  joints::Joint<K, BI, BJ> joint{};
+  joint.frame_i = joint_geometry.frame_i;
+  joint.frame_j = joint_geometry.frame_j;
+  joint.offset_i = joint_geometry.offset_i;
+  joint.offset_j = joint_geometry.offset_j;
   Blocks<K, CI, CJ> out;
   with_side(ci, [&](const auto& si) {
     with_side(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
@@ -389,6 +400,29 @@ TEST_CASE_TEMPLATE("joint Jacobian blocks equal central differences of the value
   });
   MESSAGE("NM = " << NM << ", max ||J - J_fd|| / ||J||: spherical " << worst[0] << ", revolute " << worst[1]
                    << ", fixed " << worst[2] << ", prismatic " << worst[3]);
+}
+
+TEST_CASE_TEMPLATE("joint frames and point offsets: Jacobians, factors and gamma against differences", T,
+                   std::integral_constant<int, 0>, std::integral_constant<int, 4>, std::integral_constant<int, 8>) {
+  // Each joint with its own random frame and point offset on both sides (joints::Joint::frame_i,
+  // offset_i, ...): the offset point turns with the node's small rotation, so it adds rotational
+  // and modal terms that the identity-frame, zero-offset cases above never exercise.
+  constexpr int NM = T::value;
+  Random rng(404 + NM);
+  joint_geometry = {rng.rotation(), rng.rotation(), Vector3d(0.1, -0.05, 0.2) * rng.uniform(),
+                    Vector3d(-0.15, 0.1, 0.05) * rng.uniform()};
+  double worst_j = 0.0, worst_g = 0.0;
+  for_each_pairing<NM>(505 + NM, [&](const auto& ci, const auto& cj) {
+    for_each_kind([&](auto kind) {
+      constexpr JointKind K = decltype(kind)::value;
+      INFO(kind_name(K));
+      worst_j = std::max(worst_j, check_jacobians<K>(ci, cj));
+      worst_g = std::max(worst_g, check_gamma<K>(ci, cj));
+    });
+  });
+  joint_geometry = {};
+  MESSAGE("NM = " << NM << ", random joint frames and offsets: max ||J - J_fd|| / ||J|| " << worst_j
+                   << ", max gamma error " << worst_g);
 }
 
 TEST_CASE_TEMPLATE("joint gamma equals -d/dt (J v) along the motion", T, std::integral_constant<int, 0>,

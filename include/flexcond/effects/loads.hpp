@@ -75,7 +75,7 @@ auto side_point(const SceneT& scene, const DataT& data, int node, const Anchor& 
 }  // namespace detail
 
 /// Actuator of joint J of the scene, one input u: a revolute joint gets a torque u about its axis
-/// (z of side i's node frame), a prismatic joint a force u along it; side j is driven by +u,
+/// (z of its frame_i), a prismatic joint a force u along it; side j is driven by +u,
 /// side i takes the reaction. (The prismatic force acts at side j's node on both sides, so it
 /// adds no moment.)
 template <int J>
@@ -95,9 +95,9 @@ struct JointActuator {
       const auto& node = boost::hana::at_c<bi>(scene.bodies).nodes[static_cast<std::size_t>(joint.node_i)];
       const auto& d = boost::hana::at_c<bi>(data.bodies);
       const Vector3<S> psi_a = node.Psi * d.a, zero = Vector3<S>::Zero();
-      axis = joints::node_direction(node, d, psi_a, zero, Vector3<S>::UnitZ()).value;
+      axis = joints::node_direction(node, d, psi_a, zero, Vector3<S>(joint.frame_i.col(2))).value;
     } else {
-      axis = joint.anchor.frame.col(2);
+      axis = joint.anchor.frame * joint.frame_i.col(2);
     }
     const S u = in[0];
     const Vector3<S> zero = Vector3<S>::Zero();

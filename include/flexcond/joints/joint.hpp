@@ -2,7 +2,16 @@
 // Joints between attachment nodes of two sides (a body or the ground), composed from three
 // constraint primitives: point coincidence (3 rows), perpendicular directions h_i . f_j = 0,
 // and a separation perpendicular to a direction (r_j - r_i) . h_i = 0 (1 row each).
-// Node frames: the revolute/prismatic axis is the z axis of side i's node frame.
+// Each joint carries its own frame and point offset on each side, given in that side's node
+// frame: the revolute/prismatic axis is z of frame_i, the joint point is the node moved by
+// offset_i (turning with the node's small rotation).
+// The layer is open: any type with the members of the JointType concept below (rows, the two
+// body indices, node indices, a ground anchor and an evaluate(side_i, side_j, blocks) member
+// that fills value, the Jacobian blocks, their factors Ca and gamma, e.g. from the primitives
+// here) runs through every solver; see tests/joints/test_user_joint.cpp.
+#include <cmath>
+#include <concepts>
+
 #include "flexcond/joints/node_kinematics.hpp"
 
 namespace flexcond::joints {
@@ -27,6 +36,14 @@ struct Joint {
   using Scalar = S;
   int node_i = 0, node_j = 0;        ///< attachment node index on each body side
   GroundAnchor<S> anchor{};          ///< world point and frame of a ground side
+  /// Joint frame of each side in its node frame (the ground's: in the anchor frame): the axis of
+  /// a revolute or prismatic joint is frame_i's z; a fixed joint holds frame_j on frame_i.
+  Matrix3<S> frame_i = Matrix3<S>::Identity(), frame_j = Matrix3<S>::Identity();
+  /// Joint point of each side: its node moved by this offset, in the node frame.
+  Vector3<S> offset_i = Vector3<S>::Zero(), offset_j = Vector3<S>::Zero();
+
+  template <class SideI, class SideJ, class B>
+  void evaluate(const SideI& si, const SideJ& sj, B& out) const noexcept;
 };
 
 template <int BI, int BJ, class S = double> using Revolute = Joint<JointKind::revolute, BI, BJ, S>;
@@ -46,9 +63,13 @@ struct JointBlocks {
   Eigen::Matrix<S, R, NMJ> Ja_j = Eigen::Matrix<S, R, NMJ>::Zero();
   Eigen::Matrix<S, R, 6> Ca_i = Eigen::Matrix<S, R, 6>::Zero(), Ca_j = Eigen::Matrix<S, R, 6>::Zero();
   Eigen::Matrix<S, R, 1> gamma = Eigen::Matrix<S, R, 1>::Zero();
+  /// dc/dt at fixed q of a rheonomic (driven) joint, c_dot = J v + c_t; never written (zero) by
+  /// the others.
+  Eigen::Matrix<S, R, 1> c_t = Eigen::Matrix<S, R, 1>::Zero();
 };
 
-namespace detail {
+/// The constraint primitives (theory brief section 6), public for user-defined joints: each
+/// writes its rows of value, Jacobians, factors Ca and gamma from the sides' node quantities.
 template <class B, int NMI, int NMJ, class S>
 void put_point(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVector<NMJ, S>& pj) noexcept {
   out.value.template segment<3>(row) = pi.value - pj.value;
@@ -89,34 +110,132 @@ void put_separation(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVec
   out.Ca_j.row(row).noalias() = hi.value.transpose() * pj.C_a;
   out.gamma[row] = -(hi.value.dot(pj.bias - pi.bias) + d.dot(hi.bias) + S(2) * d_dot.dot(hi.rate));
 }
-}  // namespace detail
 
-/// Evaluates a joint given two sides. A side provides point() and direction(h0) as NodeVectors.
-template <JointKind K, int BI, int BJ, class S, class SideI, class SideJ, class B>
-void evaluate_joint(const Joint<K, BI, BJ, S>&, const SideI& si, const SideJ& sj, B& out) noexcept {
-  const Vector3<S> ex = Vector3<S>::UnitX(), ey = Vector3<S>::UnitY(), ez = Vector3<S>::UnitZ();
+/// A point of a side at `d` from its node: the node point p plus the node-fixed vector d (a
+/// NodeDirection, so it turns with the node's small rotation): x = p + d, J = J_p + [0, J_w, L Psi].
+template <int NM, class S>
+NodeVector<NM, S> offset_point(const NodeVector<NM, S>& p, const NodeDirection<NM, S>& d) noexcept {
+  NodeVector<NM, S> out = p;
+  out.value += d.value;
+  out.J_y.template rightCols<3>() += d.J_w;
+  if constexpr (NM > 0) out.J_a.noalias() += d.L * (*d.Psi);
+  out.C_a.template rightCols<3>() += d.L;
+  out.rate += d.rate;
+  out.bias += d.bias;
+  return out;
+}
+
+/// A side's joint point: its node, or the node moved by `offset` (node frame).
+template <class Side, class S>
+auto joint_point(const Side& side, const Vector3<S>& offset) noexcept {
+  if (offset.isZero(S(0))) return side.point();
+  return offset_point(side.point(), side.direction(offset));
+}
+
+template <JointKind K, int BI, int BJ, class S>
+template <class SideI, class SideJ, class B>
+void Joint<K, BI, BJ, S>::evaluate(const SideI& si, const SideJ& sj, B& out) const noexcept {
+  const auto axis_i = [&](int k) { return si.direction(Vector3<S>(frame_i.col(k))); };
+  const auto axis_j = [&](int k) { return sj.direction(Vector3<S>(frame_j.col(k))); };
   if constexpr (K == JointKind::spherical) {
-    detail::put_point(out, 0, si.point(), sj.point());
+    put_point(out, 0, joint_point(si, offset_i), joint_point(sj, offset_j));
   } else if constexpr (K == JointKind::revolute) {
-    detail::put_point(out, 0, si.point(), sj.point());
-    const auto hi = si.direction(ez);
-    detail::put_perpendicular(out, 3, hi, sj.direction(ex));
-    detail::put_perpendicular(out, 4, hi, sj.direction(ey));
+    put_point(out, 0, joint_point(si, offset_i), joint_point(sj, offset_j));
+    const auto hi = axis_i(2);
+    put_perpendicular(out, 3, hi, axis_j(0));
+    put_perpendicular(out, 4, hi, axis_j(1));
   } else if constexpr (K == JointKind::fixed) {
-    detail::put_point(out, 0, si.point(), sj.point());
-    detail::put_perpendicular(out, 3, si.direction(ex), sj.direction(ey));
-    detail::put_perpendicular(out, 4, si.direction(ey), sj.direction(ez));
-    detail::put_perpendicular(out, 5, si.direction(ez), sj.direction(ex));
-  } else {  // prismatic along z_i: orientation locked, separation only along z_i
-    const auto xi = si.direction(ex), yi = si.direction(ey);
-    detail::put_perpendicular(out, 0, xi, sj.direction(ey));
-    detail::put_perpendicular(out, 1, yi, sj.direction(ez));
-    detail::put_perpendicular(out, 2, si.direction(ez), sj.direction(ex));
-    const auto pi = si.point();
-    const auto pj = sj.point();
-    detail::put_separation(out, 3, pi, pj, xi);
-    detail::put_separation(out, 4, pi, pj, yi);
+    put_point(out, 0, joint_point(si, offset_i), joint_point(sj, offset_j));
+    put_perpendicular(out, 3, axis_i(0), axis_j(1));
+    put_perpendicular(out, 4, axis_i(1), axis_j(2));
+    put_perpendicular(out, 5, axis_i(2), axis_j(0));
+  } else {
+    static_assert(K == JointKind::prismatic, "flexcond: a joint kind without an evaluation");
+    // Orientation locked, separation only along z_i.
+    const auto xi = axis_i(0), yi = axis_i(1);
+    put_perpendicular(out, 0, xi, axis_j(1));
+    put_perpendicular(out, 1, yi, axis_j(2));
+    put_perpendicular(out, 2, axis_i(2), axis_j(0));
+    const auto pi = joint_point(si, offset_i);
+    const auto pj = joint_point(sj, offset_j);
+    put_separation(out, 3, pi, pj, xi);
+    put_separation(out, 4, pi, pj, yi);
   }
+}
+
+/// A driving schedule's value at one time: angle (rad) or stroke (m) and its first two rates.
+template <class S>
+struct Drive {
+  S value = S(0), rate = S(0), acceleration = S(0);
+};
+
+/// A revolute or prismatic joint whose free coordinate follows a schedule, `schedule(t) ->
+/// Drive<S>`: one more row, rheonomic. Revolute: x_j . d(t) = sin(theta - theta_d) with
+/// d = cos(theta_d) y_i - sin(theta_d) x_i (theta measured from x_i to x_j about z_i, as
+/// system::revolute_motion reads it); prismatic: (p_j - p_i) . z_i - s_d(t).
+template <JointKind K, int BI, int BJ, class Schedule, class S = double>
+struct DrivenJoint : Joint<K, BI, BJ, S> {
+  static_assert(K == JointKind::revolute || K == JointKind::prismatic,
+                "flexcond: a driven joint is a revolute (angle) or a prismatic (stroke) joint");
+  using Base = Joint<K, BI, BJ, S>;
+  static constexpr int rows = Base::rows + 1;
+  static constexpr bool rheonomic = true;
+  Schedule schedule;
+
+  template <class SideI, class SideJ, class B>
+  void evaluate(const SideI& si, const SideJ& sj, B& out, S t) const noexcept {
+    Base::evaluate(si, sj, out);
+    const Drive<S> drive = schedule(t);
+    constexpr int row = Base::rows;
+    if constexpr (K == JointKind::revolute) {
+      // d(q, t) = D(q) h(theta_d), e = D(q) h'(theta_d), h'' = -h: with D the node direction map,
+      // c_t = theta_d' x_j . e and the time terms of c_ddot add to gamma (docs/effects.md).
+      const S c = std::cos(drive.value), sn = std::sin(drive.value);
+      const Vector3<S> h = this->frame_i * Vector3<S>(-sn, c, S(0));
+      const Vector3<S> h_prime = this->frame_i * Vector3<S>(-c, -sn, S(0));
+      const auto d = si.direction(h), e = si.direction(h_prime);
+      const auto xj = sj.direction(Vector3<S>(this->frame_j.col(0)));
+      put_perpendicular(out, row, d, xj);
+      const S w = drive.rate;
+      out.c_t[row] = w * xj.value.dot(e.value);
+      out.gamma[row] -= S(2) * w * (xj.rate.dot(e.value) + xj.value.dot(e.rate)) - w * w * xj.value.dot(d.value) +
+                        drive.acceleration * xj.value.dot(e.value);
+    } else {
+      const auto zi = si.direction(Vector3<S>(this->frame_i.col(2)));
+      put_separation(out, row, joint_point(si, this->offset_i), joint_point(sj, this->offset_j), zi);
+      out.value[row] -= drive.value;
+      out.c_t[row] = -drive.rate;
+      out.gamma[row] += drive.acceleration;
+    }
+  }
+};
+template <int BI, int BJ, class Schedule, class S = double>
+using DrivenRevolute = DrivenJoint<JointKind::revolute, BI, BJ, Schedule, S>;
+template <int BI, int BJ, class Schedule, class S = double>
+using DrivenPrismatic = DrivenJoint<JointKind::prismatic, BI, BJ, Schedule, S>;
+
+/// make_driven<JointKind::revolute, BI, BJ>(schedule, node_i, node_j [, anchor]).
+template <JointKind K, int BI, int BJ, class S = double, class Schedule>
+DrivenJoint<K, BI, BJ, Schedule, S> make_driven(Schedule schedule, int node_i, int node_j,
+                                                 const GroundAnchor<S>& anchor = {}) {
+  DrivenJoint<K, BI, BJ, Schedule, S> j{{node_i, node_j, anchor}, std::move(schedule)};
+  return j;
+}
+
+/// Whether a joint type depends on time (has c_t terms): `static constexpr bool rheonomic`.
+template <class J>
+constexpr bool is_rheonomic() {
+  if constexpr (requires { J::rheonomic; }) return J::rheonomic;
+  else return false;
+}
+
+/// Evaluates any joint type given two sides (the built-in kinds and user joints alike) at time t
+/// (read by rheonomic joints only).
+template <class JointT, class SideI, class SideJ, class B>
+void evaluate_joint(const JointT& joint, const SideI& si, const SideJ& sj, B& out,
+                    typename JointT::Scalar t = 0) noexcept {
+  if constexpr (is_rheonomic<JointT>()) joint.evaluate(si, sj, out, t);
+  else joint.evaluate(si, sj, out);
 }
 
 /// Side adaptors. A body side computes the node's small rotation Psi_k a and its rate once, for
@@ -138,6 +257,19 @@ struct GroundSide {
   const GroundAnchor<S>& anchor;
   NodeVector<0, S> point() const noexcept { return ground_point(anchor); }
   NodeDirection<0, S> direction(const Vector3<S>& h0) const noexcept { return ground_direction(anchor, h0); }
+};
+
+/// What the scene and the solvers need of a joint type. Besides these members, a joint has
+/// `template <class SI, class SJ, class B> void evaluate(const SI&, const SJ&, B& blocks) const
+/// noexcept` filling JointBlocks<rows, ...> from the two sides (BodySide or GroundSide).
+template <class J>
+concept JointType = requires(const J& j) {
+  requires J::rows >= 1 && J::rows <= 6;
+  requires J::body_i >= ground && J::body_j >= ground && J::body_i != J::body_j;
+  typename J::Scalar;
+  { j.node_i } -> std::convertible_to<int>;
+  { j.node_j } -> std::convertible_to<int>;
+  { j.anchor } -> std::convertible_to<GroundAnchor<typename J::Scalar>>;
 };
 
 }  // namespace flexcond::joints

@@ -30,9 +30,11 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
       }
     };
     joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
-                           side(std::integral_constant<int, bj>{}, joint.node_j), jb);
+                           side(std::integral_constant<int, bj>{}, joint.node_j), jb, data.time);
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
     data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
+    if constexpr (joints::is_rheonomic<std::decay_t<decltype(joint)>>())
+      data.c_t.template segment<R>(SceneT::row_offset(j)) = jb.c_t;
   });
 }
 }  // namespace detail

@@ -26,11 +26,12 @@ void for_each_joint_side(const SceneData<SceneT>& data, F&& f) noexcept {
 }
 }  // namespace detail
 
-/// c_dot = Phi_q v for the rows evaluated last.
+/// c_dot = Phi_q v + c_t for the rows evaluated last (c_t: driven joints' explicit time rate).
 template <class SceneT>
 void constraint_rate(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
                      Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot) noexcept {
-  c_dot.setZero();
+  if constexpr (SceneT::rheonomic) c_dot = data.c_t;
+  else c_dot.setZero();
   detail::for_each_joint_side(data, [&](auto rc, auto gc, const auto& Jy, const auto& Ja, auto oc, auto nmc) {
     constexpr int R = decltype(rc)::value, g = decltype(gc)::value, o = decltype(oc)::value, NM = decltype(nmc)::value;
     c_dot.template segment<R>(g).noalias() += Jy * v.template segment<6>(o);

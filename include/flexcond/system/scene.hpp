@@ -27,6 +27,9 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   static constexpr int num_joints = sizeof...(J);
   static constexpr int num_effects = sizeof...(E);
   static_assert(num_bodies > 0, "flexcond: a scene needs at least one body");
+  static_assert((joints::JointType<J> && ...),
+                "flexcond: a scene's joint type lacks what joints::JointType requires (rows 1..6, body_i, body_j, "
+                "Scalar, node_i, node_j, anchor; see joints/joint.hpp)");
   static_assert(((J::body_i < num_bodies) && ...), "flexcond: a joint's body_i names a body the scene does not have");
   static_assert(((J::body_j < num_bodies) && ...), "flexcond: a joint's body_j names a body the scene does not have");
   static_assert(((J::rows <= 6) && ...), "flexcond: joint blocks are at most 6 rows (solvers::BlockCholesky::Block)");
@@ -44,6 +47,9 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> rows{J::rows...};
   static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> side_i{J::body_i...};
   static constexpr std::array<int, (num_joints > 0 ? num_joints : 1)> side_j{J::body_j...};
+
+  /// Whether any joint depends on time (driven joints): then c_dot = Phi_q v + c_t.
+  static constexpr bool rheonomic = (joints::is_rheonomic<J>() || ...);
 
   static constexpr int nm_of(int b) { return b < 0 ? 0 : nm[b]; }
   static constexpr int q_offset(int b) {

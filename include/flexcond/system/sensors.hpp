@@ -54,8 +54,8 @@ struct JointMotion {
   S angle = S(0), rate = S(0);
 };
 
-/// Angle and rate of revolute joint J: side j's node x axis against side i's node frame, about
-/// side i's node z axis (the joint axis), atan2 so the angle is exact for any rotation.
+/// Angle and rate of revolute joint J: side j's joint x axis against side i's joint frame, about
+/// side i's joint z axis (the joint axis), atan2 so the angle is exact for any rotation.
 template <int J, class SceneT>
 JointMotion<typename SceneT::Scalar> revolute_motion(const SceneT& scene, const State<SceneT>& state) noexcept {
   using S = typename SceneT::Scalar;
@@ -77,10 +77,12 @@ JointMotion<typename SceneT::Scalar> revolute_motion(const SceneT& scene, const 
     }
   };
   Vector3<S> w_i, w_j;
-  const Vector3<S> x_i = side(std::integral_constant<int, JointT::body_i>{}, joint.node_i, Vector3<S>::UnitX(), w_i);
-  const Vector3<S> y_i = side(std::integral_constant<int, JointT::body_i>{}, joint.node_i, Vector3<S>::UnitY(), w_i);
-  const Vector3<S> z_i = side(std::integral_constant<int, JointT::body_i>{}, joint.node_i, Vector3<S>::UnitZ(), w_i);
-  const Vector3<S> x_j = side(std::integral_constant<int, JointT::body_j>{}, joint.node_j, Vector3<S>::UnitX(), w_j);
+  constexpr std::integral_constant<int, JointT::body_i> bi{};
+  constexpr std::integral_constant<int, JointT::body_j> bj{};
+  const Vector3<S> x_i = side(bi, joint.node_i, Vector3<S>(joint.frame_i.col(0)), w_i);
+  const Vector3<S> y_i = side(bi, joint.node_i, Vector3<S>(joint.frame_i.col(1)), w_i);
+  const Vector3<S> z_i = side(bi, joint.node_i, Vector3<S>(joint.frame_i.col(2)), w_i);
+  const Vector3<S> x_j = side(bj, joint.node_j, Vector3<S>(joint.frame_j.col(0)), w_j);
   return {std::atan2(x_j.dot(y_i), x_j.dot(x_i)), (w_j - w_i).dot(z_i)};
 }
 
