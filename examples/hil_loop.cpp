@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       worst_error = std::max(worst_error, std::abs(error));
       sum_sq += error * error;
     }
-    if (f % 10 == 0 || std::getenv("HIL_TRACE"))
+    if (f % 10 == 0)
       csv << state.t << ',' << pivot.angle << ',' << reference(state.t) << ',' << torque << ',' << tip.position.x()
           << ',' << tip.position.y() << ',' << reaction.force.x() << ',' << reaction.force.y() << '\n';
   }
