@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "flexcond/effects/loads.hpp"
 #include "flexcond/integrators/dopri5.hpp"
@@ -69,6 +70,53 @@ TEST_CASE("JointActuator: a torque on the first joint of a resting rigid two-lin
   solvers::CondensedStructured<SceneT> solver(scene);
   solve_at(scene, data, solver, s);
   CHECK(data.v_dot.norm() == 0.0);
+}
+
+TEST_CASE("JointActuator between two free bodies: action and reaction, revolute and prismatic") {
+  // Two free rigid links, no gravity, joined at the first link's tip: the actuator's torque (or
+  // force) is internal, so the total linear and angular momentum stay zero while the joint moves.
+  const body::FlexibleBodyModel<0, double> link = scenes::make_link<0>({});
+  const auto check = [&](auto joint, const std::string& name) {
+    INFO(name);
+    const auto scene = system::make_scene(hana::make_tuple(link, link), hana::make_tuple(joint),
+                                          hana::make_tuple(effects::JointActuator<0>{}));
+    using SceneT = std::decay_t<decltype(scene)>;
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = system::initial_state(scene);
+    s.position(1) = Vector3d(1.0, 0.0, 0.0);
+    const system::State<SceneT> s0 = s;
+    data.template input<0>()[0] = 3.0;
+    integrators::RK4<SceneT> rk(scene);
+    for (int i = 0; i < 200; ++i) REQUIRE(rk.step(scene, data, s, 1e-3).status == Status::ok);
+    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    Vector3d P, Lm;
+    system::momentum(scene, data, s.v, P, Lm);
+    MESSAGE(name << ": |P| " << P.norm() << ", |L| " << Lm.norm() << " after 0.2 s, body 1 moved "
+                 << (s.q - s0.q).norm());
+    CHECK(P.norm() <= 1e-9);
+    CHECK(Lm.norm() <= 1e-9);
+    CHECK((s.q - s0.q).norm() > 1e-3);  // the joint did move
+  };
+  check(joints::Revolute<0, 1>{1, 0, {}}, "revolute");
+  check(joints::Prismatic<0, 1>{1, 0, {}}, "prismatic");
+}
+
+TEST_CASE("joint_reaction with the ground as side j: the wrench on the ground") {
+  // One rigid link hanging from a pivot declared the other way round (side i the body, side j the
+  // ground): the ground carries the link's weight, downward.
+  joints::GroundAnchor<double> pivot;
+  const auto scene = system::make_scene(hana::make_tuple(scenes::make_link<0>({})),
+                                        hana::make_tuple(joints::Revolute<0, joints::ground>{0, 0, pivot}),
+                                        hana::make_tuple(effects::Gravity{}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  solvers::CondensedStructured<SceneT> solver(scene);
+  system::State<SceneT> s = system::initial_state(scene);
+  s.set_rotation(0, Quaternion<double>(AngleAxis<double>(-std::numbers::pi / 2, Vector3d::UnitZ())));
+  solve_at(scene, data, solver, s);
+  const system::Wrench<double> w = system::joint_reaction<0>(scene, data, data.lambda);
+  CHECK(w.force.y() == doctest::Approx(-mass * 9.81).epsilon(1e-9));
+  CHECK(w.torque.norm() <= 1e-9 * mass * 9.81);
 }
 
 TEST_CASE("NodeLoad: a force and a torque at the tip of a free rigid link, against Newton-Euler") {

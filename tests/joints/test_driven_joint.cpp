@@ -26,6 +26,12 @@ using joints::JointKind;
 
 namespace {
 
+// Drift bounds without projection, about ten times what was measured (generalized-alpha at 1 ms
+// 8.1e-7 rad, 1.9e-6 rad/s: its O(h^2) error; RK4 4.6e-14 rad, 6.6e-14 rad/s and Dormand-Prince
+// 1.0e-13 rad: round-off). A wrong c_t or gamma drifts by orders of magnitude more.
+constexpr double GA_ANGLE_TOL = 1e-5, GA_RATE_TOL = 2e-5, RK4_ANGLE_TOL = 1e-12, RK4_RATE_TOL = 1e-12,
+                 DP_ANGLE_TOL = 1e-11;
+
 /// theta_d(t) = 0.4 sin(3 t) + 0.2 t^2.
 struct Swing {
   joints::Drive<double> operator()(double t) const noexcept {
@@ -98,7 +104,11 @@ TEST_CASE("driven revolute: a rigid link follows its schedule, and the drive tor
                                         hana::make_tuple());
   using SceneT = std::decay_t<decltype(scene)>;
   static_assert(SceneT::rheonomic && SceneT::nc == 6);
-  const auto follow = [&](auto integrator, const std::string& name) {
+  // Projection off: with it the schedule would hold to its tolerance whatever c_t and gamma were.
+  // Without it the drive row is held only at acceleration level (Phi_q v_dot = gamma), so a wrong
+  // c_t or gamma (a missing theta_d'' term alone) would drift by ~0.1 rad within the second; what
+  // remains is the integrator's own error.
+  const auto follow = [&](auto integrator, double angle_tol, double rate_tol, const std::string& name) {
     INFO(name);
     system::SceneData<SceneT> data(scene);
     system::State<SceneT> s = system::initial_state(scene);
@@ -110,12 +120,37 @@ TEST_CASE("driven revolute: a rigid link follows its schedule, and the drive tor
       worst_angle = std::max(worst_angle, std::abs(m.angle - Swing{}(s.t).value));
       worst_rate = std::max(worst_rate, std::abs(m.rate - Swing{}(s.t).rate));
     }
-    MESSAGE(name << ": schedule followed to " << worst_angle << " rad, " << worst_rate << " rad/s");
-    CHECK(worst_angle <= 1e-8);  // the projection's position tolerance
-    CHECK(worst_rate <= 1e-8);   // the velocity projection makes J v + c_t = 0 exactly (to round-off)
+    MESSAGE(name << ", no projection: schedule followed to " << worst_angle << " rad, " << worst_rate << " rad/s");
+    CHECK(worst_angle <= angle_tol);
+    CHECK(worst_rate <= rate_tol);
   };
-  follow(integrators::GeneralizedAlpha<SceneT>(scene), "generalized-alpha");
-  follow(integrators::RK4<SceneT>(scene), "RK4");
+  {
+    typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+    opt.project = false;
+    follow(integrators::GeneralizedAlpha<SceneT>(scene, opt), GA_ANGLE_TOL, GA_RATE_TOL, "generalized-alpha");
+  }
+  {
+    typename integrators::RK4<SceneT>::Options opt;
+    opt.project = false;
+    follow(integrators::RK4<SceneT>(scene, opt), RK4_ANGLE_TOL, RK4_RATE_TOL, "RK4");
+  }
+  {
+    typename integrators::DormandPrince45<SceneT>::Options opt;
+    opt.project = false;
+    integrators::DormandPrince45<SceneT> dp(scene, opt);
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = system::initial_state(scene);
+    s.angular_velocity(0).z() = Swing{}(0.0).rate;
+    double h = 1e-3, worst = 0.0;
+    while (s.t < 1.0) {
+      const auto r = dp.step(scene, data, s, h);
+      REQUIRE(r.status == Status::ok);
+      h = r.h_next;
+      worst = std::max(worst, std::abs(system::revolute_motion<0>(scene, s).angle - Swing{}(s.t).value));
+    }
+    MESSAGE("Dormand-Prince, no projection: schedule followed to " << worst << " rad");
+    CHECK(worst <= DP_ANGLE_TOL);
+  }
   // The torque the ground puts on the link about z equals I_end theta_dd (no gravity; the pivot
   // force keeps the centre on its circle and has no moment about the pivot).
   system::SceneData<SceneT> data(scene);
@@ -139,15 +174,18 @@ TEST_CASE("driven prismatic: the stroke follows its schedule") {
   s.angular_velocity(0).z() = w0;
   s.angular_velocity(1).z() = w0;
   s.velocity(1) = Vector3d(0.0, w0, Stroke{}(0.0).rate);
-  integrators::GeneralizedAlpha<SceneT> ga(scene);
+  // Projection off (as for the revolute above): the stroke row holds only through c_t and gamma.
+  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  opt.project = false;
+  integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
   double worst = 0.0;
   for (int i = 0; i < 500; ++i) {
     REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
     REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
     worst = std::max(worst, data.value.cwiseAbs().maxCoeff());
   }
-  MESSAGE("driven prismatic: largest constraint value (stroke row included) " << worst);
-  CHECK(worst <= 1e-8);
+  MESSAGE("driven prismatic, no projection: largest constraint value (stroke row included) " << worst);
+  CHECK(worst <= 1e-5);  // generalized-alpha's O(h^2) drift, as the revolute's GA_ANGLE_TOL
 }
 
 TEST_CASE("driven joints: the three solvers agree on a driven flexible chain") {

@@ -6,6 +6,8 @@
 // must keep its energy (an ideal joint does no work).
 #include <doctest/doctest.h>
 
+#include <string>
+
 #include "flexcond/effects/gravity.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
@@ -21,6 +23,8 @@ using namespace flexcond;
 namespace hana = boost::hana;
 
 namespace {
+
+constexpr double USER_VIOLATION_TOL = 5e-5;  // ten times the drift measured without projection (5.1e-6)
 
 template <int BI, int BJ>
 struct Universal {
@@ -73,14 +77,20 @@ TEST_CASE("user joint: trajectories of the three solvers agree, and the joint ho
     using Solver = typename decltype(solver_type)::type;
     system::SceneData<Chain> data(scene);
     system::State<Chain> s = straight(scene);
-    integrators::GeneralizedAlpha<Chain, Solver> ga(scene);
+    // Projection off, so the joint rows are held only through their Jacobian and gamma at
+    // acceleration level: a wrong row would drift at once; what is left is the integrator's error.
+    typename integrators::GeneralizedAlpha<Chain, Solver>::Options opt;
+    opt.project = false;
+    integrators::GeneralizedAlpha<Chain, Solver> ga(scene, opt);
     double violation = 0.0;
     for (int i = 0; i < 500; ++i) {
       const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
       REQUIRE(r.status == Status::ok);
-      violation = std::max(violation, r.constraint_violation);
+      REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
+      violation = std::max(violation, data.value.cwiseAbs().maxCoeff());
     }
-    CHECK(violation <= 1e-8);  // the projection's tolerance (stabilization::ProjectionOptions)
+    MESSAGE(std::string(Solver::name) << ", no projection: largest joint violation over 0.5 s " << violation);
+    CHECK(violation <= USER_VIOLATION_TOL);
     q_end[k++] = s.q;
   });
   // The chain has swung out of its plane: the Cardan joints did carry 3D motion.
