@@ -95,7 +95,7 @@ struct Wrench {
 /// The constraint wrench joint J exerts on its side j, about side j's node point, from the
 /// multipliers `lambda` of the state `data` was last evaluated at (the equations are
 /// M v_dot + Phi_q^T lambda = f, so the constraint force on a body is -J^T lambda). When side j
-/// is the ground, minus the wrench on side i (about side i's node, where the two coincide).
+/// is the ground, minus the wrench on side i, about side i's node (Wrench::point says which point).
 template <int J, class SceneT>
 Wrench<typename SceneT::Scalar> joint_reaction(const SceneT& scene, const SceneData<SceneT>& data,
                                                const VectorN<typename SceneT::Scalar, SceneT::nc>& lambda) noexcept {
