@@ -55,6 +55,17 @@ if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES OR FLEXCOND_BUILD_BENCH)
   # is front-end work that -O3 only adds to: -O1 saves a fifth of it (78 -> 62 s, native Release).
   target_compile_options(flexcond_link_models PRIVATE -O1)
 endif()
+# The spin-up beam's runs at 4, 8, 16 and 32 modes, shared by its example and its test.
+if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES)
+  add_library(flexcond_spin_up_runs OBJECT support/spin_up_runs.cpp)
+  target_link_libraries(flexcond_spin_up_runs PUBLIC flexcond::flexcond PRIVATE flexcond_warnings)
+endif()
+# The accuracy study's single-pendulum runs (flexcond/study/), shared by the study program
+# (bench/accuracy_vs_time.cpp) and the advisor's test.
+if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_BENCH)
+  add_library(flexcond_study_single OBJECT support/study_single.cpp)
+  target_link_libraries(flexcond_study_single PUBLIC flexcond::flexcond PRIVATE flexcond_warnings)
+endif()
 
 if(FLEXCOND_BUILD_TESTS)
   enable_testing()

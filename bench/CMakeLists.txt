@@ -1,4 +1,11 @@
 # One benchmark binary from focused translation units, so they compile in parallel.
-add_executable(bench_step bench_main.cpp bench_solve.cpp bench_integrators.cpp bench_growth.cpp bench_effects.cpp
+add_executable(bench_step bench_main.cpp bench_solve.cpp bench_integrators.cpp bench_growth.cpp bench_growth_large.cpp
+               bench_effects.cpp bench_scalar.cpp
                $<TARGET_OBJECTS:flexcond_link_models>)
-target_link_libraries(bench_step PRIVATE flexcond::flexcond flexcond_warnings benchmark::benchmark)
+find_package(Threads REQUIRED)
+target_link_libraries(bench_step PRIVATE flexcond::flexcond flexcond_warnings benchmark::benchmark Threads::Threads)
+
+# The accuracy-versus-time study (no Google Benchmark: whole runs timed with steady_clock).
+add_executable(accuracy_vs_time accuracy_vs_time.cpp ${PROJECT_SOURCE_DIR}/support/study_ten_link.cpp
+               $<TARGET_OBJECTS:flexcond_study_single> $<TARGET_OBJECTS:flexcond_link_models>)
+target_link_libraries(accuracy_vs_time PRIVATE flexcond::flexcond flexcond_warnings Threads::Threads)

@@ -3,6 +3,7 @@
 // state in motion, and the flop and per-step counters each benchmark reports.
 #include <benchmark/benchmark.h>
 
+#include "flexcond/integrators/dopri5.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/default_link.hpp"
@@ -13,8 +14,8 @@
 
 namespace flexcond::bench {
 
-template <int N, int NM>
-auto chain() { return scenes::make_pendulum_chain<N, NM>(scenes::default_link<NM>()); }
+template <int N, int NM, class S = double>
+auto chain() { return scenes::make_pendulum_chain<N, NM, S>(scenes::default_link<NM>()); }
 
 /// A state in motion: the chain after 0.3 s of free fall from horizontal.
 template <class SceneT>
@@ -22,8 +23,20 @@ system::State<SceneT> moving_state(const SceneT& scene) {
   system::SceneData<SceneT> data(scene);
   system::State s = scenes::chain_initial_state(scene);
   integrators::GeneralizedAlpha<SceneT> ga(scene);
-  for (int i = 0; i < 300; ++i) ga.step(scene, data, s, 1e-3);
+  for (int i = 0; i < 300; ++i) ga.step(scene, data, s, typename SceneT::Scalar(1e-3));
   return s;
+}
+
+/// Puts s back to s0 every 1000 iterations, outside the timing, so every repetition times the same
+/// stretch of motion (`since` counts the iterations since the last restart).
+template <class StateT>
+void restart_every_1000(benchmark::State& bs, StateT& s, const StateT& s0, int& since) {
+  if (++since > 1000) {
+    bs.PauseTiming();
+    s = s0;
+    since = 1;
+    bs.ResumeTiming();
+  }
 }
 
 inline void report_flops(benchmark::State& bs, double flops) {
@@ -31,11 +44,9 @@ inline void report_flops(benchmark::State& bs, double flops) {
   bs.counters["GFLOP/s"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-/// One evaluation + solve with solver SolverT (factor and substitute).
-template <int N, int NM, template <class> class SolverT>
-void evaluate_solve(benchmark::State& bs) {
-  const auto scene = chain<N, NM>();
-  using SceneT = std::decay_t<decltype(scene)>;
+/// One evaluation + solve of `scene` with solver SolverT (factor and substitute).
+template <template <class> class SolverT, class SceneT>
+void evaluate_solve_scene(benchmark::State& bs, const SceneT& scene) {
   system::SceneData<SceneT> data(scene);
   SolverT<SceneT> solver(scene);
   const system::State s = moving_state(scene);
@@ -43,18 +54,23 @@ void evaluate_solve(benchmark::State& bs) {
     system::evaluate(scene, data, s.q, s.v);
     benchmark::DoNotOptimize(solver.solve(scene, data));
   }
-  report_flops(bs, evaluate_flops<SceneT>() + solve_flops<SceneT, SolverT<SceneT>>());
+  if constexpr (std::is_same_v<SolverT<SceneT>, solvers::ConventionalSparse<SceneT>>)
+    report_flops(bs, evaluate_flops<SceneT>() + sparse_lu_flops(solver.matrix(), solver.factorization()));
+  else
+    report_flops(bs, evaluate_flops<SceneT>() + solve_flops<SceneT, SolverT<SceneT>>());
 }
+
+/// One evaluation + solve of the N-link chain with solver SolverT.
+template <int N, int NM, template <class> class SolverT, class S = double>
+void evaluate_solve(benchmark::State& bs) { evaluate_solve_scene<SolverT>(bs, chain<N, NM, S>()); }
 
 /// One generalized-alpha step at 1 ms, with its iterations and evaluations per step. The run
 /// restarts from the moving state every second of simulated time, so every repetition times the
 /// same stretch (t = 0.3 ... 1.3 s of the horizontal release), not the excited motion after the
 /// whip at 4.35 s that needs substeps (tests/integrators/test_generalized_alpha.cpp).
-template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
-          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held>
-void genalpha_step(benchmark::State& bs) {
-  const auto scene = chain<N, NM>();
-  using SceneT = std::decay_t<decltype(scene)>;
+template <integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held, class SceneT>
+void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
   system::SceneData<SceneT> data(scene);
   const system::State s0 = moving_state(scene);
   system::State s = s0;
@@ -65,13 +81,8 @@ void genalpha_step(benchmark::State& bs) {
   long iters = 0, evals = 0, facts = 0, kin = 0, steps = 0, substepped = 0;
   int since_restart = 0;
   for (auto _ : bs) {
-    if (++since_restart > 1000) {
-      bs.PauseTiming();
-      s = s0;
-      since_restart = 1;
-      bs.ResumeTiming();
-    }
-    const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
+    restart_every_1000(bs, s, s0, since_restart);
+    const auto r = ga.step(scene, data, s, typename SceneT::Scalar(1e-3));
     substepped += r.substeps > 1;
     iters += r.iterations;
     evals += r.evaluations;
@@ -89,5 +100,10 @@ void genalpha_step(benchmark::State& bs) {
   report_flops(bs, (double(evals) * evaluate_flops<SceneT>() + double(facts) * factor_flops<SceneT>() +
                     double(iters + 2) * substitute_flops<SceneT>()) / st);
 }
+
+/// The generalized-alpha step of the N-link chain (scalar S).
+template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held, class S = double>
+void genalpha_step(benchmark::State& bs) { genalpha_step_scene<NMX, Masses>(bs, chain<N, NM, S>()); }
 
 }  // namespace flexcond::bench

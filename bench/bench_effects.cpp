@@ -3,7 +3,10 @@
 // the elastic quadratic velocity terms. Their error is in examples/inertia_coupling.cpp
 // (docs/effects.md). Part of bench_step (bench/CMakeLists.txt).
 #include "bench_common.hpp"
+#include "flexcond/effects/damping.hpp"
+#include "flexcond/effects/geometric_stiffening.hpp"
 #include "flexcond/effects/inertia_coupling.hpp"
+#include "flexcond/effects/loads.hpp"
 
 using namespace flexcond;
 using body::InertiaCoupling;
@@ -49,3 +52,73 @@ static void BM_evaluate_solve_inertia(benchmark::State& bs) {
   BENCHMARK(BM_evaluate_solve_inertia<NM, InertiaCoupling::constant, false>);
 FC_INERTIA(8)
 FC_INERTIA(16)
+
+// Each effect's cost: one evaluation, and the generalized-alpha step at 1 ms, of the ten-link
+// chain at 8 modes with gravity and one more effect, against gravity alone (BM_evaluate<10, 8>,
+// BM_genalpha_step<10, 8>): modal damping (2 %), a spring-damper between the tips of links 0 and
+// 9 (10 N/m, 0.5 N s/m, unstretched at 9 m), a velocity-dependent tip load (drag, 0.5 N s/m),
+// geometric stiffening on every link, the cheaper inertia models. The step's cost also moves with
+// its Newton iterations (counter iterations), which an effect changes through the motion.
+namespace {
+template <class... E>
+auto effect_chain(E... e) {
+  return scenes::make_pendulum_chain<10, 8>(scenes::default_link<8>(), boost::hana::make_tuple(effects::Gravity{}, e...));
+}
+template <std::size_t... B>
+auto stiffening_chain(const body::ModalGeometricStiffness<8, double>& kg, std::index_sequence<B...>) {
+  return effect_chain(effects::make_geometric_stiffening<static_cast<int>(B)>(kg)...);
+}
+struct TipDrag {  // F = -c v at the tip of link 9
+  Vector6d operator()(double, const effects::NodeMotion<double>& m) const noexcept {
+    Vector6d w = Vector6d::Zero();
+    w.head<3>() = -0.5 * m.velocity;
+    return w;
+  }
+};
+}  // namespace
+
+template <class SceneT>
+void evaluate_scene(benchmark::State& bs, const SceneT& scene) {
+  system::SceneData<SceneT> data(scene);
+  const system::State s = bench::moving_state(scene);
+  for (auto _ : bs) benchmark::DoNotOptimize(system::evaluate(scene, data, s.q, s.v));
+}
+static void BM_evaluate_effect_damping(benchmark::State& bs) {
+  evaluate_scene(bs, effect_chain(effects::ModalDamping<>{0.0, 0.0, 0.02}));
+}
+static void BM_evaluate_effect_spring_damper(benchmark::State& bs) {
+  evaluate_scene(bs, effect_chain(effects::SpringDamper<0, 9>{1, 1, 10.0, 0.5, 9.0, {}}));
+}
+static void BM_evaluate_effect_tip_load(benchmark::State& bs) {
+  evaluate_scene(bs, effect_chain(effects::make_time_load<9>(1, TipDrag{})));
+}
+static void BM_evaluate_effect_geometric_stiffening(benchmark::State& bs) {
+  evaluate_scene(bs, stiffening_chain(scenes::default_link_geometric_stiffness<8>(), std::make_index_sequence<10>{}));
+}
+BENCHMARK(BM_evaluate_effect_damping);
+BENCHMARK(BM_evaluate_effect_spring_damper);
+BENCHMARK(BM_evaluate_effect_tip_load);
+BENCHMARK(BM_evaluate_effect_geometric_stiffening);
+
+static void BM_genalpha_effect_damping(benchmark::State& bs) {
+  bench::genalpha_step_scene(bs, effect_chain(effects::ModalDamping<>{0.0, 0.0, 0.02}));
+}
+static void BM_genalpha_effect_spring_damper(benchmark::State& bs) {
+  bench::genalpha_step_scene(bs, effect_chain(effects::SpringDamper<0, 9>{1, 1, 10.0, 0.5, 9.0, {}}));
+}
+static void BM_genalpha_effect_tip_load(benchmark::State& bs) {
+  bench::genalpha_step_scene(bs, effect_chain(effects::make_time_load<9>(1, TipDrag{})));
+}
+static void BM_genalpha_effect_geometric_stiffening(benchmark::State& bs) {
+  bench::genalpha_step_scene(bs, stiffening_chain(scenes::default_link_geometric_stiffness<8>(), std::make_index_sequence<10>{}));
+}
+template <InertiaCoupling L, bool QV>
+static void BM_genalpha_effect_inertia(benchmark::State& bs) {
+  bench::genalpha_step_scene(bs, inertia_chain<8, L, QV>());
+}
+BENCHMARK(BM_genalpha_effect_damping);
+BENCHMARK(BM_genalpha_effect_spring_damper);
+BENCHMARK(BM_genalpha_effect_tip_load);
+BENCHMARK(BM_genalpha_effect_geometric_stiffening);
+BENCHMARK(BM_genalpha_effect_inertia<InertiaCoupling::first_order, true>);
+BENCHMARK(BM_genalpha_effect_inertia<InertiaCoupling::constant, true>);

@@ -1,6 +1,7 @@
-// Growth with the body count at 8 modes per link: the structured solve and the generalized-alpha
-// step for chains of 1, 30 and 100 links (10 links: bench_solve.cpp, bench_integrators.cpp). Part
-// of bench_step (bench/CMakeLists.txt).
+// Growth with the body count at 8 modes per link, N = 1 ... 50 (10 links: bench_solve.cpp,
+// bench_integrators.cpp; 100 and 200: bench_growth_large.cpp): evaluation + structured solve,
+// evaluation + sparse LU of the augmented system (the strong conventional baseline), the dense
+// conventional solve, and the generalized-alpha step. Part of bench_step.
 #include "bench_common.hpp"
 
 using namespace flexcond;
@@ -10,9 +11,18 @@ static void BM_evaluate_solve(benchmark::State& bs) { bench::evaluate_solve<N, N
 template <int N, int NM>
 static void BM_genalpha_step(benchmark::State& bs) { bench::genalpha_step<N, NM>(bs); }
 
-BENCHMARK(BM_evaluate_solve<1, 8, solvers::CondensedStructured>);
-BENCHMARK(BM_evaluate_solve<30, 8, solvers::CondensedStructured>);
-BENCHMARK(BM_evaluate_solve<100, 8, solvers::CondensedStructured>);
-BENCHMARK(BM_genalpha_step<1, 8>);
-BENCHMARK(BM_genalpha_step<30, 8>);
-BENCHMARK(BM_genalpha_step<100, 8>);
+#define FC_GROWTH(N)                                                   \
+  BENCHMARK(BM_evaluate_solve<N, 8, solvers::CondensedStructured>);    \
+  BENCHMARK(BM_evaluate_solve<N, 8, solvers::ConventionalSparse>);     \
+  BENCHMARK(BM_genalpha_step<N, 8>);
+#define FC_GROWTH_DENSE(N) BENCHMARK(BM_evaluate_solve<N, 8, solvers::Conventional>);
+FC_GROWTH(1)
+FC_GROWTH(2)
+FC_GROWTH(5)
+FC_GROWTH(20)
+FC_GROWTH(50)
+FC_GROWTH_DENSE(1)
+FC_GROWTH_DENSE(2)
+FC_GROWTH_DENSE(5)
+FC_GROWTH_DENSE(20)
+FC_GROWTH_DENSE(50)

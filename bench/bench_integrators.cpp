@@ -1,5 +1,5 @@
 // One step of each integrator on the ten-link pendulum versus the mode count: generalized-alpha at
-// 1 ms (iterations, evaluations and factorisations per step as counters) and RK4. Part of
+// 1 ms (iterations, evaluations and factorisations per step as counters), RK4 and Dormand-Prince. Part of
 // bench_step (bench/CMakeLists.txt).
 #include "bench_common.hpp"
 
@@ -32,9 +32,40 @@ static void BM_rk4_step(benchmark::State& bs) {
                               double(steps));
 }
 
+/// One accepted Dormand-Prince step (rtol 1e-6, atol 1e-8), the trial step taken from the last
+/// report; counters: the accepted step h (so a step's time converts to time per simulated second)
+/// and the rejected trials per step. Restarts from the moving state every 1000 steps.
+template <int N, int NM>
+static void BM_dopri5_step(benchmark::State& bs) {
+  const auto scene = chain<N, NM>();
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  const system::State s0 = bench::moving_state(scene);
+  system::State s = s0;
+  typename integrators::DormandPrince45<SceneT>::Options o;
+  o.rtol = 1e-6;
+  o.atol = 1e-8;
+  integrators::DormandPrince45<SceneT> dp(scene, o);
+  double h = 1e-5, h_sum = 0.0;
+  long steps = 0, rejected = 0;
+  int since_restart = 0;
+  for (auto _ : bs) {
+    bench::restart_every_1000(bs, s, s0, since_restart);
+    const auto r = dp.step(scene, data, s, h);
+    if (r.status != Status::ok) bs.SkipWithError("step failed");
+    h = r.h_next;
+    h_sum += r.h_used;
+    rejected += r.rejected;
+    ++steps;
+  }
+  bs.counters["h_used"] = h_sum / double(steps);
+  bs.counters["rejected"] = double(rejected) / double(steps);
+}
+
 #define FC_NM(NM)                        \
   BENCHMARK(BM_genalpha_step<10, NM>);   \
-  BENCHMARK(BM_rk4_step<10, NM>);
+  BENCHMARK(BM_rk4_step<10, NM>);        \
+  BENCHMARK(BM_dopri5_step<10, NM>);
 FC_NM(0)
 FC_NM(4)
 FC_NM(8)

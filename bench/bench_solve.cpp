@@ -1,5 +1,5 @@
 // One evaluation, and one evaluation + solve per solver, of the ten-link pendulum versus the mode
-// count: the seed's Fig. 2 (cost versus modes). Part of bench_step (bench/CMakeLists.txt).
+// count (0 ... 64): the seed's Fig. 2 (cost versus modes). Part of bench_step (bench/CMakeLists.txt).
 #include "bench_common.hpp"
 
 using namespace flexcond;
@@ -39,10 +39,12 @@ static void BM_structured_solve_form(benchmark::State& bs) {
   BENCHMARK(BM_evaluate_solve<10, NM, solvers::CondensedDense>);           \
   BENCHMARK(BM_evaluate_solve<10, NM, solvers::CondensedStructured>);
 FC_NM(0)
+FC_NM(2)
 FC_NM(4)
 FC_NM(8)
 FC_NM(16)
 FC_NM(32)
+FC_NM(64)
 
 #define FC_FORM(NM)                                                                   \
   BENCHMARK(BM_structured_solve_form<NM, solvers::CondensationForm::direct>);         \

@@ -5,6 +5,9 @@
 #include "flexcond/solvers/condensed.hpp"
 #include "flexcond/solvers/conventional_sparse.hpp"
 
+#include <cstdint>
+#include <vector>
+
 namespace flexcond::bench {
 
 /// system::evaluate: inertia blocks and their rates (O(n^2) from the J2 invariants), quadratic
@@ -66,8 +69,40 @@ double factor_flops() { return structured_factor_flops<SceneT>(); }
 template <class SceneT>
 double substitute_flops() { return structured_substitute_flops<SceneT>(); }
 
-/// One factor + substitute of solver S: dense LU (2/3 m^3 + 2 m^2) for the dense ones; 0 (not
-/// counted: it depends on the fill of the ordering) for the sparse LU.
+/// Flops of one sparse LU factor + substitute of A in the orderings of `lu` (Eigen::SparseLU after
+/// a factorisation, P_r A P_c^T = L U), counted by a symbolic elimination of the permuted pattern:
+/// column k of L with c_k entries below the diagonal and row k of U with r_k right of it cost c_k
+/// divisions and 2 c_k r_k for the update; the substitutions 2 (nnz(L) + nnz(U)). The supernodal
+/// code does this arithmetic (and some on explicit zeros inside its supernodes): a lower bound.
+template <class SparseMatrixT, class LU>
+double sparse_lu_flops(const SparseMatrixT& A, const LU& lu) {
+  using Pattern = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  const Pattern P = A.template cast<double>();
+  const Pattern B = (lu.rowsPermutation() * P) * lu.colsPermutation();
+  const int m = static_cast<int>(B.rows()), words = (m + 63) / 64;
+  std::vector<std::uint64_t> bits(static_cast<std::size_t>(m) * words, 0);
+  auto row = [&](int i) { return bits.data() + static_cast<std::size_t>(i) * words; };
+  auto test = [&](int i, int j) { return (row(i)[j / 64] >> (j % 64)) & 1u; };
+  for (int c = 0; c < B.outerSize(); ++c)
+    for (Pattern::InnerIterator it(B, c); it; ++it) row(static_cast<int>(it.row()))[c / 64] |= std::uint64_t(1) << (c % 64);
+  double flops = 0.0, nnz = 0.0;
+  for (int k = 0; k < m; ++k) {
+    double r = 0.0;
+    for (int j = k + 1; j < m; ++j) r += static_cast<double>(test(k, j));
+    double c = 0.0;
+    for (int i = k + 1; i < m; ++i)
+      if (test(i, k)) {
+        ++c;
+        for (int w = 0; w < words; ++w) row(i)[w] |= row(k)[w];  // fill of row i by row k
+      }
+    flops += c + 2.0 * c * r;
+    nnz += c + r + 1.0;
+  }
+  return flops + 2.0 * nnz;
+}
+
+/// One factor + substitute of solver S: dense LU (2/3 m^3 + 2 m^2) for the dense ones; 0 for the
+/// sparse LU, whose count depends on its orderings (sparse_lu_flops, after a factorisation).
 template <class SceneT, class S>
 double solve_flops() {
   if constexpr (std::is_same_v<S, solvers::ConventionalSparse<SceneT>>) {

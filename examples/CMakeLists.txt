@@ -18,7 +18,7 @@ if(FLEXCOND_BUILD_TESTS)
 endif()
 
 # The spin-up beam with and without geometric stiffening (builds its own link: set-up + run).
-add_executable(spin_up_beam spin_up_beam.cpp)
+add_executable(spin_up_beam spin_up_beam.cpp $<TARGET_OBJECTS:flexcond_spin_up_runs>)
 target_link_libraries(spin_up_beam PRIVATE flexcond::flexcond flexcond_warnings)
 
 # The inertia coupling levels against the full model on the ten-link pendulum (run-time only).
@@ -31,4 +31,13 @@ if(FLEXCOND_BUILD_TESTS)
   set_tests_properties(example_spin_up_beam PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "minimum in-plane tip deflection")
   add_test(NAME example_inertia_coupling COMMAND inertia_coupling --t-end 1)
   set_tests_properties(example_inertia_coupling PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "first order in a")
+endif()
+
+# The mode/step advisor on the measured accuracy-versus-time study (flexcond/study/advisor.hpp).
+add_executable(advise advise.cpp)
+target_link_libraries(advise PRIVATE flexcond::flexcond flexcond_warnings)
+target_compile_definitions(advise PRIVATE FLEXCOND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(FLEXCOND_BUILD_TESTS)
+  add_test(NAME example_advise COMMAND advise --budget 1e-3 --study ${PROJECT_SOURCE_DIR}/docs/data/accuracy_vs_time.csv)
+  set_tests_properties(example_advise PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "predicted: tip error")
 endif()

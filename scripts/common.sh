@@ -4,9 +4,10 @@ set -euo pipefail
 FLEXCOND_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 FLEXCOND_PACKAGES=(cmake g++ make libeigen3-dev libboost-dev doctest-dev libbenchmark-dev libspectra-dev ccache ninja-build gnuplot-nox)
 
+# flexcond_install_deps [extra packages...]: the common list and the caller's extras.
 flexcond_install_deps() {
   local missing=()
-  for p in "${FLEXCOND_PACKAGES[@]}"; do
+  for p in "${FLEXCOND_PACKAGES[@]}" "$@"; do
     dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
   done
   if [ ${#missing[@]} -gt 0 ]; then

@@ -100,7 +100,13 @@ flexcond_dynamics_test(test_inertia_coupling body/test_inertia_coupling.cpp)
 flexcond_test(test_geometric_stiffening effects/test_geometric_stiffening.cpp)
 # The spin-up beam: bounded with stiffening (converged), divergent without.
 flexcond_test(test_spin_up effects/test_spin_up.cpp)
+target_sources(test_spin_up PRIVATE $<TARGET_OBJECTS:flexcond_spin_up_runs>)
 # A joint type defined in the test (not in include/) through all three solvers.
 flexcond_dynamics_test(test_user_joint joints/test_user_joint.cpp)
 # Driven (rheonomic) revolute and prismatic joints.
 flexcond_dynamics_test(test_driven_joint joints/test_driven_joint.cpp)
+# The mode/step advisor: its picks for three tip budgets on the single pendulum, rerun against
+# the all-mode reference; no cheaper point of the measured study (docs/data/) meets them.
+flexcond_dynamics_test(test_advisor study/test_advisor.cpp)
+target_sources(test_advisor PRIVATE $<TARGET_OBJECTS:flexcond_study_single>)
+target_compile_definitions(test_advisor PRIVATE FLEXCOND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

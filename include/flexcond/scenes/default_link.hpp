@@ -4,10 +4,16 @@
 // only steps a scene names the model without compiling any FE, eigen-solver or set-up header.
 // Defined in a set-up translation unit (support/link_models.cpp) as scenes::make_link<NM>({}).
 #include "flexcond/body/flexible_body_model.hpp"
+#include "flexcond/body/geometric_stiffness.hpp"
 
 namespace flexcond::scenes {
 
 template <int NM>
 body::FlexibleBodyModel<NM, double> default_link();
+
+/// The default link's modal geometric stiffness (scenes::make_link_geometric_stiffness<NM>({})),
+/// for effects::GeometricStiffening in run-time code; defined for NM = 8 in support/link_models.cpp.
+template <int NM>
+body::ModalGeometricStiffness<NM, double> default_link_geometric_stiffness();
 
 }  // namespace flexcond::scenes

@@ -108,4 +108,11 @@ SpinUpRun run_spin_up(const SpinUpOptions& o) {
   return o.stiffening ? detail::run_spin_up<NM, true>(o) : detail::run_spin_up<NM, false>(o);
 }
 
+// Compiled once, in support/spin_up_runs.cpp, for the mode counts the example and the test use
+// (each run is a set-up and a run-time instantiation); other counts are instantiated where used.
+extern template SpinUpRun run_spin_up<4>(const SpinUpOptions&);
+extern template SpinUpRun run_spin_up<8>(const SpinUpOptions&);
+extern template SpinUpRun run_spin_up<16>(const SpinUpOptions&);
+extern template SpinUpRun run_spin_up<32>(const SpinUpOptions&);
+
 }  // namespace flexcond::scenes

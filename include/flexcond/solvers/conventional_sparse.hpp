@@ -84,6 +84,9 @@ class ConventionalSparse : public SolverBase<SceneT, ConventionalSparse<SceneT>>
 
   /// Stored entries of the augmented matrix (the fill the LU starts from).
   Eigen::Index nonzeros() const noexcept { return matrix_.nonZeros(); }
+  /// The augmented matrix and its factorisation after factor(), for fill and flop counts.
+  const SparseMatrix& matrix() const noexcept { return matrix_; }
+  const Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>>& factorization() const noexcept { return lu_; }
 
  private:
   template <class Block>

@@ -1,0 +1,16 @@
+// Growth with the body count at 8 modes per link, N = 100 and 200: evaluation + structured solve
+// and the generalized-alpha step (its own unit: a 200-body scene is the slowest to compile, see
+// docs/results.md; the conventional solves stop at 50 links, bench_growth.cpp). Part of bench_step.
+#include "bench_common.hpp"
+
+using namespace flexcond;
+
+template <int N, int NM, template <class> class SolverT>
+static void BM_evaluate_solve(benchmark::State& bs) { bench::evaluate_solve<N, NM, SolverT>(bs); }
+template <int N, int NM>
+static void BM_genalpha_step(benchmark::State& bs) { bench::genalpha_step<N, NM>(bs); }
+
+BENCHMARK(BM_evaluate_solve<100, 8, solvers::CondensedStructured>);
+BENCHMARK(BM_genalpha_step<100, 8>);
+BENCHMARK(BM_evaluate_solve<200, 8, solvers::CondensedStructured>);
+BENCHMARK(BM_genalpha_step<200, 8>);
