@@ -42,14 +42,14 @@ set xlabel ""
 set ylabel "time per step [µs]"
 set key off
 set yrange [0:*]
-plot "results/effects.csv" u 2:xtic(1) lc rgb "#1f77b4"
+plot "results/effects.csv" every ::1 u 2:xtic(1) lc rgb "#1f77b4"
 
 set output "results/scalar.png"
 set title "float against double, ten links"
 set key top left
 set xtics norotate
-plot "results/scalar.csv" u 3:xtic(sprintf("%s %d modes", strcol(1) eq "genalpha_step" ? "GA step" : "eval + solve", $2)) t "double" lc rgb "#1f77b4", \
-     "" u 4 t "float" lc rgb "#ff7f0e"
+plot "results/scalar.csv" every ::1 u 3:xtic(sprintf("%s %d modes", strcol(1) eq "genalpha_step" ? "GA step" : "eval + solve", $2)) t "double" lc rgb "#1f77b4", \
+     "" every ::1 u 4 t "float" lc rgb "#ff7f0e"
 
 set output "results/compile.png"
 set title "Compile time of the pendulum translation unit (-O3 -march=native)"
@@ -57,5 +57,5 @@ set ylabel "wall [s]"
 set y2label "peak compiler memory [MiB]"
 set y2tics
 set y2range [0:*]
-plot "results/compile_times.csv" u 3:xtic(sprintf("%d, %s", $1, strcol(2))) t "time" lc rgb "#1f77b4", \
-     "" u 4 axes x1y2 t "peak memory" lc rgb "#ff7f0e"
+plot "results/compile_times.csv" every ::1 u 3:xtic(sprintf("%d, %s", $1, strcol(2))) t "time" lc rgb "#1f77b4", \
+     "" every ::1 u 4 axes x1y2 t "peak memory" lc rgb "#ff7f0e"
