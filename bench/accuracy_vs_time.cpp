@@ -71,7 +71,7 @@ void study_scene(const SceneSetup& sc, const Options& opt, std::ofstream& csv, s
   // the step (RK4 at 5 us), for the modes (the unreduced model, all 120 modes, against the same
   // 32-mode model, both by GA at h_full: what the 88 dropped modes change) and for the mesh (40
   // elements). An explicit reference of the unreduced model itself is out of reach: its highest
-  // mode (5e5 rad/s) limits RK4 to 5.6 us at 0.43 ms a step, 3 minutes per simulated second.
+  // mode (5e5 rad/s) limits RK4 to 5.6 us at 0.43 ms a step, 77 s per simulated second.
   std::printf("== %s pendulum: reference ECB 32 modes, RK4 h = 1e-5 s; checks to %g s\n", sc.name.c_str(),
               sc.check_until);
   std::fflush(stdout);

@@ -70,7 +70,7 @@ template <class SceneT>
 double substitute_flops() { return structured_substitute_flops<SceneT>(); }
 
 /// Flops of one sparse LU factor + substitute of A in the orderings of `lu` (Eigen::SparseLU after
-/// a factorisation, P_r A P_c^T = L U), counted by a symbolic elimination of the permuted pattern:
+/// a factorisation: it factors P_r A P_c^-1 with P_c = colsPermutation(), SparseLU.h), counted by a symbolic elimination of the permuted pattern:
 /// column k of L with c_k entries below the diagonal and row k of U with r_k right of it cost c_k
 /// divisions and 2 c_k r_k for the update; the substitutions 2 (nnz(L) + nnz(U)). The supernodal
 /// code does this arithmetic (and some on explicit zeros inside its supernodes): a lower bound.
@@ -78,7 +78,7 @@ template <class SparseMatrixT, class LU>
 double sparse_lu_flops(const SparseMatrixT& A, const LU& lu) {
   using Pattern = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
   const Pattern P = A.template cast<double>();
-  const Pattern B = (lu.rowsPermutation() * P) * lu.colsPermutation();
+  const Pattern B = (lu.rowsPermutation() * P) * lu.colsPermutation().inverse();
   const int m = static_cast<int>(B.rows()), words = (m + 63) / 64;
   std::vector<std::uint64_t> bits(static_cast<std::size_t>(m) * words, 0);
   auto row = [&](int i) { return bits.data() + static_cast<std::size_t>(i) * words; };

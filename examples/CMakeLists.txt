@@ -19,6 +19,7 @@ endif()
 
 # The spin-up beam with and without geometric stiffening (builds its own link: set-up + run).
 add_executable(spin_up_beam spin_up_beam.cpp $<TARGET_OBJECTS:flexcond_spin_up_runs>)
+target_compile_definitions(spin_up_beam PRIVATE FLEXCOND_SPIN_UP_RUNS_PRECOMPILED)
 target_link_libraries(spin_up_beam PRIVATE flexcond::flexcond flexcond_warnings)
 
 # The inertia coupling levels against the full model on the ten-link pendulum (run-time only).

@@ -11,7 +11,7 @@
 #   scripts/bench.sh --benchmark_filter='genalpha'
 # FLEXCOND_BENCH_PARTS="step study compile fig1" chooses the parts (default: all).
 source "$(dirname "$0")/common.sh"
-flexcond_install_deps python3
+flexcond_install_deps python3 time
 cd "$FLEXCOND_ROOT"
 parts="${FLEXCOND_BENCH_PARTS:-step study compile fig1}"
 t0=$(date +%s)
@@ -42,6 +42,7 @@ if [[ $parts == *study* ]]; then
   ( "${core_study[@]}" ./build/release/bench/accuracy_vs_time > results/accuracy_vs_time.txt
     echo "flexcond: accuracy study $(( $(date +%s) - t )) s (results/accuracy_vs_time.csv)" ) &
   study_pid=$!
+  trap 'kill "$study_pid" 2>/dev/null || true' EXIT  # a failed compile benchmark stops the study too
 fi
 if [[ $parts == *compile* ]]; then
   t=$(date +%s)
@@ -56,5 +57,6 @@ if [[ $parts == *fig1* ]]; then
   ./build/release/examples/ten_body_pendulum > results/ten_body_pendulum.txt
   gnuplot scripts/plot_pendulum.gp
 fi
-[[ $parts == *step* || $parts == *compile* ]] && gnuplot scripts/plot_results.gp 2>/dev/null || true
+# A part that did not run leaves its CSV missing: that plot fails with a message, the others are made.
+if [[ $parts == *step* || $parts == *compile* ]]; then gnuplot scripts/plot_results.gp || true; fi
 echo "flexcond: bench.sh done in $(( $(date +%s) - t0 )) s; figures in results/*.png"

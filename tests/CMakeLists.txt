@@ -101,6 +101,7 @@ flexcond_test(test_geometric_stiffening effects/test_geometric_stiffening.cpp)
 # The spin-up beam: bounded with stiffening (converged), divergent without.
 flexcond_test(test_spin_up effects/test_spin_up.cpp)
 target_sources(test_spin_up PRIVATE $<TARGET_OBJECTS:flexcond_spin_up_runs>)
+target_compile_definitions(test_spin_up PRIVATE FLEXCOND_SPIN_UP_RUNS_PRECOMPILED)
 # A joint type defined in the test (not in include/) through all three solvers.
 flexcond_dynamics_test(test_user_joint joints/test_user_joint.cpp)
 # Driven (rheonomic) revolute and prismatic joints.
@@ -110,3 +111,5 @@ flexcond_dynamics_test(test_driven_joint joints/test_driven_joint.cpp)
 flexcond_dynamics_test(test_advisor study/test_advisor.cpp)
 target_sources(test_advisor PRIVATE $<TARGET_OBJECTS:flexcond_study_single>)
 target_compile_definitions(test_advisor PRIVATE FLEXCOND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Bounded by the study data (the picks and the cheaper points near each budget): 9 s measured.
+set_tests_properties(test_advisor PROPERTIES TIMEOUT 300)

@@ -110,8 +110,8 @@ TEST_CASE("advisor: a budget nothing meets gives no pick; the Pareto front is no
   }
   CHECK(front >= 3);
   // The stored flags (marked on the unrounded values) are non-dominated in the stored, rounded ones
-  // too, and every point mark_pareto finds here is either stored as such or ties one in both values
-  // after the rounding to 6 digits.
+  // too, and every point mark_pareto finds here that is not stored as such ties a stored front point
+  // in cost or in error after the rounding to 6 digits (a tie in one value changes dominance).
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const StudyPoint& p = measured()[i];
     if (p.pareto)

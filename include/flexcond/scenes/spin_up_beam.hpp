@@ -108,11 +108,14 @@ SpinUpRun run_spin_up(const SpinUpOptions& o) {
   return o.stiffening ? detail::run_spin_up<NM, true>(o) : detail::run_spin_up<NM, false>(o);
 }
 
-// Compiled once, in support/spin_up_runs.cpp, for the mode counts the example and the test use
-// (each run is a set-up and a run-time instantiation); other counts are instantiated where used.
+// Targets that link support/spin_up_runs.cpp (the example and the test, each run being a set-up and
+// a run-time instantiation) define FLEXCOND_SPIN_UP_RUNS_PRECOMPILED and take these from there;
+// everyone else instantiates where used, so the header stays self-contained.
+#ifdef FLEXCOND_SPIN_UP_RUNS_PRECOMPILED
 extern template SpinUpRun run_spin_up<4>(const SpinUpOptions&);
 extern template SpinUpRun run_spin_up<8>(const SpinUpOptions&);
 extern template SpinUpRun run_spin_up<16>(const SpinUpOptions&);
 extern template SpinUpRun run_spin_up<32>(const SpinUpOptions&);
+#endif
 
 }  // namespace flexcond::scenes
