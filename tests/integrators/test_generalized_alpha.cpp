@@ -1,15 +1,19 @@
 // Generalized-alpha against independent references: the published linear recurrence (its
 // amplification matrix) on the modal oscillators of a clamped link, the exact large-amplitude
-// pendulum period with its second-order convergence, and the status/state contract.
+// pendulum period with its second-order convergence, the flexible pendulum's tip converging at
+// second order once h omega_max is small (against RK4), and the status/state contract.
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <vector>
 
 #include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/system/energy.hpp"
+#include "flexcond/system/sensors.hpp"
 #include "support/elliptic.hpp"
 
 using namespace flexcond;
@@ -22,6 +26,43 @@ Eigen::Matrix3d amplification(double w, double h, double am, double af, double g
   L << 1, 0, -h * h * b, 0, 1, -h * g, (1 - af) * w * w, 0, 1 - am;
   R << 1, h, h * h * (0.5 - b), 0, 1, h * (1 - g), -af * w * w, 0, -am;
   return L.inverse() * R;
+}
+
+/// The single flexible pendulum (NM modes) released horizontally: the tip of the link every 10 ms
+/// over T, stepped by GA (h > 0) or by RK4 (h < 0, step -h).
+template <int NM>
+std::vector<Eigen::Vector3d> pendulum_tips(const body::FlexibleBodyModel<NM, double>& link, double h, double T) {
+  const auto scene = scenes::make_pendulum_chain<1, NM>(link);
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  system::State s = scenes::chain_initial_state(scene);
+  integrators::GeneralizedAlpha<SceneT> ga(scene);
+  integrators::RK4<SceneT> rk(scene);
+  const VectorN<double, SceneT::nv> no_acc = VectorN<double, SceneT::nv>::Zero();
+  std::vector<Eigen::Vector3d> tips{system::read_node<0>(scene, s, no_acc, 1).position};
+  const int per_sample = static_cast<int>(std::lround(0.01 / std::abs(h)));
+  for (int k = 0; k < static_cast<int>(std::lround(T / 0.01)); ++k) {
+    for (int i = 0; i < per_sample; ++i)
+      REQUIRE((h > 0 ? ga.step(scene, data, s, h).status : rk.step(scene, data, s, -h).status) == Status::ok);
+    tips.push_back(system::read_node<0>(scene, s, no_acc, 1).position);
+  }
+  return tips;
+}
+
+/// Largest tip distance of GA at each step in hs from RK4 at 5 us (its own step error: 3e-12 m).
+template <int NM>
+std::vector<double> pendulum_tip_errors(const std::vector<double>& hs, double T, double& omega_max) {
+  const body::FlexibleBodyModel<NM, double> link = scenes::make_link<NM>({});
+  omega_max = std::sqrt(link.omega2.maxCoeff());
+  const std::vector<Eigen::Vector3d> ref = pendulum_tips<NM>(link, -5e-6, T);
+  std::vector<double> err;
+  for (double h : hs) {
+    const std::vector<Eigen::Vector3d> tips = pendulum_tips<NM>(link, h, T);
+    double d = 0.0;
+    for (std::size_t i = 0; i < ref.size(); ++i) d = std::max(d, (tips[i] - ref[i]).norm());
+    err.push_back(d);
+  }
+  return err;
 }
 }  // namespace
 
@@ -134,6 +175,33 @@ TEST_CASE("rigid pendulum at a 1 ms step: period error is second order and below
     CHECK(err[0] < 1e-5);
     CHECK(err[0] / err[1] == doctest::Approx(4.0).epsilon(0.25));  // order 2
   }
+}
+
+TEST_CASE("flexible pendulum: the tip converges at second order once h omega_max is small") {
+  // GA's phase error on a mode of frequency omega grows as (h omega)^2 omega t / 12. Over 0.5 s it
+  // is below 0.02 rad for the 2-mode link's top mode (103 rad/s) at every step here, and the tip
+  // error falls by 4 per halving (measured 3.94, 4.00, 4.00). The 8-mode link's top mode (3526
+  // rad/s) is 18 rad out of phase at 0.1 ms: its error is capped by its amplitude, and halving h
+  // gains only 2.5-2.7 until the drift falls below about a radian (ratio 3.45 from 25 to 12.5 us).
+  // This is what the accuracy study sees as "about first order" at 8 modes and more.
+  const double T = 0.5;
+  double w2 = 0.0, w8 = 0.0;
+  const std::vector<double> e2 = pendulum_tip_errors<2>({2e-4, 1e-4, 5e-5, 2.5e-5}, T, w2);
+  const std::vector<double> e8 = pendulum_tip_errors<8>({1e-4, 5e-5, 2.5e-5, 1.25e-5}, T, w8);
+  auto phase = [&](double w, double h) { return h * h * w * w * w * T / 12.0; };
+  for (std::size_t i = 1; i < e2.size(); ++i) {
+    MESSAGE("2 modes: h " << 2e-4 / (1 << i) << " error " << e2[i] << " m, ratio " << e2[i - 1] / e2[i]
+                          << ", top-mode phase drift " << phase(w2, 2e-4 / (1 << i)) << " rad");
+    CHECK(e2[i - 1] / e2[i] == doctest::Approx(4.0).epsilon(0.05));
+  }
+  for (std::size_t i = 1; i < e8.size(); ++i)
+    MESSAGE("8 modes: h " << 1e-4 / (1 << i) << " error " << e8[i] << " m, ratio " << e8[i - 1] / e8[i]
+                          << ", top-mode phase drift " << phase(w8, 1e-4 / (1 << i)) << " rad");
+  CHECK(w2 < 200.0);
+  CHECK(w8 > 3000.0);
+  CHECK(e8[0] / e8[1] < 3.0);                    // pre-asymptotic while the top mode dephases
+  CHECK(e8[2] / e8[3] > 3.2);                    // towards 4 as it stops doing so
+  CHECK(e8[3] < 2e-7);                           // measured 1.19e-7 m
 }
 
 TEST_CASE("generalized-alpha status contract: failures leave the state untouched") {

@@ -13,6 +13,7 @@
 #include "flexcond/solvers/condensed.hpp"
 #include "flexcond/system/evaluate.hpp"
 #include "support/random_state.hpp"
+#include "support/four_bar.hpp"
 
 using namespace flexcond;
 using solvers::CondensationForm;
@@ -118,14 +119,8 @@ TEST_CASE("Gram form equals the direct form: closed loop, every joint kind, mixe
   const body::FlexibleBodyModel<16, double> link16 = scenes::make_link<16>({});
   const body::FlexibleBodyModel<4, double> link4 = scenes::make_link<4>({});
   const body::FlexibleBodyModel<0, double> rigid = scenes::make_link<0>({});
-  joints::GroundAnchor<double> far_pivot;
-  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
   // Spatial RSSR four-bar: the closure joint (to the ground, side j) is eliminated last.
-  check_forms_agree(system::make_scene(
-      hana::make_tuple(link16, link4, link16),
-      hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
-                       joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
-      hana::make_tuple(effects::Gravity{})));
+  check_forms_agree(test::rssr_four_bar(link16, link4, link16));
   // Revolute, prismatic, fixed and spherical rows on flexible bodies, and a rigid end body.
   check_forms_agree(system::make_scene(
       hana::make_tuple(link16, link16, link16, rigid),

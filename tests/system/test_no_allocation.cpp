@@ -14,6 +14,7 @@
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "support/placement.hpp"
 #include "support/solver_list.hpp"
+#include "support/four_bar.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -77,21 +78,9 @@ TEST_CASE("no heap allocation in a step: every integrator and solver, projection
 
 TEST_CASE("no heap allocation in a step: closed loop with spherical joints (loop closure eliminated last)") {
   constexpr int NM = 4;
-  const auto link = scenes::make_link<NM>({});
-  joints::GroundAnchor<double> far_pivot;
-  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
-  const auto loop = system::make_scene(
-      boost::hana::make_tuple(link, link, link),
-      boost::hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
-                              joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, joints::ground>{1, 0, far_pivot}),
-      boost::hana::make_tuple(effects::Gravity{}));
+  const auto loop = test::rssr_four_bar(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(loop)>;
-  // Square configuration: links up, across, down.
-  system::State s = system::initial_state(loop);
-  const Matrix3d R[3] = {Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Matrix3d::Identity(),
-                         Eigen::AngleAxisd(-M_PI / 2, Vector3d::UnitZ()).toRotationMatrix()};
-  const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
-  test::place_bodies<SceneT>(s, R, origin);
+  system::State s = test::four_bar_square(loop);
   integrators::GeneralizedAlpha<SceneT> ga(loop);
   Status st = Status::ok;
   CHECK(step_allocations(loop, ga, s, 1e-3, st) == 0);

@@ -12,6 +12,7 @@
 // ODR note: link_models.cpp (the set-up unit linked in) is compiled without NDEBUG; the only
 // inline code the two units can share is Eigen's, whose asserts neither allocate nor count.
 #include "support/malloc_counting.hpp"
+#include "support/four_bar.hpp"
 
 using namespace flexcond;
 
@@ -123,24 +124,8 @@ TEST_CASE("no allocation, malloc level, NDEBUG: 100-link chain, 2 modes, condens
 
 TEST_CASE("no allocation, malloc level, NDEBUG: closed four-bar loop, every solver and integrator") {
   constexpr int NM = 4;
-  const auto link = scenes::make_link<NM>({});
-  joints::GroundAnchor<double> far_pivot;
-  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
-  const auto loop = system::make_scene(
-      boost::hana::make_tuple(link, link, link),
-      boost::hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
-                              joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, joints::ground>{1, 0, far_pivot}),
-      boost::hana::make_tuple(effects::Gravity{}));
+  const auto loop = test::rssr_four_bar(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(loop)>;
-  auto s = system::initial_state(loop);
-  const Matrix3d R[3] = {Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Matrix3d::Identity(),
-                         Eigen::AngleAxisd(-M_PI / 2, Vector3d::UnitZ()).toRotationMatrix()};
-  const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
-  test::place_bodies<SceneT>(s, R, origin);
-  // The parallelogram moving: crank and rocker at 2 rad/s, coupler translating.
-  s.v[SceneT::v_offset(0) + 5] = 2.0;
-  s.v[SceneT::v_offset(2) + 5] = 2.0;
-  s.v.segment<3>(SceneT::v_offset(1)) = Vector3d(-2.0, 0.0, 0.0);
-  s.v.segment<3>(SceneT::v_offset(2)) = Vector3d(-2.0, 0.0, 0.0);
+  const auto s = test::four_bar_square(loop, 2.0);  // the parallelogram moving, crank at 2 rad/s
   test::for_each_solver<SceneT>([&](auto tag) { check_all_integrators<typename decltype(tag)::type>(loop, s, 1e-4); });
 }

@@ -28,6 +28,7 @@
 #include "support/placement.hpp"
 #include "support/solver_list.hpp"
 #include "support/state_of.hpp"
+#include "support/four_bar.hpp"
 
 using namespace flexcond;
 namespace hana = boost::hana;
@@ -376,32 +377,13 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
 // 3. Trajectories of the three solvers on a flexible closed loop.
 namespace {
 
-auto make_four_bar() {
-  constexpr int NM = 4;
-  const auto link = scenes::make_link<NM>({});
-  joints::GroundAnchor<double> far_pivot;
-  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
-  return system::make_scene(
-      hana::make_tuple(link, link, link),
-      hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
-                       joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, joints::ground>{1, 0, far_pivot}),
-      hana::make_tuple(effects::Gravity{}));
-}
+auto make_four_bar() { return test::rssr_four_bar(scenes::make_link<4>({})); }
 
-/// Square configuration (links up, across, down), at rest, with the crank turning: the state
+/// Square configuration (links up, across, down) with the crank turning at 2 rad/s: the state
 /// is consistent after the library's projection.
 template <class SceneT>
 test::StateOf<SceneT> four_bar_start(const SceneT& scene) {
-  auto s = system::initial_state(scene);
-  const Matrix3d R[3] = {rot(M_PI / 2, Vector3d::UnitZ()), Matrix3d::Identity(), rot(-M_PI / 2, Vector3d::UnitZ())};
-  const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
-  test::place_bodies<SceneT>(s, R, origin);
-  // Crank and rocker turning at 2 rad/s, coupler translating: the rigid parallelogram motion.
-  s.v[SceneT::v_offset(0) + 5] = 2.0;
-  s.v[SceneT::v_offset(2) + 5] = 2.0;
-  s.v.template segment<3>(SceneT::v_offset(1)) = Vector3d(-2.0, 0.0, 0.0);
-  s.v.template segment<3>(SceneT::v_offset(2)) = Vector3d(-2.0, 0.0, 0.0);
-  return s;
+  return test::four_bar_square(scene, 2.0);
 }
 
 /// q at t = 0, every `every` steps, ... of one run.

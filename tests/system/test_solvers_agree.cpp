@@ -10,6 +10,7 @@
 #include "flexcond/system/evaluate.hpp"
 #include "support/placement.hpp"
 #include "support/random_state.hpp"
+#include "support/four_bar.hpp"
 
 using namespace flexcond;
 using solvers::Solver;
@@ -67,25 +68,13 @@ TEST_CASE("solvers agree: branched tree and a rigid (NM = 0) chain on the same c
 }
 
 TEST_CASE("solvers agree: closed loop (flexible RSSR four-bar)") {
-  const body::FlexibleBodyModel<NM, double> link = scenes::make_link<NM>({});
-  namespace hana = boost::hana;
-  using joints::ground;
-  joints::GroundAnchor<double> far_pivot;
-  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
-  auto loop = system::make_scene(
-      hana::make_tuple(link, link, link),
-      hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Spherical<0, 1>{1, 0, {}},
-                       joints::Spherical<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
-      hana::make_tuple(effects::Gravity{}));
+  auto loop = test::rssr_four_bar(scenes::make_link<NM>({}));
   system::SceneData<decltype(loop)> data(loop);
   CHECK(solvers::BlockCholesky<decltype(loop)>::num_closure_joints() == 1);
   CHECK(solvers::BlockCholesky<decltype(loop)>::elimination_order()[3] == 3);  // the closure is eliminated last
   check_agreement(loop);
   // And at an assembled square configuration (links up, across, down).
-  system::State s = system::initial_state(loop);
-  const Matrix3d R[3] = {rot_z(M_PI / 2), Matrix3d::Identity(), rot_z(-M_PI / 2)};
-  const Vector3d origin[3] = {Vector3d::Zero(), Vector3d(0, 1, 0), Vector3d(1, 1, 0)};
-  test::place_bodies<decltype(loop)>(s, R, origin);
+  const system::State s = test::four_bar_square(loop);
   REQUIRE(system::evaluate(loop, data, s.q, s.v) == Status::ok);
   CHECK(data.value.cwiseAbs().maxCoeff() < 1e-12);
   Eigen::VectorXd ref;
