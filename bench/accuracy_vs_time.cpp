@@ -1,7 +1,7 @@
 // The accuracy-versus-time study (docs/results.md): normal modes, CB and ECB x kept modes
 // {1, 2, 4, 8, 16} x integrator (generalized-alpha, RK4 at fixed steps; Dormand-Prince by
 // tolerance) on the single and the ten-link pendulum, each against a converged reference (ECB 32
-// modes, RK4 at 10 us), checked against the unreduced FFR model (all 120 modes per link), a halved
+// modes, RK4 at 10 us), checked against the unreduced FFR model (all 120 modes per link), a doubled
 // step and a finer mesh. Writes
 //   results/accuracy_vs_time.csv     one line per configuration (advisor.hpp's format)
 //   results/accuracy_reference.csv   the reference checks: step, modes and mesh, and the distance
@@ -12,6 +12,7 @@
 //
 // --quick runs a small grid. Runs on a thread with a 1 GiB stack (big_stack.hpp): the all-mode
 // ten-link model is 10 MB of fixed-size blocks built by value.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,18 +69,22 @@ void require_ok(const RunResult& r, const char* what) {
 void study_scene(const SceneSetup& sc, const Options& opt, std::ofstream& csv, std::ofstream& ref_csv,
                  std::ofstream& freq_csv) {
   // The reference: ECB with 32 modes, RK4 at 10 us (a third of its stability limit). Checked for
-  // the step (RK4 at 5 us), for the modes (the unreduced model, all 120 modes, against the same
+  // the step (RK4 at 20 us: RK4's error falls with h, so the distance of the two bounds the
+  // reference's own step error, at a quarter of the cost of a halved step), for the modes (the unreduced model, all 120 modes, against the same
   // 32-mode model, both by GA at h_full: what the 88 dropped modes change) and for the mesh (40
   // elements). An explicit reference of the unreduced model itself is out of reach: its highest
   // mode (5e5 rad/s) limits RK4 to 5.6 us at 0.43 ms a step, 77 s per simulated second.
   std::printf("== %s pendulum: reference ECB 32 modes, RK4 h = 1e-5 s; checks to %g s\n", sc.name.c_str(),
               sc.check_until);
   std::fflush(stdout);
+  const auto clock = [] { return std::chrono::steady_clock::now(); };
+  const auto seconds = [](auto since) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count(); };
+  const auto t_checks = clock();
   const Method ecb = Method::enhanced_craig_bampton;
   const RunResult ref_long = sc.run(config(ecb, 32, Integrator::rk4, 1e-5, sc.check_until));
   require_ok(ref_long, "reference");
-  const RunResult check_long = sc.run(config(ecb, 32, Integrator::rk4, 5e-6, sc.check_until));
-  require_ok(check_long, "reference check (RK4 5 us)");
+  const RunResult check_long = sc.run(config(ecb, 32, Integrator::rk4, 2e-5, sc.check_until));
+  require_ok(check_long, "reference check (RK4 20 us)");
   const RunResult full = sc.run(config(Method::normal_modes, full_modes, Integrator::generalized_alpha, sc.h_full, sc.horizon));
   require_ok(full, "all-mode model");
   const RunResult ecb_ga = sc.run(config(ecb, 32, Integrator::generalized_alpha, sc.h_full, sc.horizon));
@@ -91,10 +96,12 @@ void study_scene(const SceneSetup& sc, const Options& opt, std::ofstream& csv, s
     ref_csv << sc.name << ",step," << i * sample_interval << ',' << (ref_long.tip[i] - check_long.tip[i]).norm() << '\n';
   const double d_step = max_tip_distance(ref, check), d_step_long = max_tip_distance(ref_long, check_long);
   const double d_modes = max_tip_distance(full, ecb_ga), d_mesh = max_tip_distance(ref, mesh40);
-  std::printf("   step check (RK4 10 us against 5 us): %.3e m over %g s, %.3e m over %g s\n", d_step, sc.horizon,
+  std::printf("   step check (RK4 10 us against 20 us): %.3e m over %g s, %.3e m over %g s\n", d_step, sc.horizon,
               d_step_long, sc.check_until);
   std::printf("   mode check (all 120 modes against ECB 32, GA %g s): %.3e m over %g s\n", sc.h_full, d_modes, sc.horizon);
   std::printf("   mesh check (20 against 40 elements, ECB 32, RK4 10 us): %.3e m\n", d_mesh);
+  std::printf("   reference and checks: %.0f s of wall time\n", seconds(t_checks));
+  const auto t_sweep = clock();
   ref_csv << sc.name << ",step_max," << sc.horizon << ',' << d_step << '\n';
   ref_csv << sc.name << ",step_max," << sc.check_until << ',' << d_step_long << '\n';
   ref_csv << sc.name << ",modes_120_vs_32," << sc.horizon << ',' << d_modes << '\n';
@@ -107,7 +114,7 @@ void study_scene(const SceneSetup& sc, const Options& opt, std::ofstream& csv, s
   const std::vector<double> ga_steps = opt.quick ? std::vector<double>{5e-3, 1e-3}
                                                  : std::vector<double>{1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2e-4, 1e-4};
   const std::vector<double> rk4_steps = opt.quick ? std::vector<double>{1e-4}
-                                                  : std::vector<double>{1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5, 1e-5};
+                                                  : std::vector<double>{1e-3, 5e-4, 2e-4, 1e-4, 5e-5, 2e-5};
   const std::vector<double> dp_tols = opt.quick ? std::vector<double>{1e-5} : std::vector<double>{1e-3, 1e-5, 1e-7};
   std::vector<StudyPoint> pts;
   for (Method m : methods)
@@ -145,6 +152,7 @@ void study_scene(const SceneSetup& sc, const Options& opt, std::ofstream& csv, s
   mark_pareto(pts);
   for (const StudyPoint& p : pts) write_point(csv, p);
   csv.flush();
+  std::printf("   sweep: %zu configurations, %.0f s of wall time\n", pts.size(), seconds(t_sweep));
 }
 
 void* study_main(void* arg) {

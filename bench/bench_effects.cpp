@@ -54,8 +54,9 @@ FC_INERTIA(8)
 FC_INERTIA(16)
 
 // Each effect's cost: one evaluation, and the generalized-alpha step at 1 ms, of the ten-link
-// chain at 8 modes with gravity and one more effect, against gravity alone (BM_evaluate<10, 8>,
-// BM_genalpha_step<10, 8>): modal damping (2 %), a spring-damper between the tips of links 0 and
+// chain at 8 modes with gravity and one more effect, against gravity alone built and timed the
+// same way in this unit (*_effect_none; BM_genalpha_step<10, 8> of bench_integrators.cpp is the
+// same step, but its code and data sit elsewhere and measured up to 15 % apart): modal damping (2 %), a spring-damper between the tips of links 0 and
 // 9 (10 N/m, 0.5 N s/m, unstretched at 9 m), a velocity-dependent tip load (drag, 0.5 N s/m),
 // geometric stiffening on every link, the cheaper inertia models. The step's cost also moves with
 // its Newton iterations (counter iterations), which an effect changes through the motion.
@@ -83,6 +84,7 @@ void evaluate_scene(benchmark::State& bs, const SceneT& scene) {
   const system::State s = bench::moving_state(scene);
   for (auto _ : bs) benchmark::DoNotOptimize(system::evaluate(scene, data, s.q, s.v));
 }
+static void BM_evaluate_effect_none(benchmark::State& bs) { evaluate_scene(bs, effect_chain()); }
 static void BM_evaluate_effect_damping(benchmark::State& bs) {
   evaluate_scene(bs, effect_chain(effects::ModalDamping<>{0.0, 0.0, 0.02}));
 }
@@ -95,11 +97,13 @@ static void BM_evaluate_effect_tip_load(benchmark::State& bs) {
 static void BM_evaluate_effect_geometric_stiffening(benchmark::State& bs) {
   evaluate_scene(bs, stiffening_chain(scenes::default_link_geometric_stiffness<8>(), std::make_index_sequence<10>{}));
 }
+BENCHMARK(BM_evaluate_effect_none);
 BENCHMARK(BM_evaluate_effect_damping);
 BENCHMARK(BM_evaluate_effect_spring_damper);
 BENCHMARK(BM_evaluate_effect_tip_load);
 BENCHMARK(BM_evaluate_effect_geometric_stiffening);
 
+static void BM_genalpha_effect_none(benchmark::State& bs) { bench::genalpha_step_scene(bs, effect_chain()); }
 static void BM_genalpha_effect_damping(benchmark::State& bs) {
   bench::genalpha_step_scene(bs, effect_chain(effects::ModalDamping<>{0.0, 0.0, 0.02}));
 }
@@ -116,6 +120,7 @@ template <InertiaCoupling L, bool QV>
 static void BM_genalpha_effect_inertia(benchmark::State& bs) {
   bench::genalpha_step_scene(bs, inertia_chain<8, L, QV>());
 }
+BENCHMARK(BM_genalpha_effect_none);
 BENCHMARK(BM_genalpha_effect_damping);
 BENCHMARK(BM_genalpha_effect_spring_damper);
 BENCHMARK(BM_genalpha_effect_tip_load);

@@ -2,7 +2,8 @@
 """Tables of docs/results.md from the Google Benchmark JSON of scripts/bench.sh
 (results/bench_step.json): medians in microseconds, one CSV per figure (results/fig2.csv,
 growth.csv, integrators.csv, effects.csv, scalar.csv) for scripts/plot_results.gp, and the
-markdown tables in results/results_tables.md. Usage: scripts/results_tables.py [json]"""
+markdown tables in results/results_tables.md, with the accuracy study's Pareto fronts when
+results/accuracy_vs_time.csv is there. Usage: scripts/results_tables.py [json]"""
 import json, re, sys
 
 path = sys.argv[1] if len(sys.argv) > 1 else "results/bench_step.json"
@@ -47,10 +48,12 @@ with open("results/fig2.csv", "w") as out:
         out.write(f"{n},{ev}," + ",".join(str(t) for t in ts) + "," + ",".join(str(g) for g in gf) + "\n")
         fl = [counter(f"BM_evaluate_solve<10, {n}, {c}>", "flops") for _, c in solvers]
         rows.append([str(n), f(ev, 2)] + [f"{f(t)} ({f(g, 2)})" for t, g in zip(ts, gf)] +
-                    [f(ts[0] / ts[3]), f(ts[1] / ts[3]), f"{fl[3]:.3g}" if fl[3] == fl[3] else "–"])
+                    [f(ts[0] / ts[3]), f(ts[1] / ts[3])] +
+                    [f"{fl[k]:.3g}" if fl[k] == fl[k] else "–" for k in (3, 1)])
     table("Fig. 2: one evaluation + solve, ten links, µs (achieved GFLOP/s)",
           ["modes", "evaluate", "conventional dense", "conventional sparse LU", "condensed dense (Eq. 1)",
-           "condensed structured", "dense / structured", "sparse / structured", "structured flops"], rows)
+           "condensed structured", "dense / structured", "sparse / structured", "structured flops", "sparse LU flops"],
+          rows)
 
 # Growth with the body count, 8 modes.
 Ns = [1, 2, 5, 10, 20, 50, 100, 200]
@@ -83,22 +86,26 @@ with open("results/integrators.csv", "w") as out:
           ["modes", "GA step (1 ms)", "Newton iterations", "RK4 step", "DOPRI5 step (rtol 1e-6)", "DOPRI5 accepted h [s]",
            "GA s per simulated s", "DOPRI5 s per simulated s"], rows)
 
-# Effects, per GA step at 1 ms, ten links, 8 modes.
-base = us("BM_genalpha_step<10, 8>")
-effects = [("gravity only", "BM_genalpha_step<10, 8>"), ("+ modal damping", "BM_genalpha_effect_damping"),
-           ("+ spring-damper", "BM_genalpha_effect_spring_damper"), ("+ tip drag load", "BM_genalpha_effect_tip_load"),
-           ("+ geometric stiffening (10 links)", "BM_genalpha_effect_geometric_stiffening"),
-           ("inertia first order", "BM_genalpha_effect_inertia<InertiaCoupling::first_order, true>"),
-           ("inertia constant", "BM_genalpha_effect_inertia<InertiaCoupling::constant, true>")]
+# Effects: one evaluation and one GA step at 1 ms, ten links, 8 modes.
+# The baseline is gravity alone from the same unit and harness as the effects (BM_*_effect_none).
+base = us("BM_genalpha_effect_none")
+effects = [("gravity only", "BM_evaluate_effect_none", "BM_genalpha_effect_none"),
+           ("+ modal damping (2 %)", "BM_evaluate_effect_damping", "BM_genalpha_effect_damping"),
+           ("+ spring-damper, tips of links 0 and 9", "BM_evaluate_effect_spring_damper", "BM_genalpha_effect_spring_damper"),
+           ("+ velocity-dependent tip load (drag)", "BM_evaluate_effect_tip_load", "BM_genalpha_effect_tip_load"),
+           ("+ geometric stiffening, every link", "BM_evaluate_effect_geometric_stiffening",
+            "BM_genalpha_effect_geometric_stiffening"),
+           ("inertia first order (no effect added)", None, "BM_genalpha_effect_inertia<InertiaCoupling::first_order, true>"),
+           ("inertia constant", None, "BM_genalpha_effect_inertia<InertiaCoupling::constant, true>")]
 with open("results/effects.csv", "w") as out:
     out.write("effect,us,delta_us\n")
     rows = []
-    for label, name in effects:
+    for label, ev, name in effects:
         t = us(name)
         out.write(f"\"{label}\",{t},{t - base}\n")
-        rows.append([label, f(t), f(t - base), f(100 * (t - base) / base)])
-    table("Each effect's cost per generalized-alpha step (1 ms), ten links, 8 modes, µs",
-          ["scene", "step", "difference", "difference %"], rows)
+        rows.append([label, f(us(ev), 2) if ev else "–", f(t), f(100 * (t - base) / base), f(counter(name, "iterations"), 2)])
+    table("Each effect's cost: one evaluation and one generalized-alpha step (1 ms), ten links, 8 modes, µs",
+          ["scene", "evaluation", "GA step", "step difference %", "Newton iterations per step"], rows)
 
 # float against double.
 with open("results/scalar.csv", "w") as out:
@@ -110,6 +117,25 @@ with open("results/scalar.csv", "w") as out:
             out.write(f"{kind},{n},{d},{s}\n")
             rows.append([label, str(n), f(d), f(s), f(d / s, 2)])
     table("float against double, ten links, µs", ["benchmark", "modes", "double", "float", "double / float"], rows)
+
+# The accuracy study's Pareto fronts (results/accuracy_vs_time.csv, written by accuracy_vs_time).
+import csv, os
+if os.path.exists("results/accuracy_vs_time.csv"):
+    pts = list(csv.DictReader(open("results/accuracy_vs_time.csv")))
+    for scene in sorted({p["scene"] for p in pts}, key=lambda x: x != "single"):
+        mine = [p for p in pts if p["scene"] == scene]
+        front = sorted((p for p in mine if p["pareto"] == "1"), key=lambda p: float(p["wall_per_sim_s"]))
+        failed = {}
+        for p in mine:
+            if p["status"] != "ok":
+                failed[p["status"]] = failed.get(p["status"], 0) + 1
+        table(f"Pareto front, {scene} ({len(front)} of {len(mine)} configurations; failed: "
+              + (", ".join(f"{n} {k}" for k, n in failed.items()) or "none") + ")",
+              ["method", "modes", "integrator", "step / rtol", "tip error [m]", "frequency error", "energy error",
+               "s per simulated s"],
+              [[p["method"], p["modes"], p["integrator"], p["step"], f"{float(p['tip_error_m']):.2e}",
+                f"{float(p['frequency_error']):.1e}", f"{float(p['energy_error']):.1e}",
+                f"{float(p['wall_per_sim_s']):.4f}"] for p in front])
 
 open("results/results_tables.md", "w").write("\n".join(md) + "\n")
 print("\n".join(md))

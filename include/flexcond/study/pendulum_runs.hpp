@@ -16,27 +16,24 @@
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/study/pendulum_study.hpp"
 #include "flexcond/system/energy.hpp"
+#include "flexcond/system/sensors.hpp"
 
 namespace flexcond::study {
 
 namespace detail {
 
-/// Tip of the last link: r + A (s + Phi a) of its attachment node 1.
+/// Tip of the last link: the position of its attachment node 1.
 template <class SceneT>
 Vector3d chain_tip(const SceneT& scene, const system::State<SceneT>& s) {
-  constexpr int b = SceneT::num_bodies - 1, NM = SceneT::nm[b], o = SceneT::q_offset(b);
-  const auto& nd = boost::hana::at_c<b>(scene.bodies).nodes[1];
-  const Eigen::Quaterniond p(s.q[o + 3], s.q[o + 4], s.q[o + 5], s.q[o + 6]);
-  Vector3d x = nd.s;
-  if constexpr (NM > 0) x.noalias() += nd.Phi * s.q.template segment<NM>(o + 7);
-  return s.q.template segment<3>(o) + p.normalized().toRotationMatrix() * x;
+  return system::read_node<SceneT::num_bodies - 1>(scene, s, VectorN<double, SceneT::nv>::Zero(), 1).position;
 }
 
 /// Steps the chain from its release over the horizon with the configured integrator, keeping the state at every
-/// sample. Returns the first failure (status, time) or ok. Explicit = false compiles GA only.
+/// sample. Returns the first failure (status, time) or ok. Explicit = false compiles GA only. `wall` is the time
+/// spent stepping (s): the integrator's and the workspace's construction are left out.
 template <bool Explicit, class SceneT>
 Status step_horizon(const SceneT& scene, const RunConfig& c, std::vector<system::State<SceneT>>& samples,
-                    double& failed_at, double& steps) {
+                    double& failed_at, double& steps, double& wall) {
   using State = system::State<SceneT>;
   auto data = std::make_unique<system::SceneData<SceneT>>(scene);
   State s = scenes::chain_initial_state(scene);
@@ -44,8 +41,11 @@ Status step_horizon(const SceneT& scene, const RunConfig& c, std::vector<system:
   samples.clear();
   samples.push_back(s);
   steps = 0.0;
-  auto fail = [&](Status st) {
-    failed_at = s.t;
+  std::chrono::steady_clock::time_point t0;
+  auto start_clock = [&] { t0 = std::chrono::steady_clock::now(); };
+  auto stop_clock = [&](Status st) {
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (st != Status::ok) failed_at = s.t;
     return st;
   };
   if constexpr (Explicit) {
@@ -55,32 +55,35 @@ Status step_horizon(const SceneT& scene, const RunConfig& c, std::vector<system:
       o.atol = 1e-2 * c.step;
       auto dp = std::make_unique<integrators::DormandPrince45<SceneT>>(scene, o);
       double h = 1e-4;
+      start_clock();
       for (int k = 1; k <= n_samples; ++k) {
         const double t_k = k * sample_interval;
         while (s.t < t_k - 1e-12) {
           const double trial = std::min(h, t_k - s.t);
           const auto r = dp->step(scene, *data, s, trial);
-          if (r.status != Status::ok) return fail(r.status);
-          // A step cut short to land on a sample does not shrink the next trial step.
-          h = trial < h ? std::max(h, r.h_next) : r.h_next;
+          if (r.status != Status::ok) return stop_clock(r.status);
+          // A step cut short to land on a sample, and accepted as tried, says nothing against the
+          // trial step h: keep it. Rejected, the controller's h_next is the one to follow.
+          h = (trial < h && r.rejected == 0) ? std::max(h, r.h_next) : r.h_next;
           ++steps;
         }
         samples.push_back(s);
       }
-      return Status::ok;
+      return stop_clock(Status::ok);
     }
   }
   const int per_sample = static_cast<int>(sample_interval / c.step + 0.5);
   auto run_fixed = [&](auto& integrator) {
+    start_clock();
     for (int k = 1; k <= n_samples; ++k) {
       for (int i = 0; i < per_sample; ++i) {
         const integrators::StepReport r = integrator.step(scene, *data, s, c.step);
-        if (r.status != Status::ok) return fail(r.status);
+        if (r.status != Status::ok) return stop_clock(r.status);
         ++steps;
       }
       samples.push_back(s);
     }
-    return Status::ok;
+    return stop_clock(Status::ok);
   };
   if constexpr (Explicit) {
     if (c.integrator == Integrator::rk4) {
@@ -123,13 +126,14 @@ RunResult run_chain(const RunConfig& c) {
   samples.reserve(static_cast<std::size_t>(c.horizon / sample_interval + 1.5));
   std::vector<double> walls;
   for (int rep = 0; rep < std::max(1, c.repeats); ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    out.status = step_horizon<NM != full_modes>(*scene, c, samples, out.failed_at, out.steps);
-    walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (out.status != Status::ok || walls.back() > 0.2) break;
+    double wall = 0.0;
+    out.status = step_horizon<NM != full_modes>(*scene, c, samples, out.failed_at, out.steps, wall);
+    walls.push_back(wall);
+    if (out.status != Status::ok || wall > 0.2) break;
   }
   std::sort(walls.begin(), walls.end());
-  out.wall = walls[walls.size() / 2];
+  const std::size_t mid = walls.size() / 2;  // the median; of an even count, the mean of the middle two
+  out.wall = walls.size() % 2 ? walls[mid] : 0.5 * (walls[mid - 1] + walls[mid]);
 
   // Outside the timed loop: tip and energy at each sample.
   auto data = std::make_unique<system::SceneData<SceneT>>(*scene);
