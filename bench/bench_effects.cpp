@@ -56,8 +56,9 @@ FC_INERTIA(16)
 // Each effect's cost: one evaluation, and the generalized-alpha step at 1 ms, of the ten-link
 // chain at 8 modes with gravity and one more effect, against gravity alone built and timed the
 // same way in this unit (*_effect_none; BM_genalpha_step<10, 8> of bench_integrators.cpp is the
-// same step, but its code and data sit elsewhere and measured up to 15 % apart): modal damping (2 %), a spring-damper between the tips of links 0 and
-// 9 (10 N/m, 0.5 N s/m, unstretched at 9 m), a velocity-dependent tip load (drag, 0.5 N s/m),
+// same step, but its code and data sit elsewhere and measured up to 15 % apart): modal damping
+// (2 %), a spring-damper between the tips of links 0 and 9 (10 N/m, 0.5 N s/m, unstretched at
+// 9 m), a velocity-dependent tip load (drag, 0.5 N s/m),
 // geometric stiffening on every link, the cheaper inertia models. The step's cost also moves with
 // its Newton iterations (counter iterations), which an effect changes through the motion.
 namespace {

@@ -4,7 +4,7 @@
 growth.csv, integrators.csv, effects.csv, scalar.csv) for scripts/plot_results.gp, and the
 markdown tables in results/results_tables.md, with the accuracy study's Pareto fronts when
 results/accuracy_vs_time.csv is there. Usage: scripts/results_tables.py [json]"""
-import json, re, sys
+import csv, json, os, sys
 
 path = sys.argv[1] if len(sys.argv) > 1 else "results/bench_step.json"
 med = {}
@@ -119,7 +119,6 @@ with open("results/scalar.csv", "w") as out:
     table("float against double, ten links, µs", ["benchmark", "modes", "double", "float", "double / float"], rows)
 
 # The accuracy study's Pareto fronts (results/accuracy_vs_time.csv, written by accuracy_vs_time).
-import csv, os
 if os.path.exists("results/accuracy_vs_time.csv"):
     pts = list(csv.DictReader(open("results/accuracy_vs_time.csv")))
     for scene in sorted({p["scene"] for p in pts}, key=lambda x: x != "single"):
