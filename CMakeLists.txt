@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(flexcond VERSION 0.1.0 LANGUAGES CXX
-        DESCRIPTION "Header-only flexible multibody dynamics with two-step dynamic condensation")
+        DESCRIPTION "Flexible multibody dynamics with two-step dynamic condensation: header-only run time, compiled set-up")
 
 set(FLEXCOND_TOP_LEVEL OFF)
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
@@ -19,16 +19,17 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Hana is header-only
-# Spectra ships no CMake package on Debian; it is header-only, so a path is enough.
+# Spectra ships no CMake package on Debian; it is header-only, so a path is enough. Only the
+# set-up library's own sources include it.
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 
+# The run-time wing: header-only (scene, step, solvers, integrators, effects, sensors).
 add_library(flexcond INTERFACE)
 add_library(flexcond::flexcond ALIAS flexcond)
 target_compile_features(flexcond INTERFACE cxx_std_20)
 file(GLOB_RECURSE FLEXCOND_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/flexcond/*.hpp)
 target_sources(flexcond INTERFACE
   FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include FILES ${FLEXCOND_HEADERS})
-target_include_directories(flexcond SYSTEM INTERFACE ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(flexcond INTERFACE Eigen3::Eigen Boost::headers)
 
 # Flags for the project's own targets only; never put on the INTERFACE target.
@@ -47,24 +48,46 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   endif()
 endif()
 
-# Set-up code for the links of the examples and tests, compiled once (see support/link_models.cpp).
-if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES OR FLEXCOND_BUILD_BENCH)
-  add_library(flexcond_link_models OBJECT support/link_models.cpp)
-  target_link_libraries(flexcond_link_models PUBLIC flexcond::flexcond PRIVATE flexcond_warnings)
-  # Set-up code runs once per link (milliseconds) but is the slowest unit to compile, and its time
-  # is front-end work that -O3 only adds to: -O1 saves a fifth of it (78 -> 62 s, native Release).
-  target_compile_options(flexcond_link_models PRIVATE -O1)
+# The set-up wing, compiled once: FE, reduction (CB/ECB, orthonormalisation, Spectra), inertia
+# invariants, geometric stiffness and section loads, the examples' link. Its headers declare;
+# only the copy into a fixed-size model (body/reduced_body.hpp) is a template, so no user unit
+# parses an eigen-solver. The run-time wing never includes it.
+file(GLOB FLEXCOND_SETUP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/fem/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/reduction/*.cpp ${PROJECT_SOURCE_DIR}/src/scenes/*.cpp)
+add_library(flexcond_setup ${FLEXCOND_SETUP_SOURCES})
+add_library(flexcond::setup ALIAS flexcond_setup)
+set_target_properties(flexcond_setup PROPERTIES EXPORT_NAME setup OUTPUT_NAME flexcond_setup
+                      POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(flexcond_setup PUBLIC flexcond::flexcond)
+target_include_directories(flexcond_setup SYSTEM PRIVATE ${SPECTRA_INCLUDE_DIR})
+target_include_directories(flexcond_setup PRIVATE ${PROJECT_SOURCE_DIR}/src)
+if(FLEXCOND_TOP_LEVEL)
+  target_link_libraries(flexcond_setup PRIVATE $<BUILD_INTERFACE:flexcond_warnings>)
+endif()
+
+# Optional: the step's per-body and per-joint kernels precompiled for the common mode counts
+# (core/precompiled_kernels.hpp). A target that links flexcond::kernels gets
+# FLEXCOND_PRECOMPILED_KERNELS and compiles none of them; the run-time wing stays header-only
+# without it. Build it with the flags of its users (-march): they share Eigen types.
+file(GLOB FLEXCOND_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/kernels/*.cpp)
+add_library(flexcond_kernels ${FLEXCOND_KERNEL_SOURCES})
+add_library(flexcond::kernels ALIAS flexcond_kernels)
+set_target_properties(flexcond_kernels PROPERTIES EXPORT_NAME kernels POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(flexcond_kernels PUBLIC flexcond::flexcond)
+target_compile_definitions(flexcond_kernels INTERFACE FLEXCOND_PRECOMPILED_KERNELS)
+if(FLEXCOND_TOP_LEVEL)
+  target_link_libraries(flexcond_kernels PRIVATE $<BUILD_INTERFACE:flexcond_warnings>)
 endif()
 # The spin-up beam's runs at 4, 8, 16 and 32 modes, shared by its example and its test.
 if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES)
   add_library(flexcond_spin_up_runs OBJECT support/spin_up_runs.cpp)
-  target_link_libraries(flexcond_spin_up_runs PUBLIC flexcond::flexcond PRIVATE flexcond_warnings)
+  target_link_libraries(flexcond_spin_up_runs PUBLIC flexcond::setup flexcond::kernels flexcond::flexcond PRIVATE flexcond_warnings)
 endif()
 # The accuracy study's single-pendulum runs (flexcond/study/), shared by the study program
 # (bench/accuracy_vs_time.cpp) and the advisor's test.
 if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_BENCH)
   add_library(flexcond_study_single OBJECT support/study_single.cpp)
-  target_link_libraries(flexcond_study_single PUBLIC flexcond::flexcond PRIVATE flexcond_warnings)
+  target_link_libraries(flexcond_study_single PUBLIC flexcond::setup flexcond::kernels flexcond::flexcond PRIVATE flexcond_warnings)
 endif()
 
 if(FLEXCOND_BUILD_TESTS)
@@ -85,7 +108,8 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS flexcond EXPORT flexcondTargets FILE_SET HEADERS)
+install(TARGETS flexcond flexcond_setup flexcond_kernels EXPORT flexcondTargets FILE_SET HEADERS
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT flexcondTargets NAMESPACE flexcond:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)
 configure_package_config_file(cmake/flexcondConfig.cmake.in
   ${PROJECT_BINARY_DIR}/flexcondConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)

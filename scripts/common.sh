@@ -29,8 +29,14 @@ flexcond_cmake_args() {
   if [ -n "${1:-}" ] && [ ! -f "$1/CMakeCache.txt" ] && command -v ninja >/dev/null 2>&1; then
     args+=(-G Ninja)
   fi
-  if command -v ccache >/dev/null 2>&1; then
-    args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # FLEXCOND_TU_LOG=<file>: every compile also timed into <file> (scripts/tu_time.sh), e.g. for the
+  # per-unit table of a cold .ci/run (docs/development.md).
+  local launcher=()
+  [ -n "${FLEXCOND_TU_LOG:-}" ] && launcher+=("$FLEXCOND_ROOT/scripts/tu_time.sh")
+  command -v ccache >/dev/null 2>&1 && launcher+=(ccache)
+  if [ ${#launcher[@]} -gt 0 ]; then
+    local IFS=';'
+    args+=("-DCMAKE_CXX_COMPILER_LAUNCHER=${launcher[*]}")
   fi
   echo "${args[@]}"
 }

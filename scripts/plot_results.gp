@@ -57,5 +57,7 @@ set ylabel "wall [s]"
 set y2label "peak compiler memory [MiB]"
 set y2tics
 set y2range [0:*]
-plot "results/compile_times.csv" every ::1 u 3:xtic(sprintf("%d, %s", $1, strcol(2))) t "time" lc rgb "#1f77b4", \
+set ylabel "CPU [s]"
+set xtics rotate by -30
+plot "results/compile_times.csv" every ::1 u 6:xtic(sprintf("%d, %s, %s", $1, strcol(2), strcol(5))) t "CPU time" lc rgb "#1f77b4", \
      "" every ::1 u 4 axes x1y2 t "peak memory" lc rgb "#ff7f0e"

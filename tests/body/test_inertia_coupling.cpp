@@ -1,7 +1,9 @@
 // The inertia models of effects/inertia_coupling.hpp (body::InertiaCoupling):
 // - a scene that names none runs the full model, bit for bit the same as naming it;
 // - constant: the mass blocks do not depend on the modal coordinates; first order: they are
-//   affine in them (M(a) + M(-a) = 2 M(0)), where the full model's are not;
+//   affine in them (M(a) + M(-a) = 2 M(0)), where the full model's are not; their linear part
+//   M_first(a) - M_first(0) is the odd part (M_full(a) - M_full(-a)) / 2 of the full model
+//   (quadratic in a), and not zero; the first-order forces are affine in a as well;
 // - each level is the exact equation of motion of its own kinetic energy, so each conserves energy
 //   (a spinning two-link chain on a frictionless pivot, the outer link vibrating, no gravity, RK4): drift below 1e-9 of
 //   the energy over 0.2 s (measured 7.1e-11 to 8.0e-11: RK4's truncation); without the elastic
@@ -15,6 +17,7 @@
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "support/energy.hpp"
+#include "support/runs.hpp"
 
 using namespace flexcond;
 using body::InertiaCoupling;
@@ -56,14 +59,9 @@ double energy_drift(const SceneT& scene, double t_end, double h) {
   typename integrators::RK4<SceneT>::Options o;
   o.project = false;  // nothing but the equations of motion acts on the state
   integrators::RK4<SceneT> rk4(scene, o);
-  const double e0 = test::total_energy(scene, data, s);
-  double worst = 0.0;
-  const int steps = static_cast<int>(std::lround(t_end / h));
-  for (int n = 0; n < steps; ++n) {
-    REQUIRE(rk4.step(scene, data, s, h).status == Status::ok);
-    worst = std::max(worst, std::abs(test::total_energy(scene, data, s) - e0) / e0);
-  }
-  return worst;
+  const test::EnergyDrift r = test::energy_drift(scene, s, std::lround(t_end / h), 1,
+                                                 [&](system::State<SceneT>& st) { return rk4.step(scene, data, st, h); });
+  return r.drift() / r.e0;
 }
 
 template <class SceneT>
@@ -112,6 +110,68 @@ TEST_CASE("inertia coupling: constant blocks do not depend on a, first-order blo
   CHECK(first < 1e-14 * masses(pinned(), z).first.norm());
   CHECK(full > 1e3 * first);
   CHECK(full > 0.0);
+}
+
+TEST_CASE("inertia coupling: the first-order blocks are the odd part of the full ones") {
+  // The full M(a) is quadratic in a, so its odd part (M(a) - M(-a)) / 2 is exactly its linear
+  // part, which is what first order keeps: M_first(a) - M_first(0) must equal it. A first order
+  // that collapsed to constant (zero linear part) or kept the J2 terms (not affine) fails here.
+  using ModalVector = Eigen::Matrix<double, NM, 1>;
+  using Coupling = Eigen::Matrix<double, 6, NM>;
+  const ModalVector a = (ModalVector() << 0.02, -0.01, 0.005, 0.003).finished();
+  const ModalVector z = ModalVector::Zero();
+  const auto full = pinned();
+  const auto first = pinned(effects::InertiaModel<InertiaCoupling::first_order>{});
+  const auto [yy_full_p, ya_full_p] = masses(full, a);
+  const auto [yy_full_m, ya_full_m] = masses(full, ModalVector(-a));
+  const auto [yy_first_p, ya_first_p] = masses(first, a);
+  const auto [yy_first_m, ya_first_m] = masses(first, ModalVector(-a));
+  const auto [yy_first_0, ya_first_0] = masses(first, z);
+  const Matrix6d odd_full = 0.5 * (yy_full_p - yy_full_m), odd_first = 0.5 * (yy_first_p - yy_first_m);
+  const Matrix6d linear_first = yy_first_p - yy_first_0;
+  const Coupling odd_full_ya = 0.5 * (ya_full_p - ya_full_m), linear_first_ya = ya_first_p - ya_first_0;
+  const double scale = yy_first_0.norm();
+  MESSAGE("odd part of M_yy: " << odd_full.norm() << " (" << odd_full.norm() / scale << " of |M_yy(0)|); first order's "
+                               << "linear part off it by " << (linear_first - odd_full).norm());
+  // The linear part is a_j (C_j, J1_j + J1_j^T): 1e-3 .. 1e-2 of |M_yy(0)| at |a| = 0.02. The
+  // three are the same sums in another order: round-off of |M_yy(0)| (1e-14 relative is ~50 eps).
+  CHECK(odd_full.norm() > 1e-4 * scale);
+  CHECK((odd_first - odd_full).norm() < 1e-14 * scale);
+  CHECK((linear_first - odd_full).norm() < 1e-14 * scale);
+  // M_ya is affine in a in every model (H_j): the same identity, and its linear part is not zero.
+  CHECK(odd_full_ya.norm() > 1e-4 * ya_first_0.norm());
+  CHECK((linear_first_ya - odd_full_ya).norm() < 1e-14 * ya_first_0.norm());
+}
+
+TEST_CASE("inertia coupling: first-order forces are affine in a, the full ones are not") {
+  // At fixed velocities the first-order f_y, f_a are built from blocks affine in a (the R_j
+  // terms and their derivatives are dropped), so f(a) + f(-a) = 2 f(0) to round-off, and f(a) -
+  // f(0) is not zero (the coupling does act); the full model's forces have a quadratic part.
+  using ModalVector = Eigen::Matrix<double, NM, 1>;
+  using Forces = Eigen::Matrix<double, 6 + NM, 1>;
+  const ModalVector a = (ModalVector() << 0.02, -0.01, 0.005, 0.003).finished();
+  const auto forces = [&](const auto& scene, const ModalVector& at) {
+    using SceneT = std::decay_t<decltype(scene)>;
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = spinning(scene);
+    s.template modes<1>() = at;
+    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    const auto& d = hana::at_c<1>(data.bodies);
+    Forces f;
+    f << d.f_y, d.f_a;
+    return f;
+  };
+  const auto curvature_and_slope = [&](const auto& scene) {
+    const Forces fp = forces(scene, a), fm = forces(scene, ModalVector(-a)), f0 = forces(scene, ModalVector::Zero());
+    return std::pair<double, double>{(fp + fm - 2.0 * f0).norm() / f0.norm(), (fp - f0).norm() / f0.norm()};
+  };
+  const auto [first_curvature, first_slope] = curvature_and_slope(pinned(effects::InertiaModel<InertiaCoupling::first_order>{}));
+  const auto [full_curvature, full_slope] = curvature_and_slope(pinned());
+  MESSAGE("|f(a) + f(-a) - 2 f(0)| / |f(0)|: first order " << first_curvature << ", full " << full_curvature
+                                                          << "; |f(a) - f(0)| / |f(0)|: first order " << first_slope);
+  CHECK(first_curvature < 1e-13);  // round-off of f(0) (the elastic -omega^2 a cancels exactly)
+  CHECK(full_curvature > 1e3 * first_curvature);
+  CHECK(first_slope > 1e-3);
 }
 
 TEST_CASE("inertia coupling: every level conserves its own energy; dropping the quadratic velocity terms does not") {

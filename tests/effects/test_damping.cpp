@@ -2,12 +2,14 @@
 // the ground at its reference node the modes are exactly uncoupled (mass-orthonormal, K_aa
 // diagonal, the joint holds only the frame), so a mode started alone decays with the
 // logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) of its damping ratio
-// zeta = d / (2 omega). Checked within 1 % for mass-only and stiffness-only Rayleigh damping, a
-// ratio on every mode and a ratio per mode, with each integrator.
+// zeta = d / (2 omega). Checked for mass-only and stiffness-only Rayleigh damping, a ratio on
+// every mode and a ratio per mode, and the body model's own ratio (LinkSpec::damping_ratio, no
+// effect), with each integrator, to bounds set by each scheme's own error (decrement_tol).
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "flexcond/effects/damping.hpp"
@@ -16,6 +18,7 @@
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/system/evaluate.hpp"
+#include "support/runs.hpp"
 
 using namespace flexcond;
 namespace hana = boost::hana;
@@ -36,10 +39,23 @@ int lowest_mode() {
 }
 
 template <class Effect>
-auto clamped(const Effect& e) {
-  return system::make_scene(hana::make_tuple(link()), hana::make_tuple(joints::Fixed<joints::ground, 0>{0, 0, {}}),
+auto clamped(const Effect& e, const body::FlexibleBodyModel<NM, double>& model = link()) {
+  return system::make_scene(hana::make_tuple(model), hana::make_tuple(joints::Fixed<joints::ground, 0>{0, 0, {}}),
                             hana::make_tuple(e));
 }
+
+/// Bounds on |decrement / expected - 1|, per integrator, at 200 steps per period (h omega =
+/// 0.0314). The decrement is exact for the ODE (peaks T_d apart, ratio exp(2 pi zeta /
+/// sqrt(1 - zeta^2))), so what is left is each scheme's own error. Measured (the same on all five
+/// damping set-ups): generalized-alpha 1.65e-4 (rho_inf 1) and 1.74e-4 (0.8): its O((h omega)^2)
+/// damping error (the period error is 8e-5); RK4 7.5e-8 and Dormand-Prince 5.3e-8: O(h^4) and the
+/// controller's 1e-8. Bounds about 2.5x (generalized-alpha) and 7-9x (the explicit ones) those;
+/// the old 1 % (really 9 %: doctest::Approx's unit scale on a decrement of 0.126) let a damping
+/// 1 % off pass.
+struct DecrementTolerances {
+  double ga_undamped, ga_default, rk4, dopri;
+};
+constexpr DecrementTolerances decrement_tol{4e-4, 4e-4, 5e-7, 5e-7};
 
 /// Decrement per period from the first and the last of the peaks of a_k over `periods` periods
 /// (peaks refined by a parabola through the three samples around each).
@@ -72,32 +88,34 @@ std::vector<double> free_decay(const SceneT& scene, Integrator& integrator, doub
 }
 
 template <class Effect>
-void check_decrement(const Effect& e, const char* name) {
-  const auto scene = clamped(e);
+void check_decrement(const Effect& e, const char* name, const body::FlexibleBodyModel<NM, double>& model = link()) {
+  const auto scene = clamped(e, model);
   using SceneT = std::decay_t<decltype(scene)>;
-  const double omega = std::sqrt(link().omega2[lowest_mode()]), period = 2 * std::numbers::pi / omega;
+  const double omega = std::sqrt(model.omega2[lowest_mode()]), period = 2 * std::numbers::pi / omega;
   const double expected = 2 * std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta);
   const double t_end = 6 * period;
-  INFO(name);
+  INFO(std::string(name));
+  const auto relative = [&](double measured) { return std::abs(measured / expected - 1.0); };
   // Generalized-alpha without numerical damping (rho_inf = 1), 200 steps per period.
+  double ga1 = 0.0, ga08 = 0.0, rk4 = 0.0, dopri = 0.0;
   {
     typename integrators::GeneralizedAlpha<SceneT>::Options opt;
     opt.rho_inf = 1.0;
     integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
-    CHECK(decrement(free_decay(scene, ga, period / 200, t_end)) == doctest::Approx(expected).epsilon(0.01));
+    ga1 = relative(decrement(free_decay(scene, ga, period / 200, t_end)));
   }
   // Default generalized-alpha (rho_inf = 0.8): its numerical damping at h omega = 2 pi / 200 is
-  // far below 1 % of zeta.
+  // far below the bound.
   {
     integrators::GeneralizedAlpha<SceneT> ga(scene);
-    CHECK(decrement(free_decay(scene, ga, period / 200, t_end)) == doctest::Approx(expected).epsilon(0.01));
+    ga08 = relative(decrement(free_decay(scene, ga, period / 200, t_end)));
   }
   // RK4 below its stability limit, which sees the damping effects (stiffness-proportional
   // damping overdamps the high modes and shrinks it).
   {
     integrators::RK4<SceneT> rk(scene);
     const double h = std::min(period / 200, 0.9 * rk.step_limit());
-    CHECK(decrement(free_decay(scene, rk, h, t_end)) == doctest::Approx(expected).epsilon(0.01));
+    rk4 = relative(decrement(free_decay(scene, rk, h, t_end)));
   }
   // Dormand-Prince with its own step control, sampled every period / 200.
   {
@@ -109,15 +127,17 @@ void check_decrement(const Effect& e, const char* name) {
     double h = period / 200;
     const double sample = period / 200;
     for (int i = 1; i <= static_cast<int>(std::lround(t_end / sample)); ++i) {
-      while (s.t < i * sample - 1e-15) {
-        const auto r = dp.step(scene, data, s, std::min(h, i * sample - s.t));
-        REQUIRE(r.status == Status::ok);
-        h = r.h_next;
-      }
+      REQUIRE(test::dopri_run_to(scene, data, dp, s, i * sample, h).status == Status::ok);
       a.push_back(s.template modes<0>()[lowest_mode()]);
     }
-    CHECK(decrement(a) == doctest::Approx(expected).epsilon(0.01));
+    dopri = relative(decrement(a));
   }
+  MESSAGE(std::string(name) << ": relative decrement error, generalized-alpha rho 1 " << ga1 << ", rho 0.8 " << ga08 << ", RK4 "
+               << rk4 << ", Dormand-Prince " << dopri);
+  CHECK(ga1 <= decrement_tol.ga_undamped);
+  CHECK(ga08 <= decrement_tol.ga_default);
+  CHECK(rk4 <= decrement_tol.rk4);
+  CHECK(dopri <= decrement_tol.dopri);
 }
 
 }  // namespace
@@ -145,6 +165,19 @@ TEST_CASE("Damping ratio on every mode, and per mode") {
   per_mode.ratios.setConstant(0.3);  // the other modes, heavily damped: they stay at rest anyway
   per_mode.ratios[lowest_mode()] = zeta;
   check_decrement(per_mode, "ratio per mode");
+}
+
+TEST_CASE("the body model's own damping ratio (LinkSpec::damping_ratio): the decrement of that ratio") {
+  // BodyModelOptions::damping_ratio puts D_aa = diag(2 zeta omega) into the model itself; a scene
+  // with no damping effect must then decay at that ratio, with each integrator.
+  scenes::LinkSpec spec;
+  spec.damping_ratio = zeta;
+  const body::FlexibleBodyModel<NM, double> damped = scenes::make_link<NM>(spec);
+  CHECK(damped.omega2 == link().omega2);  // the same modes, only D_aa differs
+  CHECK(damped.damping[lowest_mode()] == doctest::Approx(2 * zeta * std::sqrt(link().omega2[lowest_mode()])).epsilon(1e-12));
+  // The scene's whole damping is the model's (the zero effect adds nothing).
+  CHECK(effects::total_modal_damping<0>(clamped(effects::ModalDamping<>{}, damped)) == damped.damping);
+  check_decrement(effects::ModalDamping<>{}, "the model's own ratio (no damping effect)", damped);
 }
 
 TEST_CASE("Damping effects: the undamped mode keeps its amplitude, the effect only on its body") {

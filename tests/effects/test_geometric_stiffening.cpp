@@ -6,8 +6,10 @@
 //   (buckling-type check: Euler load of a pinned column from K + N K_sigma);
 // - the rotating cantilever (zero hub radius): flap and chord frequencies from the library's own
 //   modal equations of a body spinning at Omega, linearised about the undeformed state, against
-//   the table of brief section 9 for lambda = 0..12 within 0.5 %, and the first flap Southwell
-//   coefficient 1.1933 within 1 %;
+//   the table of brief section 9 for lambda = 0..12 within 0.1 %, and the first flap Southwell
+//   coefficient 1.1933 within 0.1 %;
+// - the same in time: the cantilever spun by a driven revolute joint at lambda = 6, its first
+//   flap mode started alone, rings at the stiffened frequency with RK4 and Dormand-Prince;
 // - without the effect the chord mode softens past Omega = omega_1 (the instability the effect
 //   removes), and with a non-rotating, unloaded body the effect changes nothing, bit for bit;
 // - the load factors of a hanging two-link chain after one solve: -g as the specific force and
@@ -16,16 +18,25 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "flexcond/effects/geometric_stiffening.hpp"
+#include "flexcond/integrators/dopri5.hpp"
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/reduction/dof_partition.hpp"
+#include "flexcond/reduction/geometric_stiffening.hpp"
+#include "flexcond/scenes/flexible_link.hpp"
 #include "flexcond/scenes/link_derived.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/solvers/condensed.hpp"
 #include "flexcond/system/evaluate.hpp"
 #include "flexcond/system/state.hpp"
+#include "support/runs.hpp"
 
 using namespace flexcond;
 namespace hana = boost::hana;
@@ -48,9 +59,14 @@ double frequency_unit(const scenes::LinkSpec& s) {  // sqrt(EI / (rho A L^4)), r
 }
 
 constexpr int NM = 16;
+// Rotating-cantilever frequencies against the table (4-5 digits): measured worst 4.7e-4 over
+// lambda = 0..12 (the 40-element, 16-mode discretisation and the h / L = 0.01 axial coupling,
+// ~1e-4); bound 1e-3, twice that. (Was 5e-3: ten times the model's error.)
+constexpr double FREQUENCY_TOL = 1e-3;
 
 struct Frequencies {
   std::vector<double> flap, chord;  // rad/s, ascending
+  Eigen::VectorXd first_flap_shape;  // modal coordinates of the lowest flap mode (real: flap is not gyroscopic)
 };
 
 /// Modal equations of the body spinning at omega about body z with its frame held (r_dd = 0,
@@ -80,6 +96,7 @@ Frequencies spinning_frequencies(const SceneT& scene, double omega) {
   REQUIRE(es.info() == Eigen::Success);
   const auto& node = hana::at_c<0>(scene.bodies).nodes[1];
   Frequencies out;
+  double lowest_flap = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 2 * NM; ++i) {
     const std::complex<double> lam = es.eigenvalues()[i];
     if (!(lam.imag() > 1e-9 * std::abs(lam))) continue;  // oscillating modes only
@@ -87,7 +104,15 @@ Frequencies spinning_frequencies(const SceneT& scene, double omega) {
     const Eigen::Vector3cd tip = node.Phi.template cast<std::complex<double>>() * x;
     const Eigen::Vector3cd rot = node.Psi.template cast<std::complex<double>>() * x;
     const double ux = std::abs(tip.x()), uy = std::abs(tip.y()), uz = std::abs(tip.z()), tx = std::abs(rot.x());
-    if (uz > std::max({ux, uy, tx})) out.flap.push_back(lam.imag());
+    if (uz > std::max({ux, uy, tx})) {
+      out.flap.push_back(lam.imag());
+      if (lam.imag() < lowest_flap) {  // scaled by its largest entry: real up to round-off
+        lowest_flap = lam.imag();
+        Eigen::Index k = 0;
+        x.cwiseAbs().maxCoeff(&k);
+        out.first_flap_shape = (x / x[k]).real();
+      }
+    }
     else if (uy > std::max({ux, uz, tx})) out.chord.push_back(lam.imag());
   }
   std::sort(out.flap.begin(), out.flap.end());
@@ -178,13 +203,13 @@ TEST_CASE("rotating cantilever: flap and chord frequencies and the Southwell coe
     for (int k = 0; k < 3; ++k) {
       const double rel = f.flap[k] / unit / flap[i][k] - 1.0;
       worst = std::max(worst, std::abs(rel));
-      CHECK_MESSAGE(std::abs(rel) < 5e-3, "lambda " << lambdas[i] << " flap " << k + 1 << ": " << f.flap[k] / unit
+      CHECK_MESSAGE(std::abs(rel) < FREQUENCY_TOL, "lambda " << lambdas[i] << " flap " << k + 1 << ": " << f.flap[k] / unit
                                                     << " against " << flap[i][k]);
     }
     for (int k = 0; k < 2; ++k) {
       const double rel = f.chord[k] / unit / chord[i][k] - 1.0;
       worst = std::max(worst, std::abs(rel));
-      CHECK_MESSAGE(std::abs(rel) < 5e-3, "lambda " << lambdas[i] << " chord " << k + 1 << ": " << f.chord[k] / unit
+      CHECK_MESSAGE(std::abs(rel) < FREQUENCY_TOL, "lambda " << lambdas[i] << " chord " << k + 1 << ": " << f.chord[k] / unit
                                                     << " against " << chord[i][k]);
     }
   }
@@ -195,13 +220,15 @@ TEST_CASE("rotating cantilever: flap and chord frequencies and the Southwell coe
   const double w1 = spinning_frequencies(stiff, 0.5 * unit).flap[0] / unit;
   const double S = (w1 * w1 - w0 * w0) / 0.25;
   MESSAGE("first flap Southwell coefficient " << S << " (1.1933)");
-  CHECK(S == doctest::Approx(1.1933).epsilon(1e-2));
+  // Relative, explicitly (doctest::Approx's unit scale would allow 2.2e-2 absolute). Measured
+  // 1e-4: the table's four digits and the O(lambda^4) term at lambda = 0.5; bound 1e-3.
+  CHECK(std::abs(S / 1.1933 - 1.0) < 1e-3);
 
   // Without stiffening the chord stiffness K - Omega^2 M_vv loses definiteness once Omega
   // passes the first clamped frequency: at lambda = 4 > 3.516 the first chord mode is gone
   // (a real eigenvalue pair, divergence) while the flap mode stays at its lambda = 0 value.
   const Frequencies f0 = spinning_frequencies(plain, 4.0 * unit);
-  CHECK(f0.flap.at(0) / unit == doctest::Approx(3.5160).epsilon(5e-3));
+  CHECK(std::abs(f0.flap.at(0) / unit / 3.5160 - 1.0) < FREQUENCY_TOL);
   CHECK(f0.chord.at(0) / unit > 20.0);  // the lowest oscillating chord mode is the second one
 }
 
@@ -282,4 +309,86 @@ TEST_CASE("geometric stiffening: load factors of a hanging two-link chain (gravi
   const Eigen::MatrixXd expected = Phi.transpose() * (fem::assemble_geometric_stiffness(mesh, spec.section, N) * Phi);
   MESSAGE("K_G from the scene's loads against the FE projection: " << (KG - expected).norm() / expected.norm());
   CHECK((KG - expected).norm() < 1e-6 * expected.norm());
+}
+
+namespace {
+/// theta(t) = Omega t: the hub turns at a constant rate.
+struct ConstantSpin {
+  double rate = 0.0;
+  joints::Drive<double> operator()(double t) const noexcept { return {rate * t, rate, 0.0}; }
+};
+
+/// Period of z(t) from its sign changes (linear interpolation between samples: at a zero of a
+/// sinusoid the curvature vanishes, so the crossing time is exact to O(h^3)).
+double period_from_crossings(const std::vector<double>& t, const std::vector<double>& z) {
+  std::vector<double> crossings;
+  for (std::size_t i = 1; i < z.size(); ++i)
+    if ((z[i - 1] < 0.0) != (z[i] < 0.0)) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * z[i - 1] / (z[i - 1] - z[i]));
+  REQUIRE(crossings.size() >= 4);
+  return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+}
+}  // namespace
+
+TEST_CASE("geometric stiffening in time: RK4 and Dormand-Prince ring the flap mode at the stiffened frequency") {
+  // The cantilever's root spun at lambda = 6 by a driven revolute joint (frame held on the hub,
+  // as spinning_frequencies assumes), its lowest flap mode started alone (tip 1 mm). The flap
+  // motion is not gyroscopic, so the tip's out-of-plane motion is a single cosine at the
+  // stiffened frequency (7.3604 units against 3.516 unstiffened): the integrators must reproduce
+  // the linearised frequency, the stiffening acting through every stage's evaluation.
+  const scenes::LinkSpec spec = slender_spec();
+  const auto link = scenes::make_link<NM>(spec);
+  const auto kg = scenes::make_link_geometric_stiffness<NM>(spec);
+  const double unit = frequency_unit(spec), Omega = 6.0 * unit;
+  const auto free_body = system::make_scene(hana::make_tuple(link), hana::make_tuple(),
+                                            hana::make_tuple(effects::make_geometric_stiffening<0>(kg)));
+  const Frequencies lin = spinning_frequencies(free_body, Omega);
+  REQUIRE(lin.first_flap_shape.size() == NM);
+  const double omega = lin.flap[0], period = 2 * M_PI / omega;
+  const auto scene = system::make_scene(
+      hana::make_tuple(link),
+      hana::make_tuple(joints::make_driven<joints::JointKind::revolute, joints::ground, 0>(ConstantSpin{Omega}, 0, 0)),
+      hana::make_tuple(effects::make_geometric_stiffening<0>(kg)));
+  using SceneT = std::decay_t<decltype(scene)>;
+  const Eigen::Matrix<double, 1, NM> tip_z = hana::at_c<0>(scene.bodies).nodes[1].Phi.row(2);
+  system::State<SceneT> start = system::initial_state(scene);
+  start.angular_velocity(0) = Vector3d(0, 0, Omega);
+  start.modes<0>() = 1e-3 / tip_z.dot(lin.first_flap_shape) * lin.first_flap_shape;
+  const double t_end = 4 * period;
+  // Measured 7.1e-10 (RK4, h = period / 400) and 4.8e-11 (Dormand-Prince): the crossing fit, the
+  // integrators' phase error and the (1 mm / L)^2 amplitude effect; bound 1e-8, 14x the larger.
+  // Without the stiffening the flap rings at 3.5 units, half; 1 % of K_G moves it by 4e-3.
+  constexpr double FLAP_TIME_TOL = 1e-8;
+  const auto check_run = [&](const std::vector<double>& t, const std::vector<double>& z, const char* name) {
+    const double measured = 2 * M_PI / period_from_crossings(t, z);
+    MESSAGE(std::string(name) << ": flap frequency in time " << measured / unit << " units against the linearised "
+                 << omega / unit << " (table 7.3604), relative " << measured / omega - 1.0);
+    CHECK(std::abs(measured / omega - 1.0) < FLAP_TIME_TOL);
+    CHECK(std::abs(measured / unit / 7.3604 - 1.0) < FREQUENCY_TOL);
+  };
+  {
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = start;
+    integrators::RK4<SceneT> rk(scene);
+    const double h = std::min(period / 400, 0.9 * rk.step_limit());
+    std::vector<double> t{0.0}, z{tip_z.dot(s.modes<0>())};
+    while (s.t < t_end) {
+      REQUIRE(rk.step(scene, data, s, h).status == Status::ok);
+      t.push_back(s.t);
+      z.push_back(tip_z.dot(s.modes<0>()));
+    }
+    check_run(t, z, "RK4");
+  }
+  {
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = start;
+    integrators::DormandPrince45<SceneT> dp(scene);
+    double h = period / 400;
+    std::vector<double> t{0.0}, z{tip_z.dot(s.modes<0>())};
+    for (int i = 1; i <= 800; ++i) {  // sampled 200 times per period, its own steps in between
+      REQUIRE(test::dopri_run_to(scene, data, dp, s, i * t_end / 800, h).status == Status::ok);
+      t.push_back(s.t);
+      z.push_back(tip_z.dot(s.modes<0>()));
+    }
+    check_run(t, z, "Dormand-Prince");
+  }
 }

@@ -1,12 +1,15 @@
 // Applied loads, actuators, spring-dampers and sensors (effects/loads.hpp, system/sensors.hpp),
 // each against something independent: rigid-body mechanics in closed form, the work a wrench
 // does through the node Jacobian, momentum from an analytic impulse, energy conservation, the
-// weight a hanging chain carries, and bit-identical runs when an effect is physically null.
+// weight a hanging chain carries, and bit-identical runs when an effect is physically null; the
+// sensors read straight after a step (the HIL path) against a fresh solve, and read_node's
+// acceleration on a moving flexible body against differences of its velocity.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "flexcond/effects/loads.hpp"
 #include "flexcond/integrators/dopri5.hpp"
@@ -19,7 +22,9 @@
 #include "flexcond/system/energy.hpp"
 #include "flexcond/system/evaluate.hpp"
 #include "flexcond/system/sensors.hpp"
+#include "support/pendulum_tip.hpp"
 #include "support/random_state.hpp"
+#include "support/runs.hpp"
 
 using namespace flexcond;
 namespace hana = boost::hana;
@@ -33,6 +38,13 @@ constexpr double L = 1.0, side = 0.02, rho = 7800.0;
 constexpr double mass = rho * side * side * L;
 constexpr double I_end = mass * (L * L / 3.0 + side * side / 12.0);
 constexpr double I_centre = I_end - mass * (L / 2) * (L / 2);
+// Sensor reads straight after a generalized-alpha step against a fresh solve at the committed
+// state: without projection the Newton tolerance is all (measured 7.8e-6; bound HIL_READ_TOL);
+// with it (the HIL default) the read belongs to the unprojected state (measured 8.7e-4 for the
+// reaction, 1.3e-3 for the tip acceleration; bound 4e-3). read_node's acceleration against
+// fourth-order differences of its velocity: measured 3.2e-7 (the differences' (h omega)^4 / 30
+// for the ringing modes); bound 3e-6.
+constexpr double HIL_READ_TOL = 1e-4, HIL_READ_PROJECTED_TOL = 4e-3, NODE_FD_TOL = 3e-6;
 
 template <class SceneT, class Solver>
 void solve_at(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, const system::State<SceneT>& s) {
@@ -198,11 +210,7 @@ TEST_CASE("TimeLoad: the momentum of a free body equals the impulse of a schedul
     system::SceneData<SceneT> data(scene);
     system::State<SceneT> s = system::initial_state(scene);
     double h = 1e-2;
-    while (s.t < T_end - 1e-12) {
-      const auto r = dp.step(scene, data, s, std::min(h, T_end - s.t));
-      REQUIRE(r.status == Status::ok);
-      h = r.h_next;
-    }
+    REQUIRE(test::dopri_run_to(scene, data, dp, s, T_end, h).status == Status::ok);
     CHECK(std::abs(momentum_y(s) - expected) <= 1e-6 * expected);
   }
 }
@@ -305,25 +313,16 @@ TEST_CASE("SpringDamper: an undamped spring conserves energy, a damped one dissi
     typename integrators::RK4<SceneT>::Options opt;
     opt.project = false;
     integrators::RK4<SceneT> rk(scene, opt);
-    double kinetic_max = 0.0;
-    const auto total = [&]() {
-      REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-      const system::Energy e = system::energy(scene, data, s.q, s.v);
-      kinetic_max = std::max(kinetic_max, e.kinetic);
-      return e.total();
-    };
-    const double e0 = total();
-    double worst = 0.0, last = e0;
+    double kinetic_max = 0.0, last = 0.0;  // last: E - E0 of the previous step
     bool monotone = true;
-    const int n = static_cast<int>(std::lround(0.5 / h));  // 0.5 s
-    for (int i = 0; i < n; ++i) {
-      REQUIRE(rk.step(scene, data, s, h).status == Status::ok);
-      const double e = total();
-      worst = std::max(worst, std::abs(e - e0));
-      monotone = monotone && e <= last + 1e-9 * kinetic_max;
-      last = e;
-    }
-    return std::make_tuple(e0 - last, worst / kinetic_max, kinetic_max, monotone);
+    const test::EnergyDrift r = test::energy_drift(
+        scene, s, std::lround(0.5 / h), 1, [&](system::State<SceneT>& st) { return rk.step(scene, data, st, h); },
+        [&](double de, double kinetic, const system::State<SceneT>&) {  // 0.5 s, every step
+          kinetic_max = std::max(kinetic_max, kinetic);
+          monotone = monotone && de <= last + 1e-9 * kinetic_max;
+          last = de;
+        });
+    return std::make_tuple(-r.end_error, r.drift() / r.kin_max, r.kin_max, monotone);
   };
   const auto [lost, drift, kinetic_max, monotone_undamped] = run(0.0, 1e-4);
   const auto [lost_half, drift_half, kinetic_max_half, monotone_half] = run(0.0, 5e-5);
@@ -362,4 +361,100 @@ TEST_CASE("Sensors: tip acceleration of a rigid pendulum released horizontally, 
   CHECK(m.angle == doctest::Approx(aa.angle() * aa.axis().z()).epsilon(1e-12));
   CHECK(m.rate == doctest::Approx(s.angular_velocity(0).z()).epsilon(1e-12));
   CHECK(m.angle < -0.5);  // it has swung down
+}
+
+TEST_CASE("Sensors: joint_reaction read straight after a generalized-alpha step, against a fresh solve at the end state") {
+  // The HIL path (examples/hil_loop.cpp): after step() the scene data is not evaluated again;
+  // joint_reaction takes the joint and body blocks the step left in `data` (at the committed
+  // state) and multipliers_at_end() (Newton's last iterate). That iterate solves the equations at
+  // Newton's end state, before the projection:
+  // - projection off, that is the committed state: the read equals evaluate + solve there to the
+  //   Newton tolerance (rtol 1e-6 on the accelerations);
+  // - projection on (the default), the projection then moves q and v by the step's drift, and the
+  //   stiff modes (omega^2 up to ~1e8 /s^2 here) turn that shift into a force difference: the read
+  //   is the reaction of the unprojected end state, off the fresh one by about 1e-3 (measured).
+  // A read one step stale is off by up to 7.2 (the reactions ring with the modes), so a lagged
+  // multiplier fails either bound.
+  const auto scene = scenes::make_pendulum_chain<3, 4>(scenes::make_link<4>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  const auto compare = [&](bool project, double tol) {
+    INFO("projection " << std::string(project ? "on" : "off"));
+    system::SceneData<SceneT> data(scene), fresh(scene);
+    solvers::CondensedStructured<SceneT> solver(scene);
+    system::State<SceneT> s = scenes::chain_initial_state(scene);  // released horizontally: the reactions change fast
+    typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+    opt.project = project;
+    integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+    double worst = 0.0, worst_lag = 0.0, worst_acc = 0.0;
+    system::Wrench<double> previous[3];
+    for (int i = 1; i <= 400; ++i) {
+      REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
+      solve_at(scene, fresh, solver, s);
+      static_for<3>([&](auto jc) {
+        constexpr int j = decltype(jc)::value;
+        const system::Wrench<double> step_read = system::joint_reaction<j>(scene, data, ga.multipliers_at_end());
+        const system::Wrench<double> reference = system::joint_reaction<j>(scene, fresh, fresh.lambda);
+        const double scale = reference.force.norm() + reference.torque.norm();
+        worst = std::max(worst, ((step_read.force - reference.force).norm() + (step_read.torque - reference.torque).norm() +
+                                 (step_read.point - reference.point).norm() * reference.force.norm()) / scale);
+        if (i > 1) worst_lag = std::max(worst_lag, (previous[j].force - reference.force).norm() / scale);
+        previous[j] = reference;
+      });
+      // The tip acceleration the HIL loop reads from accelerations_at_end(), likewise.
+      const system::NodeReading<double> a_step = system::read_node<2>(scene, s, ga.accelerations_at_end(), 1);
+      const system::NodeReading<double> a_fresh = system::read_node<2>(scene, s, fresh.v_dot, 1);
+      worst_acc = std::max(worst_acc, (a_step.acceleration - a_fresh.acceleration).norm() / a_fresh.acceleration.norm());
+    }
+    MESSAGE("projection " << std::string(project ? "on" : "off") << ": reaction read after the step against a fresh solve, largest "
+                          << "relative difference " << worst << " (one step's change: up to " << worst_lag
+                          << "); tip acceleration " << worst_acc);
+    CHECK(worst <= tol);
+    CHECK(worst_acc <= tol);
+    CHECK(worst_lag > 100 * tol);
+  };
+  compare(false, HIL_READ_TOL);
+  compare(true, HIL_READ_PROJECTED_TOL);
+}
+
+TEST_CASE("Sensors: read_node on a moving flexible body, acceleration against differences of its velocity") {
+  // The outer link of a two-link chain swings from the horizontal with its modes ringing (its
+  // root node has no modal motion, so the start is consistent). Along an RK4 run (no projection:
+  // a smooth trajectory) the tip velocity read_node gives is differenced in time (fourth order,
+  // error (h omega)^4 / 30 of the fastest ringing mode's share), against the acceleration
+  // read_node gives from a fresh solve's v_dot at the same state. The position is checked against
+  // r + A (s + Phi a) from the state (test::tip_position).
+  const auto scene = scenes::make_pendulum_chain<2, 4>(scenes::make_link<4>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene), fresh(scene);
+  solvers::CondensedStructured<SceneT> solver(scene);
+  system::State<SceneT> s = scenes::chain_initial_state(scene);
+  s.modes<1>() << 2e-3, -1e-3, 5e-4, 2e-4;
+  s.modal_velocities<1>() << 0.3, -0.2, 0.1, 0.05;
+  typename integrators::RK4<SceneT>::Options opt;
+  opt.project = false;
+  integrators::RK4<SceneT> rk(scene, opt);
+  const double h = std::min(1e-5, 0.5 * rk.step_limit());
+  const VectorN<double, SceneT::nv> no_acceleration = VectorN<double, SceneT::nv>::Zero();
+  std::vector<Vector3d> velocity, acceleration;
+  double worst_position = 0.0;
+  for (int i = 0; i <= 4000; ++i) {
+    if (i > 0) REQUIRE(rk.step(scene, data, s, h).status == Status::ok);
+    solve_at(scene, fresh, solver, s);
+    const system::NodeReading<double> r = system::read_node<1>(scene, s, fresh.v_dot, 1);
+    worst_position = std::max(worst_position, (r.position - test::tip_position(scene, s)).norm());
+    velocity.push_back(system::read_node<1>(scene, s, no_acceleration, 1).velocity);
+    acceleration.push_back(r.acceleration);
+  }
+  double worst = 0.0, elastic = 0.0;
+  for (std::size_t n = 2; n + 2 < velocity.size(); n += 50) {
+    const Vector3d fd = (-velocity[n + 2] + 8.0 * velocity[n + 1] - 8.0 * velocity[n - 1] + velocity[n - 2]) / (12.0 * h);
+    worst = std::max(worst, (fd - acceleration[n]).norm() / acceleration[n].norm());
+    elastic = std::max(elastic, acceleration[n].norm());
+  }
+  MESSAGE("moving flexible tip: read_node acceleration against differences of read_node velocity, largest relative "
+          << "difference " << worst << " (largest tip acceleration " << elastic << " m/s^2); position against "
+          << "r + A (s + Phi a): " << worst_position << " m");
+  CHECK(worst <= NODE_FD_TOL);
+  CHECK(worst_position <= 1e-13);  // the same sums in another order, on a 2 m chain
+  CHECK(elastic > 100.0);  // the ringing modes dominate (gravity alone gives ~15 m/s^2)
 }

@@ -1,7 +1,8 @@
 // The spin-up beam (theory brief section 9, scenes/spin_up_beam.hpp), Omega_s = 6 rad/s,
 // T_s = 15 s, 20 s simulated, generalized-alpha at 1 ms.
 // - With geometric stiffening the in-plane tip deflection stays bounded: its minimum is
-//   -0.574 m at t = 6.76 s (converged: 8 or 16 modes, 20 or 40 elements agree to 2e-4 m), and
+//   -0.5744 m at t = 6.762 s (converged: 8 or 16 modes, 20 or 40 elements agree with 32 modes /
+//   80 elements / 0.25 ms to 1e-4 m and 1 ms; checked to 3e-4 m and 5 ms), and
 //   after the spin-up it rings down to millimetres. The axial tip displacement at Omega_s is the
 //   spinning bar's stretch rho A Omega^2 L^3 / (3 EA) = 5.14e-4 m (needs the axial mode: 16 modes).
 // - Without it the linear FFR model diverges once Omega passes omega_1 = 3.80 rad/s: the
@@ -30,11 +31,18 @@ TEST_CASE("spin-up beam: bounded with geometric stiffening, converged in modes a
   const scenes::SpinUpRun r8 = scenes::run_spin_up<8>(o);
   REQUIRE(r8.status == Status::ok);
   MESSAGE("8 modes, 20 elements: minimum deflection " << r8.min_deflection << " m at t = " << r8.t_min << " s");
-  CHECK(r8.max_abs_deflection < 0.6);
-  CHECK(r8.min_deflection < -0.5);  // the spin-up's inertia load does bend it (quasi-static 0.63 m, unstiffened)
-  CHECK(r8.t_min > 5.0);
-  CHECK(r8.t_min < 8.0);
-  CHECK(max_abs_between(r8, 17.0, 20.1) < 0.01);  // rings down after T_s
+  // The converged minimum (docs/effects.md: 32 modes, 80 elements, 0.25 ms) is -0.5744 m at
+  // 6.762 s; the coarser runs differ from it by at most 1e-4 m and 1e-3 s (the table's last digit:
+  // -0.5743 at 6.761 s for 8 modes / 20 elements). Bounds: 3e-4 m (three times that, below the
+  // 1e-3 m mode / mesh change the 4-mode row shows) and 5 ms (five samples of the 1 ms step).
+  constexpr double converged_min = -0.5744, converged_t = 6.762, min_tol = 3e-4, t_tol = 5e-3;
+  CHECK(std::abs(r8.min_deflection - converged_min) < min_tol);
+  CHECK(std::abs(r8.t_min - converged_t) < t_tol);
+  CHECK(r8.max_abs_deflection < std::abs(converged_min) + min_tol);  // the minimum is the largest excursion
+  // Rings down after T_s = 15 s: at most 3.6 mm measured (docs/effects.md); bound 5 mm.
+  MESSAGE("largest deflection after 15 s: " << max_abs_between(r8, 15.0, 20.1) << " m");
+  CHECK(max_abs_between(r8, 15.0, 20.1) < 5e-3);
+  CHECK(max_abs_between(r8, 17.0, 20.1) < 0.01);
   CHECK(r8.final_rate == doctest::Approx(6.0).epsilon(1e-6));
 
   o.elements = 40;
@@ -43,6 +51,8 @@ TEST_CASE("spin-up beam: bounded with geometric stiffening, converged in modes a
   MESSAGE("16 modes, 40 elements: minimum deflection " << r16.min_deflection << " m at t = " << r16.t_min << " s");
   CHECK(std::abs(r16.min_deflection - r8.min_deflection) < 1e-3);
   CHECK(std::abs(r16.t_min - r8.t_min) < 0.01);
+  CHECK(std::abs(r16.min_deflection - converged_min) < min_tol);
+  CHECK(std::abs(r16.t_min - converged_t) < t_tol);
   // Stretch of the spinning bar at Omega_s (mean over the last 2 s: the axial mode rings at 760 rad/s).
   double axial = 0.0;
   int n = 0;
@@ -51,7 +61,9 @@ TEST_CASE("spin-up beam: bounded with geometric stiffening, converged in modes a
   axial /= n;
   const double stretch = 1.2 * 36.0 * 1000.0 / (3.0 * 2.8e7);
   MESSAGE("axial tip displacement " << axial << " m against rho A Omega^2 L^3 / (3 EA) = " << stretch << " m");
-  CHECK(axial == doctest::Approx(stretch).epsilon(1e-3));  // measured 1.3e-4 (its dynamic part)
+  // Relative, explicitly: doctest::Approx's unit scale made epsilon(1e-3) an absolute 1e-3 m, twice
+  // the stretch itself. Measured 1.3e-4 (the axial mode's ringing left in the 2 s mean).
+  CHECK(std::abs(axial / stretch - 1.0) < 1e-3);
 }
 
 TEST_CASE("spin-up beam: without geometric stiffening the response grows without bound") {

@@ -63,6 +63,47 @@ TEST_CASE("clamped-free axial and torsional first frequency") {
   CHECK(std::abs(wt[0] / w_torsion - 1.0) < 5e-4);
 }
 
+TEST_CASE("clamped-free axial and torsional frequencies: the discrete dispersion relation, to round-off") {
+  // The continuum check above has the mesh's own (k h)^2 / 24; against the exact eigenvalues of
+  // the discrete rod nothing is left but rounding. Linear elements, consistent mass, fixed-free,
+  // n elements of length h: node j's equation (EA/h)(-u_{j-1} + 2u_j - u_{j+1}) = omega^2 (rho A
+  // h / 6)(u_{j-1} + 4u_j + u_{j+1}) is solved by u_j = sin(j theta) with
+  //   omega^2 = (6 / h^2) (E / rho) (1 - cos theta) / (2 + cos theta);
+  // u_0 = 0 holds, and the free end's half-row is the interior row with u_{n+1} = u_{n-1}, i.e.
+  // cos(n theta) = 0: theta_k = (2k - 1) pi / (2n). Torsion is the same rod with G J / (rho I_p).
+  // The axial and torsional DOFs of a straight beam decouple from bending, so the FE spectrum
+  // contains these exactly. Bound 1e-11: the dense solve (inverse form for the low end) is
+  // accurate to ~1e3 eps there (measured 2.0e-13 axial, 1.6e-14 torsion; a 1e-9 mass error fails).
+  const Material mat = test::steel();
+  const int n = 20;
+  const double h = 1.0 / n;
+  const FEModel fe = test::steel_link(n, 1.0, kRect, {BeamTheory::euler_bernoulli, true});
+  const test::DenseModes dm = dense_modes(fe, {0});
+  const auto discrete = [&](int k, double wave_speed_squared) {
+    const double theta = (2 * k - 1) * kPi / (2 * n);
+    return std::sqrt(6.0 / (h * h) * wave_speed_squared * (1 - std::cos(theta)) / (2 + std::cos(theta)));
+  };
+  const double axial_c2 = mat.E / mat.rho, torsion_c2 = mat.G * kRect.J / (mat.rho * kRect.polar());
+  const std::vector<double> wa = omegas_of_family(dm, 0, 3), wt = omegas_of_family(dm, 3, 3);
+  REQUIRE(wa.size() == 3);
+  REQUIRE(wt.size() == 3);
+  double worst_axial = 0.0, worst_torsion = 0.0;
+  for (int k = 1; k <= 3; ++k) {
+    worst_axial = std::max(worst_axial, std::abs(wa[k - 1] / discrete(k, axial_c2) - 1.0));
+    worst_torsion = std::max(worst_torsion, std::abs(wt[k - 1] / discrete(k, torsion_c2) - 1.0));
+  }
+  MESSAGE("fixed-free rod, 20 linear elements: first three axial frequencies off the discrete dispersion relation by "
+          << worst_axial << ", torsional by " << worst_torsion << " (first axial off the continuum by "
+          << wa[0] / (kPi / 2 * std::sqrt(axial_c2)) - 1.0 << ")");
+  CHECK(worst_axial < 1e-11);
+  CHECK(worst_torsion < 1e-11);
+  // And the mesh error the continuum check allows for is the dispersion relation's, not slack:
+  // omega_1 / omega_cont - 1 = (k h)^2 / 24 + O((k h)^4), k h = pi / 40.
+  const double kh = kPi / (2 * n);
+  // (Explicit relative check: doctest::Approx's unit scale would make 1 % of 2.6e-4 absolute 1e-2.)
+  CHECK(std::abs((wa[0] / (kPi / 2 * std::sqrt(axial_c2)) - 1.0) / (kh * kh / 24) - 1.0) < 0.01);
+}
+
 TEST_CASE("free-free: six rigid modes, then the free-free bending constants") {
   const Material mat = test::steel();
   const FEModel fe = test::steel_link(20, 1.0, kRect, kEB);

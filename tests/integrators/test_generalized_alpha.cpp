@@ -5,15 +5,20 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cfloat>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <vector>
 
+#include "flexcond/effects/loads.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/system/energy.hpp"
 #include "flexcond/system/sensors.hpp"
+#include "support/check_untouched.hpp"
 #include "support/elliptic.hpp"
 
 using namespace flexcond;
@@ -92,19 +97,72 @@ TEST_CASE("modal oscillators of a clamped link follow the generalized-alpha recu
       A[i] = amplification(w, h, ga.alpha_m(), ga.alpha_f(), ga.gamma(), ga.beta());
     }
     double worst = 0.0;
+    int it_min = 1000, it_max = 0;
+    double second = 0.0;  // largest correction of a second iteration, in units of the tolerance
     for (int n = 0; n < 500; ++n) {
       const integrators::StepReport rep = ga.step(scene, data, s, h);
       REQUIRE(rep.status == Status::ok);
-      CHECK(rep.iterations <= 3);  // the iteration matrix is exact for this linear system
+      // The iteration matrix is exact for this linear system: the first correction lands on the
+      // solution to round-off and the second, round-off itself, stops Newton. Only a first
+      // correction already within the tolerance stops at one (rho_inf = 0 annihilates the
+      // modes' amplitude within a few steps, then the predictor is within 1e-4).
+      it_min = std::min(it_min, rep.iterations);
+      it_max = std::max(it_max, rep.iterations);
+      if (rep.iterations == 2) second = std::max(second, rep.correction);
       for (int i = 0; i < NM; ++i) {
         ref[i] = A[i] * ref[i];
         worst = std::max(worst, std::abs(s.q[7 + i] - ref[i][0]) / (1e-3 / (i + 1)));
       }
     }
     MESSAGE("rho_inf = " << rho << ": max |a - recurrence| / amplitude over 500 steps = " << worst << " (h omega "
-                         << h * std::sqrt(link.omega2[0]) << " .. " << h * std::sqrt(link.omega2[NM - 1]) << ")");
-    CHECK(worst < 1e-9);
+                         << h * std::sqrt(link.omega2[0]) << " .. " << h * std::sqrt(link.omega2[NM - 1])
+                         << "); Newton iterations per step " << it_min << " .. " << it_max
+                         << ", largest second correction / tolerance " << second);
+    CHECK(it_max == 2);
+    if (rho > 0.0) CHECK(it_min == 2);  // the amplitudes stay far above the tolerance
+    // A second correction is the round-off of the solve (measured 2.5e-9 .. 4.8e-8 of the
+    // tolerance over the four rho_inf): one above 1e-6 would be a Newton matrix that is not exact.
+    CHECK(second <= 1e-6);
+    // Exact up to round-off: each step of either recurrence rounds a few dozen flops on values of
+    // the amplitude's size (a few eps relative), and with spectral radius <= 1 those errors add up
+    // at most linearly: 500 steps x 16 eps = 1.8e-12 (measured 1.5e-15 at rho_inf = 0, 7.5e-14 at
+    // 0.5, 9.1e-14 at 0.8, 1.5e-13 at 1).
+    CHECK(worst < 500 * 16 * DBL_EPSILON);
     CHECK(s.q.head<7>().isApprox(system::initial_state(scene).q.head<7>(), 1e-12));
+  }
+}
+
+TEST_CASE("generalized-alpha coefficients equal their closed forms (Chung & Hulbert) for rho_inf in [0, 1]") {
+  // alpha_m = (2 rho - 1)/(rho + 1), alpha_f = rho/(rho + 1), gamma = 1/2 + alpha_f - alpha_m,
+  // beta = (gamma + 1/2)^2 / 4, worked out by hand to exact fractions for each rho_inf below:
+  //   rho 0: -1, 0, 3/2, 1        rho 1/2: 0, 1/3, 5/6, 4/9
+  //   rho 0.8: 1/3, 4/9, 11/18, 25/81   rho 1 (trapezoidal, no damping): 1/2, 1/2, 1/2, 1/4.
+  // The recurrence and spectral-radius tests use the object's own coefficients, so only this
+  // one sees a wrong formula. Bound: a handful of roundings of O(1) values, 4 eps.
+  const auto scene = scenes::make_pendulum_chain<1, 0>(scenes::make_link<0>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  struct Expected {
+    double rho, alpha_m, alpha_f, gamma, beta;
+  };
+  const Expected table[] = {{0.0, -1.0, 0.0, 1.5, 1.0},
+                            {0.5, 0.0, 1.0 / 3, 5.0 / 6, 4.0 / 9},
+                            {0.8, 1.0 / 3, 4.0 / 9, 11.0 / 18, 25.0 / 81},
+                            {1.0, 0.5, 0.5, 0.5, 0.25}};
+  const double tol = 4 * DBL_EPSILON;
+  for (const Expected& e : table) {
+    CAPTURE(e.rho);
+    typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+    opt.rho_inf = e.rho;
+    const integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+    CHECK(std::abs(ga.alpha_m() - e.alpha_m) <= tol);
+    CHECK(std::abs(ga.alpha_f() - e.alpha_f) <= tol);
+    CHECK(std::abs(ga.gamma() - e.gamma) <= tol);
+    CHECK(std::abs(ga.beta() - e.beta) <= tol);
+    // Second order needs gamma = 1/2 - alpha_m + alpha_f; unconditional stability needs
+    // alpha_m <= alpha_f <= 1/2 and beta >= 1/4 + (alpha_f - alpha_m)/2.
+    CHECK(ga.alpha_m() <= ga.alpha_f());
+    CHECK(ga.alpha_f() <= 0.5);
+    CHECK(ga.beta() >= 0.25 + 0.5 * (ga.alpha_f() - ga.alpha_m()) - tol);
   }
 }
 
@@ -218,9 +276,7 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
   const integrators::StepReport rep = one.step(scene, data, s, 1e-3);
   CHECK(rep.status == Status::not_converged);
   CHECK(rep.iterations == 1);
-  CHECK(s.t == before.t);
-  CHECK(s.q == before.q);
-  CHECK(s.v == before.v);
+  test::check_untouched(before, s);
   // The same with substeps: every halving fails too (h / 4 is still too long for one iteration
   // here), and the state is still the one passed in after the substeps that did succeed.
   opt.max_halvings = 2;
@@ -230,18 +286,23 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
                                                       << " iterations");
   CHECK(rep_h.status == Status::not_converged);
   CHECK(rep_h.iterations > 1);
-  CHECK(s.t == before.t);
-  CHECK(s.q == before.q);
-  CHECK(s.v == before.v);
+  test::check_untouched(before, s);
   integrators::GeneralizedAlpha<SceneT> ga(scene);
   CHECK(ga.step(scene, data, s, 0.0).status == Status::step_too_small);
+  test::check_untouched(before, s);
   s.v[3] = std::nan("");
   const system::State poisoned = s;
   CHECK(ga.step(scene, data, s, 1e-3).status == Status::non_finite);
-  CHECK(s.t == poisoned.t);
-  CHECK(s.q == poisoned.q);
-  CHECK(s.v.hasNaN());
+  test::check_untouched(poisoned, s);  // bitwise: the NaN payload too
   s = before;
+  // A mass that is not positive (link 1's made negative): the condensation's Cholesky fails,
+  // singular_matrix, not retried in substeps; the state untouched.
+  auto bad = scene;
+  hana::at_c<1>(bad.bodies).mass = -hana::at_c<1>(bad.bodies).mass;
+  const integrators::StepReport rep_s = ga.step(bad, data, s, 1e-3);
+  CHECK(rep_s.status == Status::singular_matrix);
+  CHECK(rep_s.substeps == 1);
+  test::check_untouched(before, s);
   // A state changed behind the integrator's back restarts it from a consistent acceleration.
   for (int i = 0; i < 10; ++i) REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
   system::State fresh_run = s, restarted = s;
@@ -250,8 +311,77 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
   integrators::GeneralizedAlpha<SceneT> fresh(scene);
   REQUIRE(ga.step(scene, data, restarted, 1e-3).status == Status::ok);
   REQUIRE(fresh.step(scene, data, fresh_run, 1e-3).status == Status::ok);
-  CHECK(restarted.q == fresh_run.q);
-  CHECK(restarted.v == fresh_run.v);
+  CHECK(test::untouched(fresh_run, restarted));  // bit for bit the same step
+}
+
+TEST_CASE("generalized-alpha: substeps that succeed before one fails leave state and carried accelerations as they were") {
+  // A load on link 1's tip that turns NaN after t_bad: every Newton solve whose end time is past
+  // t_bad is non-finite (retried in substeps), every one before it succeeds. A step of h from t
+  // with t_bad = t + 0.7 h fails as a whole step, and at every halving k = 1..4 the first
+  // floor(0.7 2^k) substeps succeed (1, 2, 5, 11) before the one that crosses t_bad fails.
+  constexpr int NM = 2;
+  double t_bad = 1e300;
+  const auto load = effects::make_time_load<1>(1, [bad = &t_bad](double t, const effects::NodeMotion<double>&) noexcept {
+    Vector6d w = Vector6d::Zero();
+    if (t > *bad) w[1] = std::numeric_limits<double>::quiet_NaN();
+    return w;
+  });
+  const auto scene = scenes::make_pendulum_chain<2, NM>(scenes::make_link<NM>({}), hana::make_tuple(effects::Gravity{}, load));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  const double h = 1e-3;
+  system::SceneData<SceneT> data(scene);
+  auto fail_from = [&](GA& ga, system::State<SceneT>& s) {
+    t_bad = s.t + 0.7 * h;
+    const system::State<SceneT> before = s;
+    const integrators::StepReport rep = ga.step(scene, data, s, h);
+    CHECK(rep.status == Status::non_finite);
+    CHECK(rep.substeps == 1);
+    // 1 + 2 + 5 + 11 successful substeps and 5 failed attempts, each at least one iteration.
+    CHECK(rep.iterations >= 19 + 5);
+    test::check_untouched(before, s);
+    t_bad = s.t + 0.9 * h;  // the next step of h / 2 ends before it
+  };
+  // (a) The very first step fails: the next one equals a fresh integrator's first step.
+  {
+    GA ga(scene);
+    system::State<SceneT> s = scenes::chain_initial_state(scene);
+    fail_from(ga, s);
+    system::State<SceneT> fresh_state = s;
+    GA fresh(scene);
+    system::SceneData<SceneT> fresh_data(scene);
+    REQUIRE(ga.step(scene, data, s, h / 2).status == Status::ok);
+    REQUIRE(fresh.step(scene, fresh_data, fresh_state, h / 2).status == Status::ok);
+    CHECK(test::untouched(fresh_state, s));
+    CHECK(std::memcmp(ga.accelerations_at_end().data(), fresh.accelerations_at_end().data(),
+                      sizeof(double) * SceneT::nv) == 0);
+  }
+  // (b) After ten steps (accelerations carried, extrapolated predictor): the next step after the
+  // failure equals that of a copy made before it, i.e. the carried x_dd, a, x_dd_prev and lambda
+  // were restored exactly, not left at the last successful substep.
+  {
+    GA ga(scene);
+    system::State<SceneT> s = scenes::chain_initial_state(scene);
+    t_bad = 1e300;
+    for (int i = 0; i < 10; ++i) REQUIRE(ga.step(scene, data, s, h).status == Status::ok);
+    GA twin = ga;
+    const system::State<SceneT> at_failure = s;
+    system::State<SceneT> twin_state = s;
+    fail_from(ga, s);
+    system::SceneData<SceneT> twin_data(scene);
+    REQUIRE(ga.step(scene, data, s, h / 2).status == Status::ok);
+    REQUIRE(twin.step(scene, twin_data, twin_state, h / 2).status == Status::ok);
+    CHECK(test::untouched(twin_state, s));
+    CHECK(std::memcmp(ga.accelerations_at_end().data(), twin.accelerations_at_end().data(),
+                      sizeof(double) * SceneT::nv) == 0);
+    // ... which is not the restart a fresh integrator makes from there: the comparison sees the
+    // carried state.
+    GA fresh(scene);
+    system::State<SceneT> fresh_state = at_failure;
+    system::SceneData<SceneT> fresh_data(scene);
+    REQUIRE(fresh.step(scene, fresh_data, fresh_state, h / 2).status == Status::ok);
+    CHECK_FALSE(test::untouched(fresh_state, s));
+  }
 }
 
 TEST_CASE("generalized-alpha substeps where Newton stops contracting: the horizontal release past its whip") {
@@ -278,9 +408,7 @@ TEST_CASE("generalized-alpha substeps where Newton stops contracting: the horizo
       const system::State<SceneT> before = s;
       const integrators::StepReport r = ga.step(scene, data, s, h);
       if (r.status != Status::ok) {
-        CHECK(s.q == before.q);
-        CHECK(s.v == before.v);
-        CHECK(s.t == before.t);
+        test::check_untouched(before, s);
         return r.status;
       }
       if (r.substeps > 1) ++substepped;
@@ -293,8 +421,12 @@ TEST_CASE("generalized-alpha substeps where Newton stops contracting: the horizo
   system::State<SceneT> plain = scenes::chain_initial_state(scene);
   const Status without = run(0, 5.0, plain, substepped, violation);
   MESSAGE("without substeps: " << to_string(without) << " at t = " << plain.t << " s");
-  CHECK(without == Status::not_converged);
-  CHECK(plain.t > 4.0);
+  // The limit substeps lift, documented, not required: a better Newton matrix (rigid-body and
+  // gyroscopic terms) would remove it and must not fail this test. The failure path itself
+  // (status, state and carried accelerations untouched) is provoked deterministically in
+  // "generalized-alpha: substeps that succeed before one fails ...".
+  WARN(without == Status::not_converged);
+  WARN(plain.t > 4.0);
   system::State<SceneT> s = scenes::chain_initial_state(scene);
   REQUIRE(run(GA::Options{}.max_halvings, 5.0, s, substepped, violation) == Status::ok);
   MESSAGE("with substeps: 5 s reached, " << substepped << " steps of 1 ms taken in substeps, max violation "

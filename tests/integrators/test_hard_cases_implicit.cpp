@@ -9,7 +9,9 @@
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/system/energy.hpp"
+#include "support/check_untouched.hpp"
 #include "support/energy.hpp"
+#include "support/runs.hpp"
 #include "support/solver_agreement.hpp"
 
 using namespace flexcond;
@@ -38,27 +40,22 @@ EnergyRun run_energy(const SceneT& scene, system::State<SceneT> s, double h, dou
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = rho;
   integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
-  const double e0 = test::total_energy(scene, data, s);
   EnergyRun r;
-  const long n = std::lround(t_end / h);
   long iterations = 0;
-  for (long i = 0; i < n; ++i) {
-    const integrators::StepReport rep = ga.step(scene, data, s, h);
-    REQUIRE(rep.status == Status::ok);
+  const test::EnergyDrift e = test::energy_drift(scene, s, std::lround(t_end / h), every, [&](system::State<SceneT>& x) {
+    const integrators::StepReport rep = ga.step(scene, data, x, h);
     iterations += rep.iterations;
     r.max_iterations = std::max(r.max_iterations, rep.iterations);
     r.violation = std::max(r.violation, rep.constraint_violation);
     for (int b = 0; b < SceneT::num_bodies; ++b)
-      r.omega_max = std::max(r.omega_max, s.v.template segment<3>(SceneT::v_offset(b) + 3).norm());
-    if (i % every == every - 1) {
-      double kin = 0.0;
-      const double de = std::abs(test::total_energy(scene, data, s, &kin) - e0);
-      r.kin_max = std::max(r.kin_max, kin);
-      (i < n / 2 ? r.drift_first : r.drift_second) = std::max(i < n / 2 ? r.drift_first : r.drift_second, de);
-    }
-  }
-  r.steps = n;
-  r.mean_iterations = static_cast<double>(iterations) / static_cast<double>(n);
+      r.omega_max = std::max(r.omega_max, x.v.template segment<3>(SceneT::v_offset(b) + 3).norm());
+    return rep.status;
+  });
+  r.drift_first = e.drift_first;
+  r.drift_second = e.drift_second;
+  r.kin_max = e.kin_max;
+  r.steps = e.steps;
+  r.mean_iterations = static_cast<double>(iterations) / static_cast<double>(e.steps);
   return r;
 }
 }  // namespace
@@ -76,8 +73,11 @@ TEST_CASE("hard case 1c: generalized-alpha, 1 ms, rho_inf = 1: ten-link chain ov
                                                                           << r.violation << " m; Newton "
                                                                           << r.mean_iterations << " it/step; fastest link "
                                                                           << r.omega_max << " rad/s");
-  CHECK(r.drift_first / r.kin_max <= 1e-3);
-  CHECK(r.drift_second / r.kin_max <= 1e-3);
+  // Measured 2.79e-6 (0-5 s) and 2.13e-6 (5-10 s) of peak T (rho_inf = 1 adds no damping; what
+  // there is, is the O(h^2) truncation at 1 ms, hard case 1e). The chain's motion is chaotic over
+  // 10 s, so round-off differences between compilers move the value: bound ~4x, 1e-5.
+  CHECK(r.drift_first / r.kin_max <= 1e-5);
+  CHECK(r.drift_second / r.kin_max <= 1e-5);
   // No secular growth: the second half drifts no more than the first (to within a factor 2 for
   // the different motion in each half).
   CHECK(r.drift_second <= 2.0 * r.drift_first);
@@ -136,9 +136,7 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
   system::State s = scenes::chain_initial_state(scene);
   const system::State s0 = s;
   CHECK(rk4.step(scene, data, s, 1e-3).status == Status::step_unstable);
-  CHECK(s.q == s0.q);
-  CHECK(s.v == s0.v);
-  CHECK(s.t == s0.t);
+  test::check_untouched(s0, s);
   // The limit is real: with the check off, 1.5 x the limit explodes within 400 steps, while
   // 0.9 x the limit stays bounded.
   typename integrators::RK4<SceneT>::Options unchecked;
@@ -179,9 +177,7 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
       const system::State before = x;
       rep = ga1.step(scene, data, x, 1e-3);
       if (rep.status != Status::ok) {
-        CHECK(x.q == before.q);
-        CHECK(x.v == before.v);
-        CHECK(x.t == before.t);
+        test::check_untouched(before, x);
         break;
       }
       substepped += rep.substeps > 1;
@@ -192,7 +188,11 @@ TEST_CASE("hard case 2: stiff chain (E x 1000): RK4 refuses 1 ms, generalized-al
     MESSAGE("stiff chain, GA 1 ms rho 1, max_halvings " << halvings << ": " << outcome << ", " << substepped
                                                         << " steps in substeps");
     if (halvings == 0) {
-      CHECK(rep.status != Status::ok);  // the known limit (docs/stability.md) substeps lift
+      // The known limit (docs/stability.md) substeps lift: documented, not required, so that a
+      // better Newton matrix does not fail the test. The failure path (status, state untouched)
+      // is provoked deterministically in test_generalized_alpha.cpp ("substeps that succeed
+      // before one fails").
+      WARN(rep.status != Status::ok);
     } else {
       CHECK(rep.status == Status::ok);
       CHECK(substepped > 0);
@@ -252,7 +252,8 @@ TEST_CASE("hard case 4: masses differing by 1e4 and first modes from 0.8 Hz to 1
                                                                               << ", violation " << r.violation
                                                                               << " m, Newton " << r.mean_iterations
                                                                               << " it/step");
-  CHECK(std::max(r.drift_first, r.drift_second) / r.kin_max <= 1e-3);
+  // Measured 6.25e-10 of peak T (slow spin: the O(h^2) truncation is tiny); bound ~5x, 3e-9.
+  CHECK(std::max(r.drift_first, r.drift_second) / r.kin_max <= 3e-9);
   CHECK(r.violation <= 1e-9);
 }
 
@@ -267,8 +268,10 @@ TEST_CASE("hard case 5: 1e6 steps of the single flexible pendulum, no NaN, energ
                                                                                 << " (second half), violation "
                                                                                 << r.violation << " m");
   CHECK(r.steps == 1000000);
-  CHECK(r.drift_first / r.kin_max <= 1e-3);
-  CHECK(r.drift_second / r.kin_max <= 1e-3);
+  // Measured 1.39e-6 (first half) and 1.61e-6 (second half) of peak T: a bounded oscillation of
+  // the O(h^2) truncation, no growth over 1e6 steps; bound 3x the larger, 5e-6.
+  CHECK(r.drift_first / r.kin_max <= 5e-6);
+  CHECK(r.drift_second / r.kin_max <= 5e-6);
   CHECK(r.drift_second <= 2.0 * r.drift_first + 1e-9 * r.kin_max);
 }
 
@@ -328,23 +331,22 @@ TEST_CASE("hard case 3b: a flexible four-bar passing close to its singular (fold
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = 1.0;
   integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
-  const double e0 = test::total_energy(scene, data, s);
-  double min_sin = 1.0, worst_violation = 0.0, drift = 0.0;
+  double min_sin = 1.0, worst_violation = 0.0;
   int passages = 0;
   bool near = false;
-  for (int i = 0; i < 6000; ++i) {
-    const integrators::StepReport rep = ga.step(scene, data, s, 1e-3);
-    REQUIRE(rep.status == Status::ok);
+  const test::EnergyDrift e = test::energy_drift(scene, s, 6000, 10, [&](system::State<SceneT>& x) {
+    const integrators::StepReport rep = ga.step(scene, data, x, 1e-3);
     worst_violation = std::max(worst_violation, rep.constraint_violation);
     // Angle between coupler and rocker axes: sin -> 0 at the folded position.
-    const Vector3d x1 = frame_tip<SceneT>(s, 1) - s.q.segment<3>(SceneT::q_offset(1));
-    const Vector3d x2 = frame_tip<SceneT>(s, 2) - s.q.segment<3>(SceneT::q_offset(2));
+    const Vector3d x1 = frame_tip<SceneT>(x, 1) - x.q.segment<3>(SceneT::q_offset(1));
+    const Vector3d x2 = frame_tip<SceneT>(x, 2) - x.q.segment<3>(SceneT::q_offset(2));
     const double sin_angle = x1.cross(x2).norm();
     min_sin = std::min(min_sin, sin_angle);
     if (!near && sin_angle < 3.0 * eps) ++passages;
     near = sin_angle < 3.0 * eps;
-    if (i % 10 == 9) drift = std::max(drift, std::abs(test::total_energy(scene, data, s) - e0));
-  }
+    return rep.status;
+  });
+  const double e0 = e.e0, drift = e.drift();
   MESSAGE("four-bar, eps = " << eps << ", 6 s at 1 ms: " << passages << " passages with sin(coupler, rocker) < 3 eps, min "
                              << min_sin << "; energy drift / E " << drift / e0 << "; max violation " << worst_violation
                              << " m");

@@ -3,11 +3,13 @@
 // against central differences in time along a motion; the joint follows its schedule to the
 // projection's tolerance with each integrator; the torque the drive needs on a rigid link is
 // I theta_dd (read back as the joint's reaction); the three solvers agree on a driven
-// flexible chain.
+// flexible chain; with projection or Baumgarte on the schedule (position, time and c_t) is what
+// the stabilisation holds.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "flexcond/integrators/dopri5.hpp"
 #include "flexcond/effects/gravity.hpp"
@@ -17,7 +19,9 @@
 #include "flexcond/system/evaluate.hpp"
 #include "flexcond/system/residual.hpp"
 #include "flexcond/system/sensors.hpp"
+#include "flexcond/stabilization/baumgarte.hpp"
 #include "support/random_state.hpp"
+#include "support/runs.hpp"
 #include "support/solver_agreement.hpp"
 
 using namespace flexcond;
@@ -31,6 +35,20 @@ namespace {
 // 1.0e-13 rad: round-off). A wrong c_t or gamma drifts by orders of magnitude more.
 constexpr double GA_ANGLE_TOL = 1e-5, GA_RATE_TOL = 2e-5, RK4_ANGLE_TOL = 1e-12, RK4_RATE_TOL = 1e-12,
                  DP_ANGLE_TOL = 1e-11;
+// With projection: the projection stops at max |c| <= 1e-12 (ProjectionOptions::tolerance) and
+// its velocity step leaves |J v + c_t| at round-off. Measured: generalized-alpha 2.8e-16 rad,
+// RK4 3.8e-14 rad and Dormand-Prince 1.3e-13 rad (their own error, below the projection's
+// tolerance), rates 0; the flexible pair 6.7e-16 (|c|), 8.9e-16 (|c_dot|). Bounds 1e-11 and
+// 1e-10: ten times the tolerance, and far below what a missing c_t (~1 rad/s) or a projection at
+// the wrong time (h theta_d' ~ 1e-3 rad) leaves.
+// With Baumgarte (alpha = beta = 20 /s), projection off. Measured: generalized-alpha 8.9e-8 rad,
+// 8.5e-7 rad/s (damped from 8.1e-7 rad, 1.9e-6 rad/s unstabilised); RK4 1.5e-11 rad, 5.6e-10
+// rad/s and Dormand-Prince 4.3e-10 rad, 1.1e-8 rad/s (the stabilised error dynamics, beta^2 =
+// 400 /s^2, are what they integrate now). Bounds: the angle 4.5x (generalized-alpha: below the
+// unstabilised drift, so the stabilisation must act), the rest about 10x.
+constexpr double PROJECTED_ANGLE_TOL = 1e-11, PROJECTED_RATE_TOL = 1e-10, GA_BAUMGARTE_ANGLE_TOL = 4e-7,
+                 GA_BAUMGARTE_RATE_TOL = 5e-6, RK4_BAUMGARTE_ANGLE_TOL = 2e-10, RK4_BAUMGARTE_RATE_TOL = 5e-9,
+                 DP_BAUMGARTE_ANGLE_TOL = 5e-9, DP_BAUMGARTE_RATE_TOL = 1e-7;
 
 /// theta_d(t) = 0.4 sin(3 t) + 0.2 t^2.
 struct Swing {
@@ -142,12 +160,9 @@ TEST_CASE("driven revolute: a rigid link follows its schedule, and the drive tor
     system::State<SceneT> s = system::initial_state(scene);
     s.angular_velocity(0).z() = Swing{}(0.0).rate;
     double h = 1e-3, worst = 0.0;
-    while (s.t < 1.0) {
-      const auto r = dp.step(scene, data, s, h);
-      REQUIRE(r.status == Status::ok);
-      h = r.h_next;
-      worst = std::max(worst, std::abs(system::revolute_motion<0>(scene, s).angle - Swing{}(s.t).value));
-    }
+    REQUIRE(test::dopri_run_to(scene, data, dp, s, 1.0, h, [&](const auto&, const system::State<SceneT>& st) {
+              worst = std::max(worst, std::abs(system::revolute_motion<0>(scene, st).angle - Swing{}(st.t).value));
+            }).status == Status::ok);
     MESSAGE("Dormand-Prince, no projection: schedule followed to " << worst << " rad");
     CHECK(worst <= DP_ANGLE_TOL);
   }
@@ -161,6 +176,125 @@ TEST_CASE("driven revolute: a rigid link follows its schedule, and the drive tor
   REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
   const system::Wrench<double> w = system::joint_reaction<0>(scene, data, ga.multipliers_at_end());
   CHECK(w.torque.z() == doctest::Approx(I_end * Swing{}(s.t).acceleration).epsilon(1e-6));
+}
+
+TEST_CASE("driven joints with projection or Baumgarte on: the schedule is the target of the stabilisation") {
+  // With projection on, the projection must take the schedule at the step's end time t + h (the
+  // position rows) and the drive's c_t (the velocity step drives J v + c_t to zero, not J v):
+  // then angle and rate follow to the projection's tolerance (1e-12 on |c|) even with
+  // generalized-alpha, whose unprojected drift is 8.1e-7 rad. Without c_t the velocity projection
+  // would stop the drive (rate error ~1 rad/s); at the wrong time it would lag theta_d by h theta_d'.
+  // With Baumgarte on (projection off), the stabilised acceleration rows must use the full
+  // c_dot = J v + c_t: without c_t the 2 alpha c_dot term alone brakes the drive.
+  joints::GroundAnchor<double> pivot;
+  const auto scene = system::make_scene(hana::make_tuple(scenes::make_link<0>({})),
+                                        hana::make_tuple(joints::make_driven<JointKind::revolute, joints::ground, 0>(Swing{}, 0, 0, pivot)),
+                                        hana::make_tuple());
+  using SceneT = std::decay_t<decltype(scene)>;
+  const stabilization::Baumgarte baumgarte{20.0, 20.0};  // 1/s: the drift's time constant 25 ms
+  // Fixed steps of 1 ms (RK4, generalized-alpha) or Dormand-Prince's own, over 1 s; the schedule
+  // error after every step.
+  const auto follow = [&](auto integrator, double angle_tol, double rate_tol, const std::string& name) {
+    INFO(name);
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = system::initial_state(scene);
+    s.angular_velocity(0).z() = Swing{}(0.0).rate;
+    double worst_angle = 0.0, worst_rate = 0.0, h = 1e-3;
+    const auto measure = [&](const system::State<SceneT>& st) {
+      const system::JointMotion<double> m = system::revolute_motion<0>(scene, st);
+      worst_angle = std::max(worst_angle, std::abs(m.angle - Swing{}(st.t).value));
+      worst_rate = std::max(worst_rate, std::abs(m.rate - Swing{}(st.t).rate));
+    };
+    if constexpr (std::is_same_v<decltype(integrator), integrators::DormandPrince45<SceneT>>) {
+      REQUIRE(test::dopri_run_to(scene, data, integrator, s, 1.0, h, [&](const auto&, const auto& st) { measure(st); })
+                  .status == Status::ok);
+    } else {
+      for (int i = 0; i < 1000; ++i) {
+        REQUIRE(integrator.step(scene, data, s, h).status == Status::ok);
+        measure(s);
+      }
+    }
+    MESSAGE(name << ": schedule followed to " << worst_angle << " rad, " << worst_rate << " rad/s");
+    CHECK(worst_angle <= angle_tol);
+    CHECK(worst_rate <= rate_tol);
+  };
+  // Projection on (the default of RK4 and generalized-alpha): the projection's own tolerance.
+  follow(integrators::GeneralizedAlpha<SceneT>(scene), PROJECTED_ANGLE_TOL, PROJECTED_RATE_TOL,
+         "generalized-alpha, projection on");
+  follow(integrators::RK4<SceneT>(scene), PROJECTED_ANGLE_TOL, PROJECTED_RATE_TOL, "RK4, projection on");
+  {
+    typename integrators::DormandPrince45<SceneT>::Options opt;
+    opt.project = true;
+    follow(integrators::DormandPrince45<SceneT>(scene, opt), PROJECTED_ANGLE_TOL, PROJECTED_RATE_TOL,
+           "Dormand-Prince, projection on");
+  }
+  // Baumgarte on, projection off.
+  {
+    typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+    opt.project = false;
+    opt.baumgarte = baumgarte;
+    follow(integrators::GeneralizedAlpha<SceneT>(scene, opt), GA_BAUMGARTE_ANGLE_TOL, GA_BAUMGARTE_RATE_TOL,
+           "generalized-alpha, Baumgarte");
+  }
+  {
+    typename integrators::RK4<SceneT>::Options opt;
+    opt.project = false;
+    opt.baumgarte = baumgarte;
+    follow(integrators::RK4<SceneT>(scene, opt), RK4_BAUMGARTE_ANGLE_TOL, RK4_BAUMGARTE_RATE_TOL, "RK4, Baumgarte");
+  }
+  {
+    typename integrators::DormandPrince45<SceneT>::Options opt;
+    opt.project = false;
+    opt.baumgarte = baumgarte;
+    follow(integrators::DormandPrince45<SceneT>(scene, opt), DP_BAUMGARTE_ANGLE_TOL, DP_BAUMGARTE_RATE_TOL,
+           "Dormand-Prince, Baumgarte");
+  }
+}
+
+TEST_CASE("driven flexible pair with projection on: every row, the drives' included, at position and velocity level") {
+  // Both drives (revolute on the ground, prismatic or revolute between the links) through the
+  // projection of generalized-alpha (default options): |c| and |J v + c_t| at the projection's
+  // tolerance after every step, where without projection they drift to 1e-6.
+  const auto check = [](const auto& scene, auto start, const std::string& name) {
+    using SceneT = std::decay_t<decltype(scene)>;
+    INFO(name);
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = start;
+    integrators::GeneralizedAlpha<SceneT> ga(scene);
+    Eigen::VectorXd c_dot(SceneT::nc);
+    double worst = 0.0, worst_rate = 0.0;
+    for (int i = 0; i < 500; ++i) {
+      REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
+      data.time = s.t;
+      REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
+      system::constraint_rate(data, s.v, c_dot);
+      worst = std::max(worst, data.value.cwiseAbs().maxCoeff());
+      worst_rate = std::max(worst_rate, c_dot.cwiseAbs().maxCoeff());
+    }
+    MESSAGE(name << ", projection on: largest |c| " << worst << ", largest |c_dot| " << worst_rate);
+    CHECK(worst <= PROJECTED_ANGLE_TOL);
+    CHECK(worst_rate <= PROJECTED_RATE_TOL);
+  };
+  const double w0 = Swing{}(0.0).rate;
+  {
+    const auto scene = driven_pair<JointKind::prismatic>(Stroke{});
+    auto s = system::initial_state(scene);
+    s.position(1) = Vector3d(1.0, 0.0, Stroke{}(0.0).value);
+    s.angular_velocity(0).z() = w0;
+    s.angular_velocity(1).z() = w0;
+    s.velocity(1) = Vector3d(0.0, w0, Stroke{}(0.0).rate);
+    check(scene, s, "driven prismatic on a driven revolute");
+  }
+  {
+    const auto scene = driven_pair<JointKind::revolute>(Swing{});
+    auto s = system::initial_state(scene);
+    // Link 1 turns by the schedule relative to link 0: absolute rate 2 w0 at t = 0, angle 0.
+    s.position(1) = Vector3d(1.0, 0.0, 0.0);
+    s.angular_velocity(0).z() = w0;
+    s.angular_velocity(1).z() = 2 * w0;
+    s.velocity(1) = Vector3d(0.0, w0, 0.0);
+    check(scene, s, "driven revolute on a driven revolute");
+  }
 }
 
 TEST_CASE("driven prismatic: the stroke follows its schedule") {

@@ -3,7 +3,8 @@
 // points coincide and side i's z axis stays perpendicular to side j's y axis (4 rows). On a
 // flexible chain swinging in 3D the solvers must agree on the accelerations at random states
 // and on the trajectory over time, the joint rows must stay satisfied, and the undamped chain
-// must keep its energy (an ideal joint does no work).
+// must keep its energy (an ideal joint does no work). With 16 modes per link the condensed
+// solvers take the Gram form, and must still match the conventional solve.
 #include <doctest/doctest.h>
 
 #include <string>
@@ -16,6 +17,7 @@
 #include "flexcond/system/energy.hpp"
 #include "flexcond/system/evaluate.hpp"
 #include "support/random_state.hpp"
+#include "support/runs.hpp"
 #include "support/solver_agreement.hpp"
 #include "support/solver_list.hpp"
 
@@ -41,8 +43,9 @@ struct Universal {
 };
 static_assert(joints::JointType<Universal<0, 1>>);
 
+template <int NM = 4>
 auto universal_chain() {
-  const body::FlexibleBodyModel<4, double> link = scenes::make_link<4>({});
+  const body::FlexibleBodyModel<NM, double> link = scenes::make_link<NM>({});
   // Gravity out of the plane of the straight chain, so the Cardan joints work in 3D.
   return system::make_scene(hana::make_tuple(link, link, link),
                             hana::make_tuple(joints::Spherical<joints::ground, 0>{0, 0, {}}, Universal<0, 1>{1, 0, {}},
@@ -50,6 +53,12 @@ auto universal_chain() {
                             hana::make_tuple(effects::Gravity{Vector3d(0.0, -9.81, -4.0)}));
 }
 using Chain = decltype(universal_chain());
+// With 16 modes per link the condensed solvers' automatic form is the Gram form on every body.
+using Chain16 = decltype(universal_chain<16>());
+static_assert(solvers::uses_gram<Chain16, 0, solvers::CondensationForm::automatic> &&
+              solvers::uses_gram<Chain16, 1, solvers::CondensationForm::automatic> &&
+              solvers::uses_gram<Chain16, 2, solvers::CondensationForm::automatic>);
+static_assert(!solvers::uses_gram<Chain, 1, solvers::CondensationForm::automatic>);
 
 template <class SceneT>
 system::State<SceneT> straight(const SceneT& scene) {
@@ -107,16 +116,47 @@ TEST_CASE("user joint: an ideal joint does no work, the undamped chain keeps its
   typename integrators::RK4<Chain>::Options opt;
   opt.project = false;  // the projection is not energy-neutral
   integrators::RK4<Chain> rk(scene, opt);
-  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-  const double e0 = system::energy(scene, data, s.q, s.v).total();
-  double kinetic_max = 0.0, drift = 0.0;
-  for (int i = 0; i < 3000; ++i) {  // 0.3 s at 0.1 ms
-    REQUIRE(rk.step(scene, data, s, 1e-4).status == Status::ok);
-    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-    const system::Energy e = system::energy(scene, data, s.q, s.v);
-    kinetic_max = std::max(kinetic_max, e.kinetic);
-    drift = std::max(drift, std::abs(e.total() - e0));
-  }
+  // 0.3 s at 0.1 ms, E - E0 after every step.
+  const test::EnergyDrift r =
+      test::energy_drift(scene, s, 3000, 1, [&](system::State<Chain>& st) { return rk.step(scene, data, st, 1e-4); });
+  const double drift = r.drift(), kinetic_max = r.kin_max;
   MESSAGE("user joint chain: energy drift / peak kinetic energy " << drift / kinetic_max);
-  CHECK(drift <= 1e-6 * kinetic_max);  // as test_conservation's chain
+  // Measured 2.2e-10: RK4's truncation at h = 1e-4 (h omega_max ~ 0.1 for the stiffest mode);
+  // tenfold margin. A joint doing work (a wrong Jacobian row) drifts by orders of magnitude more.
+  CHECK(drift <= 2e-9 * kinetic_max);
+}
+
+TEST_CASE("user joint through the Gram form: 16 modes per link, against the conventional solve") {
+  // The Gram form factors the joint rows through the nodes' mode rows (Ca [Phi_k; Psi_k]); a user
+  // joint's rows reach it through the same JointBlocks, so both condensed solvers in that form
+  // must match the conventional solve at random states and along a generalized-alpha run (whose
+  // modal shift the Gram blocks carry).
+  const Chain16 scene = universal_chain<16>();
+  double worst = 0.0;
+  for (unsigned seed = 1; seed <= 5; ++seed)
+    worst = std::max(worst, test::solver_disagreement(scene, test::random_state(scene, seed)));
+  MESSAGE("user joint chain, 16 modes (Gram form): largest relative solver disagreement " << worst);
+  CHECK(worst <= 1e-10);  // as the 4-mode chain above and test_solvers_agree
+  Eigen::VectorXd q_end[3];
+  int k = 0;
+  test::for_each_solver<Chain16>([&](auto solver_type) {
+    using Solver = typename decltype(solver_type)::type;
+    system::SceneData<Chain16> data(scene);
+    system::State<Chain16> s = straight(scene);
+    typename integrators::GeneralizedAlpha<Chain16, Solver>::Options opt;
+    opt.project = false;  // the joint held through the solves alone, as in the 4-mode run
+    integrators::GeneralizedAlpha<Chain16, Solver> ga(scene, opt);
+    double violation = 0.0;
+    for (int i = 0; i < 200; ++i) {
+      REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
+      REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
+      violation = std::max(violation, data.value.cwiseAbs().maxCoeff());
+    }
+    MESSAGE(std::string(Solver::name) << ", 16 modes, no projection: largest joint violation over 0.2 s " << violation);
+    CHECK(violation <= USER_VIOLATION_TOL);
+    q_end[k++] = s.q;
+  });
+  const double d = std::max((q_end[1] - q_end[0]).norm(), (q_end[2] - q_end[0]).norm());
+  MESSAGE("user joint chain, 16 modes, 0.2 s: largest difference of the final q between solvers " << d);
+  CHECK(d <= 1e-8);  // the trajectory agreement of the 4-mode chain
 }

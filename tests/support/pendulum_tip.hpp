@@ -13,14 +13,23 @@
 namespace flexcond::test {
 
 /// Global position of attachment node `node` of body b: r + A (s + Phi a), computed from the
-/// state vector with Eigen's own quaternion (not the library's evaluation).
+/// state vector with Eigen's own quaternion (not the library's evaluation), in the scene's scalar
+/// (double or float), returned in double.
 template <int b, class SceneT>
 Vector3d node_position(const SceneT& scene, const StateOf<SceneT>& s, int node) {
+  using S = typename SceneT::Scalar;
   constexpr int NM = SceneT::nm[b], o = SceneT::q_offset(b);
   const auto& nd = boost::hana::at_c<b>(scene.bodies).nodes[node];
-  const Eigen::Quaterniond p(s.q[o + 3], s.q[o + 4], s.q[o + 5], s.q[o + 6]);
-  const Eigen::Matrix<double, NM, 1> a = s.q.template segment<NM>(o + 7);
-  return s.q.template segment<3>(o) + p.normalized().toRotationMatrix() * (nd.s + nd.Phi * a);
+  const Eigen::Quaternion<S> p(s.q[o + 3], s.q[o + 4], s.q[o + 5], s.q[o + 6]);
+  const Eigen::Matrix<S, NM, 1> a = s.q.template segment<NM>(o + 7);
+  const Vector3<S> x = s.q.template segment<3>(o) + p.normalized().toRotationMatrix() * (nd.s + nd.Phi * a);
+  return x.template cast<double>();
+}
+
+/// The tip of a chain: node 1 (the tip node of scenes::make_link) of its last body.
+template <class SceneT>
+Vector3d tip_position(const SceneT& scene, const StateOf<SceneT>& s) {
+  return node_position<SceneT::num_bodies - 1>(scene, s, 1);
 }
 
 struct TipTrajectory {
@@ -33,21 +42,20 @@ struct TipTrajectory {
 /// last link) recorded every `every` steps, n_steps steps in all.
 template <class Solver, class SceneT>
 TipTrajectory chain_tip_trajectory(const SceneT& scene, double h, int n_steps, int every) {
-  constexpr int last = SceneT::num_bodies - 1;
   system::SceneData<SceneT> data(scene);
   StateOf<SceneT> s = scenes::chain_initial_state(scene);
   typename integrators::RK4<SceneT, Solver>::Options opt;
   opt.project = true;
   integrators::RK4<SceneT, Solver> rk4(scene, opt);
   TipTrajectory out;
-  out.tip.push_back(node_position<last>(scene, s, 1));
+  out.tip.push_back(tip_position(scene, s));
   for (int i = 1; i <= n_steps; ++i) {
     const Status st = rk4.step(scene, data, s, h).status;
     if (st != Status::ok) {
       out.status = st;
       return out;
     }
-    if (i % every == 0) out.tip.push_back(node_position<last>(scene, s, 1));
+    if (i % every == 0) out.tip.push_back(tip_position(scene, s));
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/system/energy.hpp"
+#include "support/runs.hpp"
 
 using namespace flexcond;
 
@@ -19,23 +20,16 @@ TEST_CASE("energy: ten-link flexible chain, no damping, RK4 h = 1e-4, 0.5 s") {
   typename integrators::RK4<SceneT>::Options opt;
   opt.project = false;
   integrators::RK4<SceneT> rk4(scene, opt);
-  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-  const double e0 = system::energy(scene, data, s.q, s.v).total();
-  double max_drift = 0.0, kin_max = 0.0;
-  for (int i = 0; i < 5000; ++i) {
-    REQUIRE(rk4.step(scene, data, s, 1e-4).status == Status::ok);
-    if (i % 50 == 49) {
-      REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-      const system::Energy e = system::energy(scene, data, s.q, s.v);
-      kin_max = std::max(kin_max, e.kinetic);
-      max_drift = std::max(max_drift, std::abs(e.total() - e0));
-    }
-  }
+  const test::EnergyDrift e = test::energy_drift(scene, s, 5000, 50,
+                                                 [&](system::State<SceneT>& x) { return rk4.step(scene, data, x, 1e-4); });
+  const double max_drift = e.drift(), kin_max = e.kin_max;
   // Released at rest with V = 0, so E = 0: drift is measured against the energy exchanged, the
   // peak kinetic energy (~ m g L * 50 for ten falling links).
   MESSAGE("energy drift / peak kinetic energy = " << max_drift / kin_max << " (peak T = " << kin_max << " J)");
   CHECK(kin_max > 100.0);
-  CHECK(max_drift / kin_max < 1e-6);
+  // Measured 3.9e-11: RK4's O(h^4) energy error at h omega_max ~ 0.1; the bound leaves 25x for other
+  // compilers and flags. A missing term of the equations of motion shows up at 1e-4 and above.
+  CHECK(max_drift / kin_max < 1e-9);
 }
 
 TEST_CASE("momentum: a free spinning flexible body without gravity keeps P and L") {

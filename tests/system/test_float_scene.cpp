@@ -14,6 +14,8 @@
 #include "flexcond/scenes/default_link.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/solvers/condensed.hpp"
+#include "support/pendulum_tip.hpp"
+#include "support/runs.hpp"
 
 using namespace flexcond;
 
@@ -43,18 +45,6 @@ static_assert(std::is_same_v<solvers::Conventional<FloatChain>::Scalar, float>);
 static_assert(std::is_same_v<integrators::RK4<FloatChain>::Report, integrators::BasicStepReport<float>>);
 static_assert(std::is_same_v<integrators::GeneralizedAlpha<FloatChain>::Report, integrators::BasicStepReport<float>>);
 
-/// Global position of the tip (node 1) of the last link, r + A (s + Phi a), in double.
-template <class SceneT>
-Vector3d tip(const SceneT& scene, const system::State<SceneT>& s) {
-  using S = typename SceneT::Scalar;
-  constexpr int b = SceneT::num_bodies - 1, o = SceneT::q_offset(b);
-  const auto& node = boost::hana::at_c<b>(scene.bodies).nodes[1];
-  const VectorN<S, SceneT::nm[b]> a = s.q.template segment<SceneT::nm[b]>(o + 7);
-  const Vector3<S> x = node.s + node.Phi * a;
-  const Vector3<S> r = s.q.template segment<3>(o) + s.rotation(b).normalized().toRotationMatrix() * x;
-  return r.template cast<double>();
-}
-
 struct Run {
   Vector3d tip;
   int failed = 0;            ///< steps that did not return ok
@@ -76,7 +66,7 @@ Run run(const SceneT& scene, typename SceneT::Scalar h, int steps) {
     out.iterations += rep.iterations;
     out.evaluations += rep.evaluations;
   }
-  out.tip = tip(scene, s);
+  out.tip = test::tip_position(scene, s);  // computed in the scene's scalar, returned in double
   return out;
 }
 
@@ -144,14 +134,11 @@ AdaptiveRun run_dopri5(const SceneT& scene, typename SceneT::Scalar t_end) {
   integrators::DormandPrince45<SceneT> dp(scene);
   AdaptiveRun out;
   S h = S(1e-5);
-  while (s.t < t_end && out.failed == 0) {
-    const typename integrators::DormandPrince45<SceneT>::Report rep = dp.step(scene, data, s, std::min(h, t_end - s.t));
-    if (rep.status != Status::ok) ++out.failed;
-    out.rejected += rep.rejected;
-    ++out.steps;
-    h = rep.h_next;
-  }
-  out.tip = tip(scene, s);
+  const test::AdaptiveRun r = test::dopri_run_to(scene, data, dp, s, t_end, h);
+  out.failed = r.status == Status::ok ? 0 : 1;
+  out.rejected = static_cast<int>(r.rejected);
+  out.steps = static_cast<int>(r.steps);
+  out.tip = test::tip_position(scene, s);  // computed in the scene's scalar, returned in double
   return out;
 }
 

@@ -2,7 +2,8 @@
 // the same equations with the products taken in another order, so both condensed solvers must
 // give the same accelerations and multipliers with either form, to round-off, on chains, a closed
 // loop and a chain of every joint kind, with and without the generalized-alpha modal shift, and
-// when the shift changes between factorisations (the Gram blocks are formed again only then).
+// when the shift changes between factorisations (the Gram blocks are formed again only then); the
+// shifted Gram-form solves also against the conventional solve with the same shift.
 #include <doctest/doctest.h>
 
 #include <optional>
@@ -54,10 +55,20 @@ Solution solve_with(Solver& solver, const SceneT& scene, system::SceneData<Scene
 // Measured: 8.3e-13 at 16 and 32 modes (floor 1.3e-13); forced at 4 modes with the shift,
 // 4.4e-12 against a floor of 4.6e-12 (there `automatic` keeps the direct form).
 constexpr double tol = 1e-12;
+// The floor is measured in the same run, so it is capped: a solver that went wrong in both forms
+// (or a badly conditioned scene) would raise floor and bound together. The cap is four times
+// the largest floor measured on these scenes (4.6e-12: condition ~1e4 of the shifted 4-mode
+// chain times eps), so only the rounding of these systems fits under it.
+constexpr double floor_cap = 2e-11;
+// The Gram-form solves against the conventional solve (the full augmented system, dense LU) with
+// the same modal shift: an independent formulation, so a shift applied wrongly in both condensed
+// forms (which the comparisons above cannot see) shows. Measured 4.6e-12 (4-mode chain); same cap.
+constexpr double conventional_tol = floor_cap;
 
 /// Both condensed solvers in both forms at random states; shifts none, A, B, none, B, none in turn on
 /// one solver object each, so a stale Gram block would show: the first four form new blocks in the
 /// two slots, the last two find theirs in the slot formed before (as generalized-alpha alternates).
+/// The Gram-form solutions are also compared with the conventional solve of the same shift.
 template <class SceneT>
 void check_forms_agree(const SceneT& scene, int trials = 3) {
   system::SceneData<SceneT> data(scene);
@@ -65,18 +76,21 @@ void check_forms_agree(const SceneT& scene, int trials = 3) {
   solvers::CondensedStructured<SceneT, CondensationForm::gram> sg(scene);
   solvers::CondensedDense<SceneT, CondensationForm::direct> dd(scene);
   solvers::CondensedDense<SceneT, CondensationForm::gram> dg(scene);
+  solvers::Conventional<SceneT> conventional(scene);
   const solvers::ShiftVector<SceneT> shift_a = random_shift<SceneT>(7), shift_b = random_shift<SceneT>(8);
   const solvers::ShiftVector<SceneT>* shifts[6] = {nullptr, &shift_a, &shift_b, nullptr, &shift_b, nullptr};
-  double worst = 0.0, worst_floor = 0.0;
+  double worst = 0.0, worst_floor = 0.0, worst_conventional = 0.0, shift_effect = 0.0;
   for (int t = 0; t < trials; ++t) {
     const system::State s = test::random_state(scene, 300 + t);
     REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    const Solution unshifted = solve_with(conventional, scene, data, nullptr);
     for (int k = 0; k < 6; ++k) {
       INFO("trial " << t << ", shift " << k);
       // Like with like: the structured (block Cholesky) and dense (LU) solvers differ from each
       // other by their own factorisation's rounding (test_solvers_agree, 1e-10).
       const Solution pairs[2][2] = {{solve_with(sd, scene, data, shifts[k]), solve_with(sg, scene, data, shifts[k])},
                                     {solve_with(dd, scene, data, shifts[k]), solve_with(dg, scene, data, shifts[k])}};
+      const Solution reference = solve_with(conventional, scene, data, shifts[k]);
       const auto difference = [](const Solution& a, const Solution& b) {
         const double ex = (a.x - b.x).norm() / b.x.norm();
         return SceneT::nc > 0 ? std::max(ex, (a.lambda - b.lambda).norm() / b.lambda.norm()) : ex;
@@ -85,12 +99,20 @@ void check_forms_agree(const SceneT& scene, int trials = 3) {
       for (const auto& [ref, c] : pairs) {
         worst = std::max(worst, difference(c, ref));
         worst_floor = std::max(worst_floor, floor);
+        worst_conventional = std::max(worst_conventional, difference(c, reference));
       }
+      if (shifts[k]) shift_effect = std::max(shift_effect, difference(reference, unshifted));
     }
   }
-  CHECK(worst <= std::max(tol, 4.0 * worst_floor));
   MESSAGE("largest relative difference, Gram vs direct form: " << worst << " (dense vs structured, direct form: "
-                                                                << worst_floor << ")");
+                                                                << worst_floor << "); Gram form vs conventional, same shift: "
+                                                                << worst_conventional << " (the shift itself moves the "
+                                                                << "solution by " << shift_effect << ")");
+  CHECK(worst_floor <= floor_cap);
+  CHECK(worst <= std::max(tol, 4.0 * std::min(worst_floor, floor_cap)));
+  CHECK(worst_conventional <= conventional_tol);
+  // The shifts do change the system (else the shifted comparisons would test nothing).
+  CHECK(shift_effect > 1e3 * conventional_tol);
 }
 
 }  // namespace

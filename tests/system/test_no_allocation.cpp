@@ -12,6 +12,7 @@
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
+#include "support/check_untouched.hpp"
 #include "support/placement.hpp"
 #include "support/solver_list.hpp"
 #include "support/four_bar.hpp"
@@ -97,8 +98,7 @@ TEST_CASE("a failed step leaves the caller's state untouched") {
   const system::State before = s;
   integrators::RK4<SceneT> rk4(scene);
   CHECK(rk4.step(scene, data, s, 1e-4).status == Status::non_finite);
-  CHECK(s.t == before.t);
-  CHECK(s.q == before.q);
-  CHECK(s.v.hasNaN());
+  test::check_untouched(before, s);  // bitwise, the NaN entry included
   CHECK(rk4.step(scene, data, s, -1.0).status == Status::step_too_small);
+  test::check_untouched(before, s);
 }

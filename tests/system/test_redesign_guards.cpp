@@ -25,6 +25,7 @@
 #include "support/energy.hpp"
 #include "support/pendulum_tip.hpp"
 #include "support/pendulum_tip_reference.hpp"
+#include "support/runs.hpp"
 #include "support/placement.hpp"
 #include "support/solver_list.hpp"
 #include "support/state_of.hpp"
@@ -254,29 +255,15 @@ SignedEnergy ga_energy(const SceneT& scene, test::StateOf<SceneT> s, double rho,
   opt.rho_inf = rho;
   opt.projection_masses = masses;
   integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
-  const double e0 = test::total_energy(scene, data, s);
+  const test::EnergyDrift e = test::energy_drift(scene, s, std::lround(t_end / h), 5,
+                                                 [&](test::StateOf<SceneT>& x) { return ga.step(scene, data, x, h); });
   SignedEnergy r;
-  const int steps = static_cast<int>(std::lround(t_end / h));
-  int n_mean = 0;
-  for (int i = 1; i <= steps; ++i) {
-    REQUIRE(ga.step(scene, data, s, h).status == Status::ok);
-    if (i % 5 == 0) {
-      double kin = 0.0;
-      const double de = test::total_energy(scene, data, s, &kin) - e0;
-      r.kin_max = std::max(r.kin_max, kin);
-      if (de > r.max_gain) {
-        r.max_gain = de;
-        r.t_gain = s.t;
-      }
-      r.max_loss = std::max(r.max_loss, -de);
-      r.end_error = de;
-      if (i > steps / 2) {
-        r.mean_error += de;
-        ++n_mean;
-      }
-    }
-  }
-  r.mean_error /= n_mean;
+  r.max_gain = e.max_gain;
+  r.t_gain = e.t_gain;
+  r.max_loss = e.max_loss;
+  r.end_error = e.end_error;
+  r.mean_error = e.mean_second;
+  r.kin_max = e.kin_max;
   return r;
 }
 

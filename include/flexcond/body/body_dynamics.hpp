@@ -7,6 +7,7 @@
 #include <array>
 
 #include "flexcond/body/flexible_body_data.hpp"
+#include "flexcond/core/precompiled_kernels.hpp"
 
 namespace flexcond::body {
 
@@ -168,5 +169,27 @@ S strain_energy(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<D
   const Eigen::Matrix<S, NM, 1> a = q.template segment<NM>(7);
   return S(0.5) * a.dot(model.omega2.cwiseProduct(a));
 }
+
+/// A body's segment of the scene's q or v, as the evaluation passes it (system/evaluate.hpp).
+template <int N, class S>
+using ConstSegment = Eigen::Map<const Eigen::Matrix<S, N, 1>>;
+
+#if FLEXCOND_KERNELS_DOUBLE || FLEXCOND_KERNELS_FLOAT
+#define FLEXCOND_BODY_KERNELS(NM, S)                                                                                \
+  FLEXCOND_KERNEL_LINKAGE template void body_dynamics<InertiaCoupling::full, true, NM, S, ConstSegment<7 + NM, S>, \
+                                                      ConstSegment<6 + NM, S>>(                                    \
+      const FlexibleBodyModel<NM, S>&, FlexibleBodyData<NM, S>&, const Eigen::MatrixBase<ConstSegment<7 + NM, S>>&, \
+      const Eigen::MatrixBase<ConstSegment<6 + NM, S>>&) noexcept;                                                 \
+  FLEXCOND_KERNEL_LINKAGE template void body_kinematics<NM, S, ConstSegment<7 + NM, S>, ConstSegment<6 + NM, S>>(  \
+      FlexibleBodyData<NM, S>&, const Eigen::MatrixBase<ConstSegment<7 + NM, S>>&,                                 \
+      const Eigen::MatrixBase<ConstSegment<6 + NM, S>>&) noexcept;
+#if FLEXCOND_KERNELS_DOUBLE
+FLEXCOND_FOR_EACH_KERNEL_DOUBLE(FLEXCOND_BODY_KERNELS)
+#endif
+#if FLEXCOND_KERNELS_FLOAT
+FLEXCOND_FOR_EACH_KERNEL_FLOAT(FLEXCOND_BODY_KERNELS)
+#endif
+#undef FLEXCOND_BODY_KERNELS
+#endif
 
 }  // namespace flexcond::body

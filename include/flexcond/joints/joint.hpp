@@ -12,6 +12,7 @@
 #include <cmath>
 #include <concepts>
 
+#include "flexcond/core/precompiled_kernels.hpp"
 #include "flexcond/joints/node_kinematics.hpp"
 
 namespace flexcond::joints {
@@ -132,9 +133,13 @@ auto joint_point(const Side& side, const Vector3<S>& offset) noexcept {
   return offset_point(side.point(), side.direction(offset));
 }
 
-template <JointKind K, int BI, int BJ, class S>
-template <class SideI, class SideJ, class B>
-void Joint<K, BI, BJ, S>::evaluate(const SideI& si, const SideJ& sj, B& out) const noexcept {
+namespace detail {
+/// The rows of a joint of kind K from its frames and offsets. A free function of the kind and the
+/// side types only, not of the joint's body indices: the joints of a chain (Revolute<0, 1>,
+/// Revolute<1, 2>, ...) share one instantiation per pair of side types.
+template <JointKind K, class S, class SideI, class SideJ, class B>
+void evaluate_kind(const Matrix3<S>& frame_i, const Matrix3<S>& frame_j, const Vector3<S>& offset_i,
+                   const Vector3<S>& offset_j, const SideI& si, const SideJ& sj, B& out) noexcept {
   const auto axis_i = [&](int k) { return si.direction(Vector3<S>(frame_i.col(k))); };
   const auto axis_j = [&](int k) { return sj.direction(Vector3<S>(frame_j.col(k))); };
   if constexpr (K == JointKind::spherical) {
@@ -161,6 +166,13 @@ void Joint<K, BI, BJ, S>::evaluate(const SideI& si, const SideJ& sj, B& out) con
     put_separation(out, 3, pi, pj, xi);
     put_separation(out, 4, pi, pj, yi);
   }
+}
+}  // namespace detail
+
+template <JointKind K, int BI, int BJ, class S>
+template <class SideI, class SideJ, class B>
+void Joint<K, BI, BJ, S>::evaluate(const SideI& si, const SideJ& sj, B& out) const noexcept {
+  detail::evaluate_kind<K, S>(frame_i, frame_j, offset_i, offset_j, si, sj, out);
 }
 
 /// A driving schedule's value at one time: angle (rad) or stroke (m) and its first two rates.
@@ -271,5 +283,31 @@ concept JointType = requires(const J& j) {
   { j.node_j } -> std::convertible_to<int>;
   { j.anchor } -> std::convertible_to<GroundAnchor<typename J::Scalar>>;
 };
+
+#if FLEXCOND_KERNELS_DOUBLE || FLEXCOND_KERNELS_FLOAT
+// The built-in kinds between the ground and a body and between two bodies of the same mode count.
+#define FLEXCOND_JOINT_KERNELS_OF_KIND(K, NM, S)                                                                     \
+  FLEXCOND_KERNEL_LINKAGE template void                                                                              \
+  detail::evaluate_kind<K, S, GroundSide<S>, BodySide<NM, S>, JointBlocks<joint_rows(K), 0, NM, S>>(                \
+      const Matrix3<S>&, const Matrix3<S>&, const Vector3<S>&, const Vector3<S>&, const GroundSide<S>&,             \
+      const BodySide<NM, S>&, JointBlocks<joint_rows(K), 0, NM, S>&) noexcept;                                      \
+  FLEXCOND_KERNEL_LINKAGE template void                                                                              \
+  detail::evaluate_kind<K, S, BodySide<NM, S>, BodySide<NM, S>, JointBlocks<joint_rows(K), NM, NM, S>>(             \
+      const Matrix3<S>&, const Matrix3<S>&, const Vector3<S>&, const Vector3<S>&, const BodySide<NM, S>&,           \
+      const BodySide<NM, S>&, JointBlocks<joint_rows(K), NM, NM, S>&) noexcept;
+#define FLEXCOND_JOINT_KERNELS(NM, S)                         \
+  FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::spherical, NM, S) \
+  FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::revolute, NM, S)  \
+  FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::fixed, NM, S)     \
+  FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::prismatic, NM, S)
+#if FLEXCOND_KERNELS_DOUBLE
+FLEXCOND_FOR_EACH_KERNEL_DOUBLE(FLEXCOND_JOINT_KERNELS)
+#endif
+#if FLEXCOND_KERNELS_FLOAT
+FLEXCOND_FOR_EACH_KERNEL_FLOAT(FLEXCOND_JOINT_KERNELS)
+#endif
+#undef FLEXCOND_JOINT_KERNELS
+#undef FLEXCOND_JOINT_KERNELS_OF_KIND
+#endif
 
 }  // namespace flexcond::joints

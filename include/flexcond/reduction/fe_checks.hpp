@@ -4,62 +4,15 @@
 #ifdef FLEXCOND_RUNTIME_ONLY
 #error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
 #endif
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
-#include <stdexcept>
-#include <string>
-
 #include "flexcond/fem/assembly.hpp"
 
 namespace flexcond::reduction {
 
 using fem::SparseMatrix;
 
-namespace detail {
-inline void check_square_symmetric_finite(const SparseMatrix& A, int n, const char* name) {
-  if (A.rows() != A.cols())
-    throw std::invalid_argument(std::string("flexcond: ") + name + " is not square (" +
-                                std::to_string(A.rows()) + "x" + std::to_string(A.cols()) + ")");
-  if (A.rows() != n)
-    throw std::invalid_argument(std::string("flexcond: ") + name + " has " + std::to_string(A.rows()) +
-                                " rows but the model has " + std::to_string(n) + " DOFs");
-  double max_abs = 0.0;
-  for (int k = 0; k < A.outerSize(); ++k)
-    for (SparseMatrix::InnerIterator it(A, k); it; ++it) {
-      if (!std::isfinite(it.value()))
-        throw std::invalid_argument(std::string("flexcond: ") + name + " contains NaN or Inf");
-      max_abs = std::max(max_abs, std::abs(it.value()));
-    }
-  const SparseMatrix diff = A - SparseMatrix(A.transpose());
-  const double asym = diff.nonZeros() ? diff.coeffs().abs().maxCoeff() : 0.0;
-  if (asym > 1e-12 * max_abs)
-    throw std::invalid_argument(std::string("flexcond: ") + name + " is not symmetric (max |A - A^T| = " +
-                                std::to_string(asym) + ")");
-}
-
-/// Smallest LDL^T pivot relative to the largest diagonal entry; negative means indefinite.
-inline double relative_min_pivot(const SparseMatrix& A, bool& ok) {
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt(A);
-  ok = ldlt.info() == Eigen::Success;
-  if (!ok || A.rows() == 0) return 0.0;
-  const double dmax = A.diagonal().cwiseAbs().maxCoeff();
-  return ldlt.vectorD().minCoeff() / (dmax > 0.0 ? dmax : 1.0);
-}
-}  // namespace detail
-
-/// Square, symmetric, finite M and K of the right size, M positive definite.
-/// (K's definiteness on the interior is checked by the partition, where it is defined.)
-inline void check_fe_model(const fem::FEModel& fe) {
-  const int n = fe.num_dofs();
-  if (n == 0) throw std::invalid_argument("flexcond: FE model has no nodes");
-  for (const Vector3d& p : fe.nodes)
-    if (!p.allFinite()) throw std::invalid_argument("flexcond: FE node coordinates contain NaN or Inf");
-  detail::check_square_symmetric_finite(fe.M, n, "mass matrix M");
-  detail::check_square_symmetric_finite(fe.K, n, "stiffness matrix K");
-  bool ok = false;
-  const double pm = detail::relative_min_pivot(fe.M, ok);
-  if (!ok || !(pm > 1e-14))
-    throw std::invalid_argument("flexcond: mass matrix M is not positive definite");
-}
+/// Square, symmetric, finite M and K of the right size, M positive definite; throws
+/// std::invalid_argument naming the matrix otherwise. (K's definiteness on the interior is
+/// checked by the partition, where it is defined.)
+void check_fe_model(const fem::FEModel& fe);
 
 }  // namespace flexcond::reduction

@@ -8,6 +8,10 @@ namespace flexcond::reduction {
 
 enum class Method { normal_modes, craig_bampton, enhanced_craig_bampton };
 
+/// Eigen-solver of the interior modes: dense for small blocks, Spectra shift-invert Lanczos for
+/// large ones (automatic: dense up to 1200 DOFs or when a third of the block is asked for).
+enum class EigenSolver { automatic, dense, sparse };
+
 inline const char* to_string(Method m) {
   switch (m) {
     case Method::normal_modes: return "normal";

@@ -1,49 +1,29 @@
 #pragma once
-// Set-up wing: FE model -> ECB (or CB, normal modes) reduction -> body model of a link.
+// Set-up wing: the FE model of a link and its modal basis, the steps make_link<NM> (link_spec.hpp)
+// goes through, for code that needs them on their own (tests, derived data). Compiled in
+// flexcond::setup.
 #ifdef FLEXCOND_RUNTIME_ONLY
 #error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
 #endif
-#include <algorithm>
+#include <vector>
 
 #include "flexcond/fem/assembly.hpp"
 #include "flexcond/reduction/inertia_invariants.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 
-namespace flexcond::scenes {
+namespace flexcond::scenes::detail {
 
-namespace detail {
-inline fem::BeamMesh link_mesh(const LinkSpec& spec) {
-  return fem::straight_beam(Vector3d::Zero(), Vector3d(spec.length, 0, 0), spec.elements);
-}
-inline fem::FEModel link_fe(const LinkSpec& spec) {
-  return fem::assemble(link_mesh(spec), spec.material, spec.section, spec.beam);
-}
+/// spec.elements equal elements along the body x axis, node 0 at the origin.
+fem::BeamMesh link_mesh(const LinkSpec& spec);
+fem::FEModel link_fe(const LinkSpec& spec);
 /// Attachment node 0 at the root (the reference node), 1 at the tip.
-inline std::vector<reduction::AttachmentSpec> link_nodes(const LinkSpec& spec) { return {{0}, {spec.elements}}; }
+std::vector<reduction::AttachmentSpec> link_nodes(const LinkSpec& spec);
+/// The modal basis make_link uses for nm modes (empty for nm = 0).
+reduction::ModalBasis link_basis(const LinkSpec& spec, const fem::FEModel& fe, int nm);
 
 template <int NM>
 reduction::ModalBasis link_basis(const LinkSpec& spec, const fem::FEModel& fe) {
-  if constexpr (NM == 0) {
-    return reduction::ModalBasis{};
-  } else {
-    reduction::ReductionSpec rs;
-    rs.method = spec.method;
-    rs.reference_node = 0;
-    rs.boundary_nodes = {spec.elements};
-    // CB/ECB deliver k + 6 modes: keep k >= NM - 6, and at least NM / 2 + 2 so the truncated
-    // orthonormal basis is still accurate in its highest kept mode.
-    const int k = spec.fixed_interface_modes >= 0 ? spec.fixed_interface_modes : std::max(NM / 2 + 2, NM - 6);
-    rs.kept_modes = spec.method == reduction::Method::normal_modes ? NM : k;
-    return reduction::reduce(fe, rs);
-  }
-}
-}  // namespace detail
-
-template <int NM>
-body::FlexibleBodyModel<NM, double> make_link(const LinkSpec& spec) {
-  const fem::FEModel fe = detail::link_fe(spec);
-  return reduction::make_body_model<NM>(fe, detail::link_basis<NM>(spec, fe), detail::link_nodes(spec),
-                                        {spec.damping_ratio});
+  return link_basis(spec, fe, NM);
 }
 
-}  // namespace flexcond::scenes
+}  // namespace flexcond::scenes::detail

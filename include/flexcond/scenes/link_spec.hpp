@@ -1,12 +1,11 @@
 #pragma once
-// What a flexible link is made of, and the declaration of the set-up function that turns it
-// into a body model. Light on purpose: run-time code can name a link without compiling any FE
-// or eigen-solver code; the definition is in flexible_link.hpp (set-up wing), compiled once
-// in a translation unit that instantiates make_link<NM> for the mode counts in use.
+// What a flexible link is made of, and the set-up function that turns it into a body model.
+// Light on purpose: the FE model and its reduction are compiled once in flexcond::setup
+// (reduce_link); make_link<NM> only copies that result into the step's fixed-size model.
 #ifdef FLEXCOND_RUNTIME_ONLY
 #error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
 #endif
-#include "flexcond/body/flexible_body_model.hpp"
+#include "flexcond/body/reduced_body.hpp"
 #include "flexcond/fem/beam_options.hpp"
 #include "flexcond/fem/material.hpp"
 #include "flexcond/reduction/method.hpp"
@@ -26,7 +25,14 @@ struct LinkSpec {
   double damping_ratio = 0.0;      ///< modal damping zeta
 };
 
+/// The link's reduced body with nm modes: FE model (flexible_link.hpp), reduction by spec.method,
+/// attachment nodes 0 (root) and 1 (tip). Throws std::invalid_argument for an invalid spec.
+body::ReducedBody reduce_link(const LinkSpec& spec, int nm);
+
+/// The link as the step's body model with NM modes.
 template <int NM>
-body::FlexibleBodyModel<NM, double> make_link(const LinkSpec& spec);
+body::FlexibleBodyModel<NM, double> make_link(const LinkSpec& spec) {
+  return body::fixed_model<NM>(reduce_link(spec, NM));
+}
 
 }  // namespace flexcond::scenes

@@ -46,10 +46,14 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value;
     constexpr int nq_b = 7 + SceneT::nm[b], nv_b = 6 + SceneT::nm[b];
+    using S = typename SceneT::Scalar;
     const auto& model = hana::at_c<b>(scene.bodies);
     auto& d = hana::at_c<b>(data.bodies);
-    body::body_dynamics<SceneT::inertia_coupling, SceneT::quadratic_velocity>(model, d, q.template segment<nq_b>(SceneT::q_offset(b)),
-                        v.template segment<nv_b>(SceneT::v_offset(b)));
+    // Maps of the body's segments (q and v are contiguous): the kernel's argument types depend on
+    // the mode count only, so the precompiled kernels serve every scene (core/precompiled_kernels.hpp).
+    body::body_dynamics<SceneT::inertia_coupling, SceneT::quadratic_velocity>(
+        model, d, body::ConstSegment<nq_b, S>(q.data() + SceneT::q_offset(b)),
+        body::ConstSegment<nv_b, S>(v.data() + SceneT::v_offset(b)));
     static_for<SceneT::num_effects>([&](auto ec) {
       constexpr int e = decltype(ec)::value;
       const auto& effect = hana::at_c<e>(scene.effects);
@@ -87,8 +91,9 @@ Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const E
   if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];
-    body::body_kinematics(hana::at_c<b>(data.bodies), q.template segment<7 + NM>(SceneT::q_offset(b)),
-                          v.template segment<6 + NM>(SceneT::v_offset(b)));
+    using S = typename SceneT::Scalar;
+    body::body_kinematics(hana::at_c<b>(data.bodies), body::ConstSegment<7 + NM, S>(q.data() + SceneT::q_offset(b)),
+                          body::ConstSegment<6 + NM, S>(v.data() + SceneT::v_offset(b)));
   });
   detail::evaluate_joints(scene, data);
   return Status::ok;

@@ -1,15 +1,13 @@
 #pragma once
+// Internal to flexcond::setup (not installed).
 // Craig-Bampton reduction and its Enhanced (ECB, Kim & Lee 2015) dynamic correction: the first
 // dynamic condensation, residual fixed-interface modes condensed into the kept coordinates
 // u_bar = [q_d; u_b] (N_d kept fixed-interface modes, N_b boundary DOFs).
-#ifdef FLEXCOND_RUNTIME_ONLY
-#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
-#endif
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 
 #include "flexcond/reduction/dof_partition.hpp"
-#include "flexcond/reduction/interior_modes.hpp"
+#include "interior_modes.hpp"
 
 namespace flexcond::reduction {
 

@@ -1,5 +1,7 @@
+#pragma once
 // One evaluation, and one evaluation + solve per solver, of the ten-link pendulum versus the mode
-// count (0 ... 64): the seed's Fig. 2 (cost versus modes). Part of bench_step (bench/CMakeLists.txt).
+// count (0 ... 64): the seed's Fig. 2 (cost versus modes). Registered by mode count in
+// bench_solve_*.cpp, one unit per group so no unit of bench_step takes minutes to compile.
 #include "bench_common.hpp"
 
 using namespace flexcond;
@@ -32,24 +34,13 @@ static void BM_structured_solve_form(benchmark::State& bs) {
   bench::report_flops(bs, bench::structured_factor_flops<SceneT, F>() + bench::structured_substitute_flops<SceneT, F>());
 }
 
-#define FC_NM(NM)                                                          \
-  BENCHMARK(BM_evaluate<10, NM>);                                          \
-  BENCHMARK(BM_evaluate_solve<10, NM, solvers::Conventional>);             \
-  BENCHMARK(BM_evaluate_solve<10, NM, solvers::ConventionalSparse>);       \
-  BENCHMARK(BM_evaluate_solve<10, NM, solvers::CondensedDense>);           \
+#define FC_NM(NM)                                                                                   \
+  BENCHMARK(BM_evaluate<10, NM>);                                                                   \
+  BENCHMARK(BM_evaluate_solve<10, NM, solvers::Conventional>);                                      \
+  BENCHMARK(BM_evaluate_solve<10, NM, solvers::ConventionalSparse>);                                \
+  BENCHMARK(BM_evaluate_solve<10, NM, solvers::CondensedDense>);                                    \
   BENCHMARK(BM_evaluate_solve<10, NM, solvers::CondensedStructured>);
-FC_NM(0)
-FC_NM(2)
-FC_NM(4)
-FC_NM(8)
-FC_NM(16)
-FC_NM(32)
-FC_NM(64)
 
-#define FC_FORM(NM)                                                                   \
-  BENCHMARK(BM_structured_solve_form<NM, solvers::CondensationForm::direct>);         \
+#define FC_FORM(NM)                                                                                 \
+  BENCHMARK(BM_structured_solve_form<NM, solvers::CondensationForm::direct>);                       \
   BENCHMARK(BM_structured_solve_form<NM, solvers::CondensationForm::gram>);
-FC_FORM(4)
-FC_FORM(8)
-FC_FORM(16)
-FC_FORM(32)

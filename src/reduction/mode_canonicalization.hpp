@@ -1,11 +1,9 @@
 #pragma once
+// Internal to flexcond::setup (not installed).
 // A unique representative for every computed mode set, so the same input gives bitwise the same
 // basis: inside a cluster of equal eigenvalues (e.g. the two bending planes of a square section)
 // the basis is rotated so its pivot rows are lower triangular, then each mode's largest entry
 // is made positive. Rotations inside a cluster keep M-orthonormality.
-#ifdef FLEXCOND_RUNTIME_ONLY
-#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
-#endif
 #include <Eigen/Dense>
 
 namespace flexcond::reduction {

@@ -1,10 +1,8 @@
 #pragma once
+// Internal to flexcond::setup (not installed).
 // The k lowest eigenpairs of K x = lambda M x on a partition block (K positive definite):
 // dense generalized eigen-solve for small blocks, Spectra shift-invert Lanczos on a sparse
 // LDL^T factorisation of K for large ones. Modes are M-orthonormal, eigenvalues ascending.
-#ifdef FLEXCOND_RUNTIME_ONLY
-#error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
-#endif
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Spectra/MatOp/SparseSymMatProd.h>
@@ -13,11 +11,10 @@
 #include <string>
 
 #include "flexcond/reduction/fe_checks.hpp"
-#include "flexcond/reduction/mode_canonicalization.hpp"
+#include "flexcond/reduction/method.hpp"
+#include "mode_canonicalization.hpp"
 
 namespace flexcond::reduction {
-
-enum class EigenSolver { automatic, dense, sparse };
 
 struct Eigenpairs {
   Eigen::VectorXd lambda;  ///< omega^2, ascending

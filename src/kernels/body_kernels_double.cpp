@@ -1,0 +1,4 @@
+// The precompiled body kernels in double (core/precompiled_kernels.hpp): body_dynamics and
+// body_kinematics for the listed mode counts.
+#define FLEXCOND_INSTANTIATE_KERNELS 1
+#include "flexcond/body/body_dynamics.hpp"

@@ -1,0 +1,75 @@
+// The flexible link of the examples (declared in flexcond/scenes/link_spec.hpp, flexible_link.hpp,
+// link_derived.hpp and default_link.hpp).
+#include "flexcond/scenes/flexible_link.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "flexcond/reduction/geometric_stiffening.hpp"
+#include "flexcond/reduction/section_loads.hpp"
+#include "flexcond/scenes/default_link.hpp"
+#include "flexcond/scenes/link_derived.hpp"
+
+namespace flexcond::scenes {
+
+namespace detail {
+fem::BeamMesh link_mesh(const LinkSpec& spec) {
+  return fem::straight_beam(Vector3d::Zero(), Vector3d(spec.length, 0, 0), spec.elements);
+}
+fem::FEModel link_fe(const LinkSpec& spec) { return fem::assemble(link_mesh(spec), spec.material, spec.section, spec.beam); }
+std::vector<reduction::AttachmentSpec> link_nodes(const LinkSpec& spec) { return {{0}, {spec.elements}}; }
+
+reduction::ModalBasis link_basis(const LinkSpec& spec, const fem::FEModel& fe, int nm) {
+  if (nm < 0) throw std::invalid_argument("flexcond: a link's mode count must be >= 0, got " + std::to_string(nm));
+  if (nm == 0) return reduction::ModalBasis{};
+  reduction::ReductionSpec rs;
+  rs.method = spec.method;
+  rs.reference_node = 0;
+  rs.boundary_nodes = {spec.elements};
+  // CB/ECB deliver k + 6 modes: keep k >= nm - 6, and at least nm / 2 + 2 so the truncated
+  // orthonormal basis is still accurate in its highest kept mode.
+  const int k = spec.fixed_interface_modes >= 0 ? spec.fixed_interface_modes : std::max(nm / 2 + 2, nm - 6);
+  rs.kept_modes = spec.method == reduction::Method::normal_modes ? nm : k;
+  return reduction::reduce(fe, rs);
+}
+}  // namespace detail
+
+body::ReducedBody reduce_link(const LinkSpec& spec, int nm) {
+  const fem::FEModel fe = detail::link_fe(spec);
+  return reduction::reduced_body(fe, detail::link_basis(spec, fe, nm), detail::link_nodes(spec), nm,
+                                 {spec.damping_ratio});
+}
+
+body::ReducedGeometricStiffness reduce_link_geometric_stiffness(const LinkSpec& spec, int nm) {
+  const fem::FEModel fe = detail::link_fe(spec);
+  return reduction::reduced_geometric_stiffness(detail::link_mesh(spec), spec.material, spec.section, fe,
+                                                detail::link_basis(spec, fe, nm), 0, detail::link_nodes(spec), nm);
+}
+
+body::ReducedSectionLoads reduce_link_section_loads(const LinkSpec& spec, int nm) {
+  const fem::FEModel fe = detail::link_fe(spec);
+  return reduction::reduced_section_loads(detail::link_mesh(spec), spec.material, spec.section, spec.beam,
+                                          detail::link_basis(spec, fe, nm), detail::link_nodes(spec), nm);
+}
+
+template <int NM>
+body::FlexibleBodyModel<NM, double> default_link() {
+  return make_link<NM>({});
+}
+template body::FlexibleBodyModel<0, double> default_link<0>();
+template body::FlexibleBodyModel<1, double> default_link<1>();
+template body::FlexibleBodyModel<2, double> default_link<2>();
+template body::FlexibleBodyModel<4, double> default_link<4>();
+template body::FlexibleBodyModel<8, double> default_link<8>();
+template body::FlexibleBodyModel<16, double> default_link<16>();
+template body::FlexibleBodyModel<32, double> default_link<32>();
+template body::FlexibleBodyModel<64, double> default_link<64>();
+
+template <int NM>
+body::ModalGeometricStiffness<NM, double> default_link_geometric_stiffness() {
+  return make_link_geometric_stiffness<NM>({});
+}
+template body::ModalGeometricStiffness<8, double> default_link_geometric_stiffness<8>();
+
+}  // namespace flexcond::scenes

@@ -1,0 +1,15 @@
+// Must NOT compile: a double body and a float body in one scene. tests/CMakeLists.txt runs the
+// compiler on this file and expects the scene's static_assert message.
+#include <boost/hana/tuple.hpp>
+
+#include "flexcond/system/scene.hpp"
+
+int main() {
+  using namespace flexcond;
+  body::FlexibleBodyModel<0, double> rigid;
+  body::FlexibleBodyModel<0, float> rigid_float;
+  auto scene = system::make_scene(boost::hana::make_tuple(rigid, rigid_float),
+                                  boost::hana::make_tuple(joints::Revolute<joints::ground, 0>{}),
+                                  boost::hana::make_tuple());
+  return scene.num_bodies;
+}
