@@ -83,12 +83,14 @@ flexcond_test_group(tests_setup LABELS unit quick TESTS
   test_full_order body/test_full_order.cpp
   test_dependent_basis integrators/test_dependent_basis.cpp)
 
-# The solvers against each other (dense, sparse, structured; direct and Gram form; float).
+# The solvers against each other (dense, sparse, structured). The float scene and the Gram form
+# use scenes of their own (float, 16 and 32 modes): in one group with these they cost more than
+# apart (docs/development.md), so each is a group of its own.
 flexcond_test_group(tests_solvers TESTS
   test_solvers_agree system/test_solvers_agree.cpp
-  test_conventional_sparse system/test_conventional_sparse.cpp  # the cost study's sparse baseline
-  test_float_scene system/test_float_scene.cpp
-  test_gram_condensation system/test_gram_condensation.cpp)
+  test_conventional_sparse system/test_conventional_sparse.cpp)  # the cost study's sparse baseline
+flexcond_test_group(tests_float TESTS test_float_scene system/test_float_scene.cpp)
+flexcond_test_group(tests_gram TESTS test_gram_condensation system/test_gram_condensation.cpp)
 # Conservation, limits and the guards of the step (momentum, signed energy, tip regression).
 flexcond_test_group(tests_system TESTS
   test_conservation system/test_conservation.cpp
