@@ -9,8 +9,8 @@
 // executable's definitions win over libc's for every caller, libstdc++ and libc included). The
 // first test shows each path is counted, so a zero below means zero.
 //
-// ODR note: link_models.cpp (the set-up unit linked in) is compiled without NDEBUG; the only
-// inline code the two units can share is Eigen's, whose asserts neither allocate nor count.
+// ODR note: flexcond::setup and flexcond::kernels (linked in) are compiled without NDEBUG; the only
+// inline code they share with this unit is Eigen's, whose asserts neither allocate nor count.
 #include "support/malloc_counting.hpp"
 #include "support/four_bar.hpp"
 
