@@ -125,13 +125,11 @@ flexcond_test_group(tests_effects
 # Bounded by the study data (the picks and the cheaper points near each budget): 9 s measured.
 set_tests_properties(test_advisor PROPERTIES TIMEOUT 300)
 
-# Allocation counts: each replaces operator new and malloc for its whole program.
-flexcond_test(test_no_allocation system/test_no_allocation.cpp)
-target_compile_options(test_no_allocation PRIVATE -Wno-mismatched-new-delete)  # counting new/delete pair malloc/free
-# With NDEBUG, so Eigen's own malloc assertion is off and only the counters decide.
+# Allocation counts: each replaces operator new and interposes malloc for its whole program, with
+# NDEBUG (as a Release build), so Eigen's own malloc assertion is off and only the counters decide.
 flexcond_test(test_no_allocation_ndebug system/test_no_allocation_ndebug.cpp)
 target_compile_definitions(test_no_allocation_ndebug PRIVATE NDEBUG)
-target_compile_options(test_no_allocation_ndebug PRIVATE -Wno-mismatched-new-delete)
+target_compile_options(test_no_allocation_ndebug PRIVATE -Wno-mismatched-new-delete)  # counting new/delete pair malloc/free
 # The same check on the float scene and the Gram-form condensation.
 flexcond_test(test_no_allocation_variants system/test_no_allocation_variants.cpp)
 target_compile_definitions(test_no_allocation_variants PRIVATE NDEBUG)

@@ -146,7 +146,7 @@ TEST_CASE("hard case 7 (partial): NM = 1 and NM = 16 chains compile and run on e
   run(s16, 2e-5);  // 16 modes reach ~1e5 rad/s: RK4 needs h omega < 2.8
 }
 
-TEST_CASE("hard case 8: non-finite input state returns a status and leaves the state untouched") {
+TEST_CASE("hard case 8: non-finite input state or a negative step returns a status and leaves the state untouched") {
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<3, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
@@ -161,6 +161,8 @@ TEST_CASE("hard case 8: non-finite input state returns a status and leaves the s
     CHECK(rk4.step(scene, data, s, 1e-4).status == Status::non_finite);
     CHECK(dp.step(scene, data, s, 1e-4).status == Status::non_finite);
     test::check_untouched(before, s);  // bitwise: the NaN / inf entries too
+    CHECK(rk4.step(scene, data, s, -1.0).status == Status::step_too_small);  // a bad step is refused first
+    test::check_untouched(before, s);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <utility>
 
 #include "flexcond/effects/gravity.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
@@ -67,6 +68,37 @@ system::State<SceneT> straight(const SceneT& scene) {
   return s;
 }
 
+/// GA at 1 ms without projection for `steps` steps with each of the three solvers: the joint is
+/// held through the solves alone (a wrong row would drift at once), so its largest violation must
+/// stay below USER_VIOLATION_TOL; returns the largest difference of the final q between solvers
+/// and the first solver's final q.
+template <class SceneT>
+std::pair<double, Eigen::VectorXd> ga_runs_agree(const SceneT& scene, int steps, const std::string& label) {
+  Eigen::VectorXd q_end[3];
+  int k = 0;
+  test::for_each_solver<SceneT>([&](auto solver_type) {
+    using Solver = typename decltype(solver_type)::type;
+    system::SceneData<SceneT> data(scene);
+    system::State<SceneT> s = straight(scene);
+    typename integrators::GeneralizedAlpha<SceneT, Solver>::Options opt;
+    opt.project = false;
+    integrators::GeneralizedAlpha<SceneT, Solver> ga(scene, opt);
+    double violation = 0.0;
+    for (int i = 0; i < steps; ++i) {
+      REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
+      REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
+      violation = std::max(violation, data.value.cwiseAbs().maxCoeff());
+    }
+    MESSAGE(std::string(Solver::name) << ", " << label << ", no projection: largest joint violation over " << steps
+                                      << " ms " << violation);
+    CHECK(violation <= USER_VIOLATION_TOL);
+    q_end[k++] = s.q;
+  });
+  const double d = std::max((q_end[1] - q_end[0]).norm(), (q_end[2] - q_end[0]).norm());
+  MESSAGE("user joint chain, " << label << ": largest difference of the final q between solvers " << d);
+  return {d, q_end[0]};
+}
+
 }  // namespace
 
 TEST_CASE("user joint: the three solvers agree at random states") {
@@ -80,33 +112,10 @@ TEST_CASE("user joint: the three solvers agree at random states") {
 
 TEST_CASE("user joint: trajectories of the three solvers agree, and the joint holds") {
   const Chain scene = universal_chain();
-  Eigen::VectorXd q_end[3];
-  int k = 0;
-  test::for_each_solver<Chain>([&](auto solver_type) {
-    using Solver = typename decltype(solver_type)::type;
-    system::SceneData<Chain> data(scene);
-    system::State<Chain> s = straight(scene);
-    // Projection off, so the joint rows are held only through their Jacobian and gamma at
-    // acceleration level: a wrong row would drift at once; what is left is the integrator's error.
-    typename integrators::GeneralizedAlpha<Chain, Solver>::Options opt;
-    opt.project = false;
-    integrators::GeneralizedAlpha<Chain, Solver> ga(scene, opt);
-    double violation = 0.0;
-    for (int i = 0; i < 500; ++i) {
-      const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
-      REQUIRE(r.status == Status::ok);
-      REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
-      violation = std::max(violation, data.value.cwiseAbs().maxCoeff());
-    }
-    MESSAGE(std::string(Solver::name) << ", no projection: largest joint violation over 0.5 s " << violation);
-    CHECK(violation <= USER_VIOLATION_TOL);
-    q_end[k++] = s.q;
-  });
+  const auto [d, q_end] = ga_runs_agree(scene, 500, "4 modes");
   // The chain has swung out of its plane: the Cardan joints did carry 3D motion.
-  CHECK(std::abs(q_end[0][Chain::q_offset(2) + 2]) > 0.1);
-  const double d = std::max((q_end[1] - q_end[0]).norm(), (q_end[2] - q_end[0]).norm());
-  MESSAGE("user joint chain, 0.5 s: largest difference of the final q between solvers " << d);
-  CHECK(d <= 1e-8);  // the issue's trajectory agreement, as for the built-in joints
+  CHECK(std::abs(q_end[Chain::q_offset(2) + 2]) > 0.1);
+  CHECK(d <= 1e-8);  // the trajectory agreement of the built-in joints (test_solvers_agree)
 }
 
 TEST_CASE("user joint: an ideal joint does no work, the undamped chain keeps its energy") {
@@ -137,26 +146,6 @@ TEST_CASE("user joint through the Gram form: 16 modes per link, against the conv
     worst = std::max(worst, test::solver_disagreement(scene, test::random_state(scene, seed)));
   MESSAGE("user joint chain, 16 modes (Gram form): largest relative solver disagreement " << worst);
   CHECK(worst <= 1e-10);  // as the 4-mode chain above and test_solvers_agree
-  Eigen::VectorXd q_end[3];
-  int k = 0;
-  test::for_each_solver<Chain16>([&](auto solver_type) {
-    using Solver = typename decltype(solver_type)::type;
-    system::SceneData<Chain16> data(scene);
-    system::State<Chain16> s = straight(scene);
-    typename integrators::GeneralizedAlpha<Chain16, Solver>::Options opt;
-    opt.project = false;  // the joint held through the solves alone, as in the 4-mode run
-    integrators::GeneralizedAlpha<Chain16, Solver> ga(scene, opt);
-    double violation = 0.0;
-    for (int i = 0; i < 200; ++i) {
-      REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
-      REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
-      violation = std::max(violation, data.value.cwiseAbs().maxCoeff());
-    }
-    MESSAGE(std::string(Solver::name) << ", 16 modes, no projection: largest joint violation over 0.2 s " << violation);
-    CHECK(violation <= USER_VIOLATION_TOL);
-    q_end[k++] = s.q;
-  });
-  const double d = std::max((q_end[1] - q_end[0]).norm(), (q_end[2] - q_end[0]).norm());
-  MESSAGE("user joint chain, 16 modes, 0.2 s: largest difference of the final q between solvers " << d);
+  const double d = ga_runs_agree(scene, 200, "16 modes").first;
   CHECK(d <= 1e-8);  // the trajectory agreement of the 4-mode chain
 }

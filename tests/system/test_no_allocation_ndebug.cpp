@@ -1,8 +1,8 @@
-// The per-step path allocates nothing, counted at the malloc level in an NDEBUG build.
-// test_no_allocation.cpp counts only the plain operator new and relies on Eigen's
-// EIGEN_RUNTIME_NO_MALLOC assertion for Eigen's own buffers; that assertion is an eigen_assert,
-// gone under NDEBUG (every Release build), and Eigen's aligned_malloc calls std::malloc, which
-// no operator new replacement sees. Here this executable (compiled with -DNDEBUG, no
+// The per-step path allocates nothing, counted at the malloc level in an NDEBUG build: every
+// integrator with every solver (projection, Baumgarte and both projection-mass options on) on the
+// ten-link chain and the closed four-bar, the structured solver on a 100-link chain. An operator
+// new counter alone would miss Eigen's buffers (aligned_malloc calls std::malloc), and Eigen's
+// EIGEN_RUNTIME_NO_MALLOC assertion is an eigen_assert, gone under NDEBUG. So this executable (compiled with -DNDEBUG, no
 // EIGEN_RUNTIME_NO_MALLOC) replaces every global operator new / new[] (plain, nothrow,
 // align_val_t, align_val_t + nothrow) and interposes malloc, calloc, realloc, aligned_alloc,
 // posix_memalign, memalign, valloc and pvalloc, forwarding to glibc's __libc_* entry points (the

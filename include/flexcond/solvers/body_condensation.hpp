@@ -5,10 +5,14 @@
 //   M_i = M_yy - M_ya_s M_ya_s^T,  Phi_bar_i = Phi_y - Phi_a_s M_ya_s^T,  N_bar_i = Phi_a_s Phi_a_s^T,
 // and for a right-hand side [r_y; r_a; r_c]:  f_i = r_y - M_ya_s (S r_a)               (Eq. 1 rhs)
 //   a_ddot_i = S (S r_a - M_ya_s^T alpha_i - Phi_a_s^T lambda_i)                        (Eq. 2).
-// The joint rows of the body are gathered from the joint blocks at compile-time offsets.
+// The joint rows of the body are gathered from the joint blocks at compile-time offsets; the
+// arithmetic after that depends on the body's scalar, modes, attachment pattern and form only
+// (CondensationBlocks), never on its index in the scene.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "flexcond/solvers/small_cholesky.hpp"
 #include "flexcond/solvers/solver_base.hpp"
@@ -49,6 +53,41 @@ constexpr int attachment_index(int j, int b) {
   return n;
 }
 
+/// A body's attachment pattern: the row counts of the joints acting on it, in joint order. With
+/// the scalar, the mode count and the form it is all the condensation arithmetic depends on, so
+/// the bodies of a chain share two instantiations (inner links and the tip) at any length.
+template <int... R>
+struct AttachedRows {
+  static constexpr int count = sizeof...(R);
+  static constexpr int total = (0 + ... + R);
+  static constexpr std::array<int, (count > 0 ? count : 1)> rows{R...};
+  /// First row of attachment k inside the body's stacked rows.
+  static constexpr int offset(int k) {
+    int o = 0;
+    for (int i = 0; i < k; ++i) o += rows[static_cast<std::size_t>(i)];
+    return o;
+  }
+};
+
+namespace detail {
+template <class SceneT, int B, class K>
+struct AttachedRowsOf;
+template <class SceneT, int B, int... K>
+struct AttachedRowsOf<SceneT, B, std::integer_sequence<int, K...>> {
+  using type = AttachedRows<SceneT::rows[SceneT::attached_joints(B)[K]]...>;
+};
+}  // namespace detail
+/// Body B's attachment pattern in its scene.
+template <class SceneT, int B>
+using AttachedRowsOf =
+    typename detail::AttachedRowsOf<SceneT, B, std::make_integer_sequence<int, SceneT::num_attached(B)>>::type;
+
+/// Calls f(k_constant) for every attachment k of a pattern.
+template <class Rows, class F>
+constexpr void for_each_attachment(F&& f) {
+  static_for<Rows::count>([&](auto kc) { f(kc); });
+}
+
 namespace detail {
 /// Direct form: the body's joint rows on its modes.
 template <class S, int R, int NM, int NA, bool Gram>
@@ -83,20 +122,23 @@ struct ModalRows<S, R, NM, NA, true> {
 };
 }  // namespace detail
 
-/// Condensed blocks of body B of a scene: R = rows of the joints acting on it, NM its modes.
-template <class SceneT, int B, CondensationForm F = CondensationForm::automatic>
-struct BodyCondensation {
-  static constexpr int NM = SceneT::nm[B];
-  static constexpr int R = SceneT::body_rows(B);
-  static constexpr bool gram = uses_gram<SceneT, B, F>;
-  using Scalar = typename SceneT::Scalar;
+/// Condensed blocks of one body: scalar S, NM modes, the attachment pattern Rows (R rows in all)
+/// and the form (Gram or direct). Solvers hold one per body (BodyCondensation below).
+template <class S, int NM_, class Rows, bool Gram>
+struct CondensationBlocks {
+  static constexpr int NM = NM_;
+  static constexpr int R = Rows::total;
+  static constexpr int NA = Rows::count;
+  static constexpr bool gram = Gram;
+  using Scalar = S;
+  using Attachments = Rows;
   using ModalVector = Eigen::Matrix<Scalar, NM, 1>;
   using RowVector = Eigen::Matrix<Scalar, R, 1>;
 
   ModalVector scale = ModalVector::Ones();                           ///< S = (1 + shift)^-1/2
   Eigen::Matrix<Scalar, 6, NM> M_ya = Eigen::Matrix<Scalar, 6, NM>::Zero();   ///< M_ya S
   Eigen::Matrix<Scalar, R, 6> Phi_y = Eigen::Matrix<Scalar, R, 6>::Zero();    ///< joint rows on y
-  detail::ModalRows<Scalar, R, NM, SceneT::num_attached(B), gram> modal_rows;  ///< joint rows on a (form F)
+  detail::ModalRows<Scalar, R, NM, NA, gram> modal_rows;                        ///< joint rows on a (form)
   Matrix6<Scalar> condensed_mass = Matrix6<Scalar>::Zero();                        ///< M_i
   Matrix6<Scalar> condensed_mass_L = Matrix6<Scalar>::Identity();                  ///< its Cholesky factor (lower)
   Eigen::Matrix<Scalar, R, 6> Phi_bar = Eigen::Matrix<Scalar, R, 6>::Zero();
@@ -112,6 +154,11 @@ struct BodyCondensation {
   RowVector lambda = RowVector::Zero();     ///< multipliers of the attached rows
   Vector6<Scalar> alpha = Vector6<Scalar>::Zero();        ///< [r_ddot; omega_dot']
 };
+
+/// Condensed blocks of body B of a scene: R = rows of the joints acting on it, NM its modes.
+template <class SceneT, int B, CondensationForm F = CondensationForm::automatic>
+using BodyCondensation =
+    CondensationBlocks<typename SceneT::Scalar, SceneT::nm[B], AttachedRowsOf<SceneT, B>, uses_gram<SceneT, B, F>>;
 
 template <class SceneT, CondensationForm F, class Idx>
 struct BodyCondensations;
@@ -133,72 +180,63 @@ constexpr void for_each_attached(F&& f) {
   });
 }
 
+/// What the Gram form reads from the body model: the attached joints' nodes (in attachment
+/// order), M_ua, and the scene the blocks are formed for.
+template <class S, int NM, int NA>
+struct GramSource {
+  std::array<const body::AttachmentNode<NM, S>*, (NA > 0 ? NA : 1)> nodes{};
+  const Eigen::Matrix<S, 3, NM>* M_ua = nullptr;
+  std::uint64_t scene = 0;
+};
+
 namespace detail {
 /// Gram form: N = [Phi_k; Psi_k] S of every attached joint's node, G = N N^T, N (M_ua S)^T and
 /// M_ua S^2 M_ua^T, formed again only when S or the scene changed (O(NM) per node pair).
-template <class SceneT, int B, CondensationForm F>
-void form_gram_blocks(const SceneT& scene, BodyCondensation<SceneT, B, F>& c) noexcept {
+template <class S, int NM, class Rows>
+void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource<S, NM, Rows::count>& src) noexcept {
   auto& mr = c.modal_rows;
-  const std::uint64_t id = scene.instance_id.value();
-  const auto formed = [&](int k) { return mr.slots[k].formed_scene == id && mr.slots[k].formed_scale == c.scale; };
+  const auto formed = [&](int k) { return mr.slots[k].formed_scene == src.scene && mr.slots[k].formed_scale == c.scale; };
   if (formed(mr.current)) return;
   mr.current = 1 - mr.current;  // the other slot: the scaling used before, or the older one to replace
   if (formed(mr.current)) return;
   auto& g = mr.slots[mr.current];
-  const auto& model = system::hana::at_c<B>(scene.bodies);
-  for_each_attached<SceneT, B>([&](auto jc, auto, auto is_i) {
-    constexpr int j = decltype(jc)::value, m = attachment_index<SceneT>(j, B);
-    const auto& joint = system::hana::at_c<j>(scene.joints);
-    const auto& node = model.nodes[static_cast<std::size_t>(decltype(is_i)::value ? joint.node_i : joint.node_j)];
+  for (int m = 0; m < Rows::count; ++m) {
+    const body::AttachmentNode<NM, S>& node = *src.nodes[static_cast<std::size_t>(m)];
     g.modes_t.template middleCols<3>(6 * m) = c.scale.asDiagonal() * node.Phi.transpose();
     g.modes_t.template middleCols<3>(6 * m + 3) = c.scale.asDiagonal() * node.Psi.transpose();
-  });
-  const Eigen::Matrix<typename SceneT::Scalar, SceneT::nm[B], 3> M_ua_st = c.scale.asDiagonal() * model.M_ua.transpose();
+  }
+  const Eigen::Matrix<S, NM, 3> M_ua_st = c.scale.asDiagonal() * src.M_ua->transpose();
   g.gram.noalias() = g.modes_t.transpose().lazyProduct(g.modes_t);
   g.gram_u.noalias() = g.modes_t.transpose().lazyProduct(M_ua_st);
   g.mass_uu.noalias() = M_ua_st.transpose().lazyProduct(M_ua_st);
   g.formed_scale = c.scale;
-  g.formed_scene = id;
+  g.formed_scene = src.scene;
 }
 }  // namespace detail
 
-/// Forms body B's condensed blocks. singular_matrix if M_i is not positive definite.
-template <class SceneT, int B, CondensationForm F>
-Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data, BodyCondensation<SceneT, B, F>& c,
-                     const ShiftVector<SceneT>* shift) noexcept {
-  using S = typename SceneT::Scalar;
-  constexpr int NM = SceneT::nm[B];
-  constexpr bool gram = BodyCondensation<SceneT, B, F>::gram;
-  const auto& d = system::hana::at_c<B>(data.bodies);
+/// Forms the condensed blocks from the gathered joint rows (c.Phi_y, and Phi_a or Ca) and the
+/// body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null.
+/// singular_matrix if M_i is not positive definite.
+template <class S, int NM, class Rows, bool Gram>
+Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::FlexibleBodyData<NM, S>& d,
+                       const S* modal_shift, const GramSource<S, NM, Rows::count>& src) noexcept {
+  constexpr int R = Rows::total, NA = Rows::count;
   auto& mr = c.modal_rows;
-  for_each_attached<SceneT, B>([&](auto jc, auto lc, auto is_i) {
-    constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
-    const auto& jb = system::hana::at_c<j>(data.joints);
-    if constexpr (decltype(is_i)::value) {
-      c.Phi_y.template middleRows<R>(L) = jb.Jy_i;
-      if constexpr (gram) mr.Ca.template middleRows<R>(L) = jb.Ca_i;
-      else mr.Phi_a.template middleRows<R>(L) = jb.Ja_i;
-    } else {
-      c.Phi_y.template middleRows<R>(L) = jb.Jy_j;
-      if constexpr (gram) mr.Ca.template middleRows<R>(L) = jb.Ca_j;
-      else mr.Phi_a.template middleRows<R>(L) = jb.Ja_j;
-    }
-  });
   if constexpr (NM > 0) {
-    if (shift) {
-      c.scale = (S(1) + shift->template segment<NM>(SceneT::v_offset(B) + 6).array()).rsqrt().matrix();
+    if (modal_shift) {
+      c.scale = (S(1) + Eigen::Map<const VectorN<S, NM>>(modal_shift).array()).rsqrt().matrix();
       c.M_ya = d.M_ya * c.scale.asDiagonal();
-      if constexpr (!gram) mr.Phi_a = mr.Phi_a * c.scale.asDiagonal();
+      if constexpr (!Gram) mr.Phi_a = mr.Phi_a * c.scale.asDiagonal();
     } else {
       c.scale.setOnes();
       c.M_ya = d.M_ya;
     }
   }
-  if constexpr (gram) detail::form_gram_blocks(scene, c);
+  if constexpr (Gram) detail::form_gram_blocks(c, src);
   // Per-body blocks are small and fixed: coefficient-based products (lazyProduct) and unrolled
   // substitutions, never Eigen's blocked kernels for large or dynamic operands.
   c.condensed_mass = d.M_yy;
-  if constexpr (gram) {
+  if constexpr (Gram) {
     // M_ya_s = [A M_ua S; M_wa S]: the translational block from the constant M_ua S^2 M_ua^T.
     const Eigen::Matrix<S, NM, 3> Mu_t = c.M_ya.template topRows<3>().transpose();
     mr.Mw_t = c.M_ya.template bottomRows<3>().transpose();
@@ -213,35 +251,32 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
   c.condensed_mass_L = c.condensed_mass;
   if (!detail::cholesky_in_place<6>(c.condensed_mass_L)) return Status::singular_matrix;
   c.Phi_bar = c.Phi_y;
-  if constexpr (gram) {
+  if constexpr (Gram) {
     // Phi_a_s M_ya_s^T = Ca (N M_ya_s^T), N M_ya_s^T = [N (M_ua S)^T A^T, N (M_wa S)^T].
     mr.Z.template leftCols<3>().noalias() = mr.blocks().gram_u * d.A.transpose();
     mr.Z.template rightCols<3>().noalias() = mr.blocks().modes_t.transpose().lazyProduct(mr.Mw_t);
-    for_each_attached<SceneT, B>([&](auto jc, auto lc, auto) {
-      constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
-      constexpr int m = attachment_index<SceneT>(j, B);
-      c.Phi_bar.template middleRows<R>(L).noalias() -=
-          mr.Ca.template middleRows<R>(L).lazyProduct(mr.Z.template middleRows<6>(6 * m));
+    for_each_attachment<Rows>([&](auto mc) {
+      constexpr int m = decltype(mc)::value, L = Rows::offset(m), Rm = Rows::rows[m];
+      c.Phi_bar.template middleRows<Rm>(L).noalias() -=
+          mr.Ca.template middleRows<Rm>(L).lazyProduct(mr.Z.template middleRows<6>(6 * m));
     });
   } else {
     c.Phi_bar.noalias() -= mr.Phi_a.lazyProduct(c.M_ya.transpose());
   }
   c.Y = c.Phi_bar.transpose();
-  if constexpr (SceneT::body_rows(B) > 0)
-    for (int k = 0; k < SceneT::body_rows(B); ++k) detail::forward_substitute<6>(c.condensed_mass_L, c.Y.col(k));
-  if constexpr (gram) {
+  if constexpr (R > 0)
+    for (int k = 0; k < R; ++k) detail::forward_substitute<6>(c.condensed_mass_L, c.Y.col(k));
+  if constexpr (Gram) {
     // N_bar block (p, q) = Ca_p G_pq Ca_q^T: 6 x 6 node-pair blocks, independent of NM.
-    for_each_attached<SceneT, B>([&](auto pc, auto lp, auto) {
-      constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
-      constexpr int mp = attachment_index<SceneT>(p, B);
-      const Eigen::Matrix<S, Rp, 6 * SceneT::num_attached(B)> CG =
-          mr.Ca.template middleRows<Rp>(Lp).lazyProduct(mr.blocks().gram.template block<6, 6 * SceneT::num_attached(B)>(6 * mp, 0));
-      for_each_attached<SceneT, B>([&](auto qc, auto lq, auto) {
-        constexpr int q = decltype(qc)::value, Lq = decltype(lq)::value, Rq = SceneT::rows[q];
-        constexpr int mq = attachment_index<SceneT>(q, B);
+    for_each_attachment<Rows>([&](auto pc) {
+      constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
+      const Eigen::Matrix<S, Rp, 6 * NA> CG =
+          mr.Ca.template middleRows<Rp>(Lp).lazyProduct(mr.blocks().gram.template block<6, 6 * NA>(6 * p, 0));
+      for_each_attachment<Rows>([&](auto qc) {
+        constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
         if constexpr (q <= p) {
           c.N_bar.template block<Rp, Rq>(Lp, Lq).noalias() =
-              CG.template middleCols<6>(6 * mq).lazyProduct(mr.Ca.template middleRows<Rq>(Lq).transpose());
+              CG.template middleCols<6>(6 * q).lazyProduct(mr.Ca.template middleRows<Rq>(Lq).transpose());
           if constexpr (q < p) c.N_bar.template block<Rq, Rp>(Lq, Lp) = c.N_bar.template block<Rp, Rq>(Lp, Lq).transpose();
         }
       });
@@ -254,59 +289,90 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
   return Status::ok;
 }
 
-/// out += Phi_a_s f_a, the modal share of body B's condensed constraint right-hand side.
-template <class SceneT, int B, CondensationForm F>
-void add_modal_rhs(const BodyCondensation<SceneT, B, F>& c,
-                   Eigen::Matrix<typename SceneT::Scalar, SceneT::body_rows(B), 1>& out) noexcept {
+/// Gathers body B's joint rows from the evaluated joint blocks into c and forms its condensed
+/// blocks (condense_blocks). singular_matrix if M_i is not positive definite.
+template <int B, class SceneT, class Blocks>
+Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data, Blocks& c,
+                     const ShiftVector<SceneT>* shift) noexcept {
+  using S = typename SceneT::Scalar;
+  constexpr int NM = SceneT::nm[B];
+  static_assert(std::is_same_v<Blocks, BodyCondensation<SceneT, B, CondensationForm::direct>> ||
+                std::is_same_v<Blocks, BodyCondensation<SceneT, B, CondensationForm::gram>>);
+  auto& mr = c.modal_rows;
+  GramSource<S, NM, Blocks::NA> src;
+  const auto& model = system::hana::at_c<B>(scene.bodies);
+  for_each_attached<SceneT, B>([&](auto jc, auto lc, auto is_i) {
+    constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
+    const auto& jb = system::hana::at_c<j>(data.joints);
+    const auto& joint = system::hana::at_c<j>(scene.joints);
+    const int node = decltype(is_i)::value ? joint.node_i : joint.node_j;
+    src.nodes[static_cast<std::size_t>(attachment_index<SceneT>(j, B))] = &model.nodes[static_cast<std::size_t>(node)];
+    if constexpr (decltype(is_i)::value) {
+      c.Phi_y.template middleRows<R>(L) = jb.Jy_i;
+      if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_i;
+      else mr.Phi_a.template middleRows<R>(L) = jb.Ja_i;
+    } else {
+      c.Phi_y.template middleRows<R>(L) = jb.Jy_j;
+      if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_j;
+      else mr.Phi_a.template middleRows<R>(L) = jb.Ja_j;
+    }
+  });
+  src.M_ua = &model.M_ua;
+  src.scene = scene.instance_id.value();
+  return condense_blocks(c, system::hana::at_c<B>(data.bodies), shift ? shift->data() + SceneT::v_offset(B) + 6 : nullptr,
+                         src);
+}
+
+/// out += Phi_a_s f_a, the modal share of a body's condensed constraint right-hand side.
+template <class S, int NM, class Rows, bool Gram>
+void add_modal_rhs(const CondensationBlocks<S, NM, Rows, Gram>& c, Eigen::Matrix<S, Rows::total, 1>& out) noexcept {
   const auto& mr = c.modal_rows;
-  if constexpr (BodyCondensation<SceneT, B, F>::gram) {
-    const Eigen::Matrix<typename SceneT::Scalar, 6 * SceneT::num_attached(B), 1> w = mr.blocks().modes_t.transpose().lazyProduct(c.f_a);
-    for_each_attached<SceneT, B>([&](auto jc, auto lc, auto) {
-      constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
-      out.template segment<R>(L).noalias() +=
-          mr.Ca.template middleRows<R>(L).lazyProduct(w.template segment<6>(6 * attachment_index<SceneT>(j, B)));
+  if constexpr (Gram) {
+    const Eigen::Matrix<S, 6 * Rows::count, 1> w = mr.blocks().modes_t.transpose().lazyProduct(c.f_a);
+    for_each_attachment<Rows>([&](auto mc) {
+      constexpr int m = decltype(mc)::value, L = Rows::offset(m), Rm = Rows::rows[m];
+      out.template segment<Rm>(L).noalias() += mr.Ca.template middleRows<Rm>(L).lazyProduct(w.template segment<6>(6 * m));
     });
-  } else if constexpr (SceneT::nm[B] > 0) {
+  } else if constexpr (NM > 0) {
     out.noalias() += mr.Phi_a.lazyProduct(c.f_a);
   }
 }
 
-/// Right-hand side of body B: f_i and S r_a from rhs_v (v layout).
-template <class SceneT, int B, CondensationForm F>
-void condense_rhs(BodyCondensation<SceneT, B, F>& c, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_v) noexcept {
-  constexpr int NM = SceneT::nm[B], o = SceneT::v_offset(B);
-  c.f_a = c.scale.cwiseProduct(rhs_v.template segment<NM>(o + 6));
-  c.f = rhs_v.template segment<6>(o);
+/// Right-hand side of a body: f_i and S r_a from its segment r = [r_y; r_a] (6 + NM entries).
+template <class S, int NM, class Rows, bool Gram>
+void condense_rhs(CondensationBlocks<S, NM, Rows, Gram>& c, const S* r) noexcept {
+  const Eigen::Map<const VectorN<S, 6 + NM>> rb(r);
+  c.f_a = c.scale.cwiseProduct(rb.template tail<NM>());
+  c.f = rb.template head<6>();
   c.f.noalias() -= c.M_ya.lazyProduct(c.f_a);
 }
 
-/// Eq. 2 for body B given c.alpha and c.lambda: writes [alpha; a_ddot] into x (v layout).
-template <class SceneT, int B, CondensationForm F>
-void modal_recovery(const BodyCondensation<SceneT, B, F>& c, Eigen::Ref<VectorX<typename SceneT::Scalar>> x) noexcept {
-  using S = typename SceneT::Scalar;
-  constexpr int NM = SceneT::nm[B], o = SceneT::v_offset(B);
-  x.template segment<6>(o) = c.alpha;
+/// Eq. 2 for a body given c.alpha and c.lambda: writes [alpha; a_ddot] into its segment x (6 + NM).
+template <class S, int NM, class Rows, bool Gram>
+void modal_recovery(const CondensationBlocks<S, NM, Rows, Gram>& c, S* x) noexcept {
+  Eigen::Map<VectorN<S, 6 + NM>> xb(x);
+  xb.template head<6>() = c.alpha;
   VectorN<S, NM> t = c.f_a;
   t.noalias() -= c.M_ya.transpose().lazyProduct(c.alpha);
   const auto& mr = c.modal_rows;
-  if constexpr (BodyCondensation<SceneT, B, F>::gram) {
+  if constexpr (Gram) {
     // Phi_a_s^T lambda = N^T (Ca^T lambda), Ca^T lambda node block by node block.
-    Eigen::Matrix<S, 6 * SceneT::num_attached(B), 1> w;
-    for_each_attached<SceneT, B>([&](auto jc, auto lc, auto) {
-      constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
-      w.template segment<6>(6 * attachment_index<SceneT>(j, B)).noalias() =
-          mr.Ca.template middleRows<R>(L).transpose().lazyProduct(c.lambda.template segment<R>(L));
+    Eigen::Matrix<S, 6 * Rows::count, 1> w;
+    for_each_attachment<Rows>([&](auto mc) {
+      constexpr int m = decltype(mc)::value, L = Rows::offset(m), Rm = Rows::rows[m];
+      w.template segment<6>(6 * m).noalias() =
+          mr.Ca.template middleRows<Rm>(L).transpose().lazyProduct(c.lambda.template segment<Rm>(L));
     });
     t.noalias() -= mr.blocks().modes_t * w;
   } else if constexpr (NM > 0) {
     t.noalias() -= mr.Phi_a.transpose().lazyProduct(c.lambda);
   }
-  x.template segment<NM>(o + 6) = c.scale.cwiseProduct(t);
+  xb.template tail<NM>() = c.scale.cwiseProduct(t);
 }
 
 /// Copies body B's share of the multipliers (scene row order) into c.lambda.
-template <class SceneT, int B, CondensationForm F>
-void gather_multipliers(BodyCondensation<SceneT, B, F>& c, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& lambda) noexcept {
+template <int B, class SceneT, class Blocks>
+void gather_multipliers(Blocks& c, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& lambda) noexcept {
   for_each_attached<SceneT, B>([&](auto jc, auto lc, auto) {
     constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
     c.lambda.template segment<R>(decltype(lc)::value) = lambda.template segment<R>(SceneT::row_offset(j));

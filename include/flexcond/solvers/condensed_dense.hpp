@@ -10,6 +10,34 @@
 
 namespace flexcond::solvers {
 
+namespace detail {
+/// Body blocks of the bordered matrix: M_i at (o, o), Phi_bar_i at rows g[k] (attachment k's rows
+/// in the bordered system) and its transpose, -N_bar_i between the attached rows.
+template <class S, int NM, class Rows, bool Gram, std::size_t K>
+void put_condensed_blocks(MatrixX<S>& m, int o, const std::array<int, K>& g, const CondensationBlocks<S, NM, Rows, Gram>& c) noexcept {
+  m.template block<6, 6>(o, o) = c.condensed_mass;
+  for_each_attachment<Rows>([&](auto pc) {
+    constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
+    const int gp = g[p];
+    m.template block<Rp, 6>(gp, o) = c.Phi_bar.template middleRows<Rp>(Lp);
+    m.template block<6, Rp>(o, gp) = c.Phi_bar.template middleRows<Rp>(Lp).transpose();
+    for_each_attachment<Rows>([&](auto qc) {
+      constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
+      m.template block<Rp, Rq>(gp, g[q]) -= c.N_bar.template block<Rp, Rq>(Lp, Lq);
+    });
+  });
+}
+/// out[g[k] ...] -= the body's stacked rows of attachment k.
+template <class S, int NM, class Rows, bool Gram, std::size_t K>
+void subtract_rows(VectorX<S>& out, const std::array<int, K>& g, const Eigen::Matrix<S, Rows::total, 1>& rows,
+                   const CondensationBlocks<S, NM, Rows, Gram>&) noexcept {
+  for_each_attachment<Rows>([&](auto mc) {
+    constexpr int m = decltype(mc)::value;
+    out.template segment<Rows::rows[m]>(g[m]) -= rows.template segment<Rows::rows[m]>(Rows::offset(m));
+  });
+}
+}  // namespace detail
+
 /// F: how the bodies' modal constraint rows enter (CondensationForm, body_condensation.hpp).
 template <class SceneT, CondensationForm F = CondensationForm::automatic>
 class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
@@ -29,18 +57,8 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body(scene, data, c, shift)) != Status::ok) return;
-      matrix_.template block<6, 6>(6 * b, 6 * b) = c.condensed_mass;
-      for_each_attached<SceneT, b>([&](auto pc, auto lp, auto) {
-        constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
-        constexpr int gp = 6 * N + SceneT::row_offset(p);
-        matrix_.template block<Rp, 6>(gp, 6 * b) = c.Phi_bar.template middleRows<Rp>(Lp);
-        matrix_.template block<6, Rp>(6 * b, gp) = c.Phi_bar.template middleRows<Rp>(Lp).transpose();
-        for_each_attached<SceneT, b>([&](auto qc, auto lq, auto) {
-          constexpr int q = decltype(qc)::value, Lq = decltype(lq)::value, Rq = SceneT::rows[q];
-          matrix_.template block<Rp, Rq>(gp, 6 * N + SceneT::row_offset(q)) -= c.N_bar.template block<Rp, Rq>(Lp, Lq);
-        });
-      });
+      if ((status = condense_body<b>(scene, data, c, shift)) != Status::ok) return;
+      detail::put_condensed_blocks(matrix_, 6 * b, bordered_rows<b>, c);
     });
     if (status != Status::ok) return status;
     lu_.compute(matrix_);
@@ -54,14 +72,11 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
     static_for<N>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
-      condense_rhs<SceneT, b>(c, rhs_v);
+      condense_rhs(c, rhs_v.data() + SceneT::v_offset(b));
       rhs_.template segment<6>(6 * b) = c.f;
       c.rhs.setZero();
       add_modal_rhs(c, c.rhs);
-      for_each_attached<SceneT, b>([&](auto jc, auto lc, auto) {
-        constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
-        rhs_.template segment<R>(6 * N + SceneT::row_offset(j)) -= c.rhs.template segment<R>(decltype(lc)::value);
-      });
+      detail::subtract_rows(rhs_, bordered_rows<b>, c.rhs, c);
     });
     solution_.noalias() = lu_.solve(rhs_);
     if (!solution_.allFinite()) return Status::non_finite;
@@ -70,13 +85,22 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       c.alpha = solution_.template segment<6>(6 * b);
-      gather_multipliers<SceneT, b>(c, lambda);
-      modal_recovery<SceneT, b>(c, x);
+      gather_multipliers<b, SceneT>(c, lambda);
+      modal_recovery(c, x.data() + SceneT::v_offset(b));
     });
     return Status::ok;
   }
 
  private:
+  /// Rows of body B's attached joints in the bordered system (6N + scene row), attachment order.
+  template <int B>
+  static constexpr std::array<int, (SceneT::num_attached(B) > 0 ? SceneT::num_attached(B) : 1)> bordered_rows = [] {
+    std::array<int, (SceneT::num_attached(B) > 0 ? SceneT::num_attached(B) : 1)> out{};
+    for (int k = 0; k < SceneT::num_attached(B); ++k)
+      out[static_cast<std::size_t>(k)] = 6 * N + SceneT::row_offset(SceneT::attached_joints(B)[static_cast<std::size_t>(k)]);
+    return out;
+  }();
+
   BodyCondensationTuple<SceneT, F> bodies_;
   MatrixX<Scalar> matrix_;  // 6N + nc: dense by design, allocated once here
   VectorX<Scalar> rhs_, solution_;

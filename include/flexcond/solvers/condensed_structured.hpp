@@ -25,7 +25,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body(scene, data, c, shift)) != Status::ok) return;
+      if ((status = condense_body<b>(scene, data, c, shift)) != Status::ok) return;
       for_each_attached<SceneT, b>([&](auto pc, auto lp, auto) {
         constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
         for_each_attached<SceneT, b>([&](auto qc, auto lq, auto) {
@@ -46,7 +46,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
-      condense_rhs<SceneT, b>(c, rhs_v);
+      condense_rhs(c, rhs_v.data() + SceneT::v_offset(b));
       c.g = c.f;
       detail::forward_substitute<6>(c.condensed_mass_L, c.g);
       c.rhs.noalias() = c.Y.transpose().lazyProduct(c.g);
@@ -61,12 +61,12 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
-      gather_multipliers<SceneT, b>(c, lambda);
+      gather_multipliers<b, SceneT>(c, lambda);
       // alpha_i = M_i^-1 (f_i - Phi_bar^T lambda_i) = L_i^-T (L_i^-1 f_i - Y lambda_i)
       c.alpha = c.g;
       c.alpha.noalias() -= c.Y.lazyProduct(c.lambda);
       detail::backward_substitute<6>(c.condensed_mass_L, c.alpha);
-      modal_recovery<SceneT, b>(c, x);
+      modal_recovery(c, x.data() + SceneT::v_offset(b));
     });
     if (!x.allFinite()) return Status::non_finite;
     return Status::ok;

@@ -9,6 +9,26 @@
 
 namespace flexcond::solvers {
 
+namespace detail {
+/// Body blocks of M + diag(shift) at v offset o: M_yy, M_ya and its transpose, I + shift_a.
+template <int NM, class S>
+void put_body_mass(MatrixX<S>& m, int o, const body::FlexibleBodyData<NM, S>& d, const S* modal_shift) noexcept {
+  m.template block<6, 6>(o, o) = d.M_yy;
+  m.template block<6, NM>(o, o + 6) = d.M_ya;
+  m.template block<NM, 6>(o + 6, o) = d.M_ya.transpose();
+  m.template block<NM, NM>(o + 6, o + 6).setIdentity();
+  if (modal_shift) m.template block<NM, NM>(o + 6, o + 6).diagonal() += Eigen::Map<const VectorN<S, NM>>(modal_shift);
+}
+/// One body side of a joint: its rows [Jy Ja] at (g, o) and their transpose at (o, g).
+template <int R, int NM, class S>
+void put_side_rows(MatrixX<S>& m, int g, int o, const Eigen::Matrix<S, R, 6>& Jy, const Eigen::Matrix<S, R, NM>& Ja) noexcept {
+  m.template block<R, 6>(g, o) = Jy;
+  m.template block<R, NM>(g, o + 6) = Ja;
+  m.template block<6, R>(o, g) = Jy.transpose();
+  m.template block<NM, R>(o + 6, g) = Ja.transpose();
+}
+}  // namespace detail
+
 template <class SceneT>
 class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
  public:
@@ -23,22 +43,13 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
                 const ShiftVector<SceneT>* shift = nullptr) noexcept {
     matrix_.setZero();
     static_for<SceneT::num_bodies>([&](auto bc) {
-      constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b);
-      const auto& d = system::hana::at_c<b>(data.bodies);
-      matrix_.template block<6, 6>(o, o) = d.M_yy;
-      matrix_.template block<6, NM>(o, o + 6) = d.M_ya;
-      matrix_.template block<NM, 6>(o + 6, o) = d.M_ya.transpose();
-      matrix_.template block<NM, NM>(o + 6, o + 6).setIdentity();
-      if (shift) matrix_.template block<NM, NM>(o + 6, o + 6).diagonal() += shift->template segment<NM>(o + 6);
+      constexpr int b = decltype(bc)::value, o = SceneT::v_offset(b);
+      detail::put_body_mass(matrix_, o, system::hana::at_c<b>(data.bodies), shift ? shift->data() + o + 6 : nullptr);
       for_each_attached<SceneT, b>([&](auto jc, auto, auto is_i) {
-        constexpr int j = decltype(jc)::value, R = SceneT::rows[j], g = nv + SceneT::row_offset(j);
+        constexpr int j = decltype(jc)::value;
         const auto& jb = system::hana::at_c<j>(data.joints);
-        const auto& Jy = [&]() -> const auto& { if constexpr (decltype(is_i)::value) return jb.Jy_i; else return jb.Jy_j; }();
-        const auto& Ja = [&]() -> const auto& { if constexpr (decltype(is_i)::value) return jb.Ja_i; else return jb.Ja_j; }();
-        matrix_.template block<R, 6>(g, o) = Jy;
-        matrix_.template block<R, NM>(g, o + 6) = Ja;
-        matrix_.template block<6, R>(o, g) = Jy.transpose();
-        matrix_.template block<NM, R>(o + 6, g) = Ja.transpose();
+        if constexpr (decltype(is_i)::value) detail::put_side_rows(matrix_, nv + SceneT::row_offset(j), o, jb.Jy_i, jb.Ja_i);
+        else detail::put_side_rows(matrix_, nv + SceneT::row_offset(j), o, jb.Jy_j, jb.Ja_j);
       });
     });
     lu_.compute(matrix_);

@@ -26,16 +26,53 @@ void for_each_joint_side(const SceneData<SceneT>& data, F&& f) noexcept {
 }
 }  // namespace detail
 
+namespace detail {
+/// c_dot_j += Jy v_y + Ja v_a for one body side of a joint (v: the body's 6 + NM velocities).
+template <int R, int NM, class S>
+void add_side_rate(const Eigen::Matrix<S, R, 6>& Jy, const Eigen::Matrix<S, R, NM>& Ja, const S* v, S* c_dot) noexcept {
+  const Eigen::Map<const VectorN<S, 6 + NM>> vb(v);
+  Eigen::Map<VectorN<S, R>> cb(c_dot);
+  cb.noalias() += Jy * vb.template head<6>();
+  cb.noalias() += Ja * vb.template tail<NM>();
+}
+
+/// One body's rows of r_v = f - M x (M_aa = I); x and r_v: the body's 6 + NM entries.
+template <int NM, class S>
+void body_residual(const body::FlexibleBodyData<NM, S>& d, const S* x, S* r_v) noexcept {
+  const Eigen::Map<const VectorN<S, 6 + NM>> xb(x);
+  Eigen::Map<VectorN<S, 6 + NM>> rb(r_v);
+  const Vector6<S> y = xb.template head<6>();
+  const VectorN<S, NM> a = xb.template tail<NM>();
+  rb.template head<6>() = d.f_y;
+  rb.template head<6>().noalias() -= d.M_yy * y;
+  rb.template head<6>().noalias() -= d.M_ya * a;
+  rb.template tail<NM>() = d.f_a - a;
+  rb.template tail<NM>().noalias() -= d.M_ya.transpose() * y;
+}
+
+/// One body side of a joint: r_c -= Jy x_y + Ja x_a and r_v -= [Jy Ja]^T lambda.
+template <int R, int NM, class S>
+void side_residual(const Eigen::Matrix<S, R, 6>& Jy, const Eigen::Matrix<S, R, NM>& Ja, const S* x, const S* lambda,
+                   S* r_v, S* r_c) noexcept {
+  const Eigen::Map<const VectorN<S, 6 + NM>> xb(x);
+  const Eigen::Map<const VectorN<S, R>> l(lambda);
+  Eigen::Map<VectorN<S, 6 + NM>> rb(r_v);
+  Eigen::Map<VectorN<S, R>> cb(r_c);
+  cb.noalias() -= Jy * xb.template head<6>();
+  cb.noalias() -= Ja * xb.template tail<NM>();
+  rb.template head<6>().noalias() -= Jy.transpose() * l;
+  rb.template tail<NM>().noalias() -= Ja.transpose() * l;
+}
+}  // namespace detail
+
 /// c_dot = Phi_q v + c_t for the rows evaluated last (c_t: driven joints' explicit time rate).
 template <class SceneT>
 void constraint_rate(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
                      Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot) noexcept {
   if constexpr (SceneT::rheonomic) c_dot = data.c_t;
   else c_dot.setZero();
-  detail::for_each_joint_side(data, [&](auto rc, auto gc, const auto& Jy, const auto& Ja, auto oc, auto nmc) {
-    constexpr int R = decltype(rc)::value, g = decltype(gc)::value, o = decltype(oc)::value, NM = decltype(nmc)::value;
-    c_dot.template segment<R>(g).noalias() += Jy * v.template segment<6>(o);
-    c_dot.template segment<R>(g).noalias() += Ja * v.template segment<NM>(o + 6);
+  detail::for_each_joint_side(data, [&](auto, auto gc, const auto& Jy, const auto& Ja, auto oc, auto) {
+    detail::add_side_rate(Jy, Ja, v.data() + decltype(oc)::value, c_dot.data() + decltype(gc)::value);
   });
 }
 
@@ -44,26 +81,14 @@ template <class SceneT>
 void dynamic_residual(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& x,
                       const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& lambda, Eigen::Ref<VectorX<typename SceneT::Scalar>> r_v,
                       Eigen::Ref<VectorX<typename SceneT::Scalar>> r_c) noexcept {
-  using S = typename SceneT::Scalar;
   static_for<SceneT::num_bodies>([&](auto bc) {
-    constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b);
-    const auto& d = hana::at_c<b>(data.bodies);
-    const Vector6<S> y = x.template segment<6>(o);
-    const VectorN<S, NM> a = x.template segment<NM>(o + 6);
-    r_v.template segment<6>(o) = d.f_y;
-    r_v.template segment<6>(o).noalias() -= d.M_yy * y;
-    r_v.template segment<6>(o).noalias() -= d.M_ya * a;
-    r_v.template segment<NM>(o + 6) = d.f_a - a;  // M_aa = I
-    r_v.template segment<NM>(o + 6).noalias() -= d.M_ya.transpose() * y;
+    constexpr int b = decltype(bc)::value, o = SceneT::v_offset(b);
+    detail::body_residual(hana::at_c<b>(data.bodies), x.data() + o, r_v.data() + o);
   });
   r_c = data.gamma;
-  detail::for_each_joint_side(data, [&](auto rc, auto gc, const auto& Jy, const auto& Ja, auto oc, auto nmc) {
-    constexpr int R = decltype(rc)::value, g = decltype(gc)::value, o = decltype(oc)::value, NM = decltype(nmc)::value;
-    const VectorN<S, R> l = lambda.template segment<R>(g);
-    r_c.template segment<R>(g).noalias() -= Jy * x.template segment<6>(o);
-    r_c.template segment<R>(g).noalias() -= Ja * x.template segment<NM>(o + 6);
-    r_v.template segment<6>(o).noalias() -= Jy.transpose() * l;
-    r_v.template segment<NM>(o + 6).noalias() -= Ja.transpose() * l;
+  detail::for_each_joint_side(data, [&](auto, auto gc, const auto& Jy, const auto& Ja, auto oc, auto) {
+    constexpr int g = decltype(gc)::value, o = decltype(oc)::value;
+    detail::side_residual(Jy, Ja, x.data() + o, lambda.data() + g, r_v.data() + o, r_c.data() + g);
   });
 }
 

@@ -3,6 +3,7 @@
 // computed at compile time from the types, and the topology checked at compile time.
 #include <array>
 #include <boost/hana/tuple.hpp>
+#include <boost/hana/unpack.hpp>
 #include <cstdio>
 #include <tuple>
 #include <type_traits>
@@ -122,26 +123,25 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
 
   Scene(hana::tuple<B...> b, hana::tuple<J...> j, hana::tuple<E...> e)
       : bodies(std::move(b)), joints(std::move(j)), effects(std::move(e)) {
+    // Node counts once (a check per joint that looped over the bodies grew as joints x bodies).
+    const std::array<int, num_bodies> counts =
+        hana::unpack(bodies, [](const auto&... m) { return std::array<int, num_bodies>{m.num_nodes()...}; });
     static_for<num_joints>([&](auto jc) {
       constexpr int jj = decltype(jc)::value;
       const auto& joint = hana::at_c<jj>(joints);
-      check_node<jj>(joint.node_i, side_i[jj]);
-      check_node<jj>(joint.node_j, side_j[jj]);
+      check_node(jj, joint.node_i, side_i[jj], counts);
+      check_node(jj, joint.node_j, side_j[jj], counts);
     });
   }
 
  private:
-  template <int JJ>
-  void check_node(int node, int b) const {
+  static void check_node(int joint, int node, int b, const std::array<int, num_bodies>& counts) {
     if (b < 0) return;
-    int count = -1;
-    static_for<num_bodies>([&](auto bc) {
-      if (decltype(bc)::value == b) count = hana::at_c<decltype(bc)::value>(bodies).num_nodes();
-    });
+    const int count = counts[static_cast<std::size_t>(b)];
     if (node < 0 || node >= count) {
       char message[160];
       std::snprintf(message, sizeof message, "flexcond: joint %d uses attachment node %d of body %d, which has %d nodes",
-                    JJ, node, b, count);
+                    joint, node, b, count);
       setup_error(message);
     }
   }

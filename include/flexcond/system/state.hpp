@@ -54,20 +54,47 @@ State<SceneT> initial_state(const SceneT&) {
   return s;
 }
 
+namespace detail {
+/// One body's q_dot from its q (7 + NM) and v (6 + NM) segments.
+template <int NM, class S>
+void body_position_rate(const S* q, const S* v, S* q_dot) noexcept {
+  const Eigen::Map<const VectorN<S, 7 + NM>> qb(q);
+  const Eigen::Map<const VectorN<S, 6 + NM>> vb(v);
+  Eigen::Map<VectorN<S, 7 + NM>> qd(q_dot);
+  qd.template head<3>() = vb.template head<3>();
+  const Quaternion<S> p(qb[3], qb[4], qb[5], qb[6]);
+  const Quaternion<S> w(S(0), vb[3], vb[4], vb[5]);
+  const Quaternion<S> pd = p * w;
+  qd[3] = S(0.5) * pd.w();
+  qd.template segment<3>(4) = S(0.5) * pd.vec();
+  qd.template tail<NM>() = vb.template tail<NM>();
+}
+
+/// One body's q (7 + NM) <- q (+) delta (6 + NM).
+template <int NM, class S>
+void body_retract(S* q, const S* delta) noexcept {
+  Eigen::Map<VectorN<S, 7 + NM>> qb(q);
+  const Eigen::Map<const VectorN<S, 6 + NM>> db(delta);
+  qb.template head<3>() += db.template head<3>();
+  const Vector3<S> dpi = db.template segment<3>(3);
+  const S angle = dpi.norm();
+  Quaternion<S> dq = Quaternion<S>::Identity();
+  if (angle > S(0)) dq = Quaternion<S>(AngleAxis<S>(angle, dpi / angle));
+  else if (!(angle == S(0))) dq.coeffs().setConstant(angle);  // NaN stays NaN
+  const Quaternion<S> p = (Quaternion<S>(qb[3], qb[4], qb[5], qb[6]) * dq).normalized();
+  qb[3] = p.w();
+  qb.template segment<3>(4) = p.vec();
+  qb.template tail<NM>() += db.template tail<NM>();
+}
+}  // namespace detail
+
 template <class SceneT>
 void position_rate(const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
                    const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
                    Eigen::Ref<VectorX<typename SceneT::Scalar>> q_dot) noexcept {
-  using S = typename SceneT::Scalar;
   static_for<SceneT::num_bodies>([&](auto bc) {
-    constexpr int b = decltype(bc)::value, oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
-    q_dot.template segment<3>(oq) = v.template segment<3>(ov);
-    const Quaternion<S> p(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]);
-    const Quaternion<S> w(S(0), v[ov + 3], v[ov + 4], v[ov + 5]);
-    const Quaternion<S> pd = p * w;
-    q_dot[oq + 3] = S(0.5) * pd.w();
-    q_dot.template segment<3>(oq + 4) = S(0.5) * pd.vec();
-    q_dot.template segment<nm>(oq + 7) = v.template segment<nm>(ov + 6);
+    constexpr int b = decltype(bc)::value, oq = SceneT::q_offset(b);
+    detail::body_position_rate<SceneT::nm[b]>(q.data() + oq, v.data() + SceneT::v_offset(b), q_dot.data() + oq);
   });
 }
 
@@ -76,19 +103,9 @@ void position_rate(const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
 template <class SceneT>
 void retract(Eigen::Ref<VectorX<typename SceneT::Scalar>> q,
              const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& delta) noexcept {
-  using S = typename SceneT::Scalar;
   static_for<SceneT::num_bodies>([&](auto bc) {
-    constexpr int b = decltype(bc)::value, oq = SceneT::q_offset(b), ov = SceneT::v_offset(b), nm = SceneT::nm[b];
-    q.template segment<3>(oq) += delta.template segment<3>(ov);
-    const Vector3<S> dpi = delta.template segment<3>(ov + 3);
-    const S angle = dpi.norm();
-    Quaternion<S> dq = Quaternion<S>::Identity();
-    if (angle > S(0)) dq = Quaternion<S>(AngleAxis<S>(angle, dpi / angle));
-    else if (!(angle == S(0))) dq.coeffs().setConstant(angle);  // NaN stays NaN
-    const Quaternion<S> p = (Quaternion<S>(q[oq + 3], q[oq + 4], q[oq + 5], q[oq + 6]) * dq).normalized();
-    q[oq + 3] = p.w();
-    q.template segment<3>(oq + 4) = p.vec();
-    q.template segment<nm>(oq + 7) += delta.template segment<nm>(ov + 6);
+    constexpr int b = decltype(bc)::value;
+    detail::body_retract<SceneT::nm[b]>(q.data() + SceneT::q_offset(b), delta.data() + SceneT::v_offset(b));
   });
 }
 
