@@ -342,19 +342,23 @@ TEST_CASE("generalized-alpha: substeps that succeed before one fails leave state
     test::check_untouched(before, s);
     t_bad = s.t + 0.9 * h;  // the next step of h / 2 ends before it
   };
+  // The next step of h / 2 of ga from s and of a reference integrator from its state: the states
+  // and the accelerations carried out of the step are bitwise equal.
+  auto same_next_step = [&](GA& ga, system::State<SceneT>& s, GA& reference, system::State<SceneT> reference_state) {
+    system::SceneData<SceneT> reference_data(scene);
+    REQUIRE(ga.step(scene, data, s, h / 2).status == Status::ok);
+    REQUIRE(reference.step(scene, reference_data, reference_state, h / 2).status == Status::ok);
+    CHECK(test::untouched(reference_state, s));
+    CHECK(std::memcmp(ga.accelerations_at_end().data(), reference.accelerations_at_end().data(),
+                      sizeof(double) * SceneT::nv) == 0);
+  };
   // (a) The very first step fails: the next one equals a fresh integrator's first step.
   {
     GA ga(scene);
     system::State<SceneT> s = scenes::chain_initial_state(scene);
     fail_from(ga, s);
-    system::State<SceneT> fresh_state = s;
     GA fresh(scene);
-    system::SceneData<SceneT> fresh_data(scene);
-    REQUIRE(ga.step(scene, data, s, h / 2).status == Status::ok);
-    REQUIRE(fresh.step(scene, fresh_data, fresh_state, h / 2).status == Status::ok);
-    CHECK(test::untouched(fresh_state, s));
-    CHECK(std::memcmp(ga.accelerations_at_end().data(), fresh.accelerations_at_end().data(),
-                      sizeof(double) * SceneT::nv) == 0);
+    same_next_step(ga, s, fresh, s);
   }
   // (b) After ten steps (accelerations carried, extrapolated predictor): the next step after the
   // failure equals that of a copy made before it, i.e. the carried x_dd, a, x_dd_prev and lambda
@@ -366,14 +370,8 @@ TEST_CASE("generalized-alpha: substeps that succeed before one fails leave state
     for (int i = 0; i < 10; ++i) REQUIRE(ga.step(scene, data, s, h).status == Status::ok);
     GA twin = ga;
     const system::State<SceneT> at_failure = s;
-    system::State<SceneT> twin_state = s;
     fail_from(ga, s);
-    system::SceneData<SceneT> twin_data(scene);
-    REQUIRE(ga.step(scene, data, s, h / 2).status == Status::ok);
-    REQUIRE(twin.step(scene, twin_data, twin_state, h / 2).status == Status::ok);
-    CHECK(test::untouched(twin_state, s));
-    CHECK(std::memcmp(ga.accelerations_at_end().data(), twin.accelerations_at_end().data(),
-                      sizeof(double) * SceneT::nv) == 0);
+    same_next_step(ga, s, twin, at_failure);
     // ... which is not the restart a fresh integrator makes from there: the comparison sees the
     // carried state.
     GA fresh(scene);

@@ -248,6 +248,23 @@ TEST_CASE("Dormand-Prince status contract: step_too_small, not_converged, a fail
   }
 }
 
+namespace {
+/// One RK4 and one Dormand-Prince step on a scene whose system is singular: both report
+/// singular_matrix, Dormand-Prince without retrying (a smaller step cannot cure it), and the state
+/// stays bitwise what it was.
+template <class SceneT, class RK, class DP>
+void check_refused_singular(const SceneT& scene, system::SceneData<SceneT>& data, const system::State<SceneT>& s0, RK& rk4,
+                            DP& dp) {
+  system::State<SceneT> s = s0;
+  CHECK(rk4.step(scene, data, s, 1e-4).status == Status::singular_matrix);
+  test::check_untouched(s0, s);
+  const auto rep = dp.step(scene, data, s, 1e-4);
+  CHECK(rep.status == Status::singular_matrix);
+  CHECK(rep.rejected == 0);
+  test::check_untouched(s0, s);
+}
+}  // namespace
+
 TEST_CASE("singular_matrix through the explicit integrators: dependent joints, a mass that is not positive") {
   // (a) A rigid link pinned twice at the same point by the same revolute: the second joint's five
   // rows repeat the first's, the Schur complement is singular at every configuration.
@@ -259,16 +276,9 @@ TEST_CASE("singular_matrix through the explicit integrators: dependent joints, a
   using Twice = std::decay_t<decltype(twice)>;
   {
     system::SceneData<Twice> data(twice);
-    const system::State<Twice> s0 = scenes::chain_initial_state(twice);
-    system::State<Twice> s = s0;
     integrators::RK4<Twice> rk4(twice);
     integrators::DormandPrince45<Twice> dp(twice);
-    CHECK(rk4.step(twice, data, s, 1e-4).status == Status::singular_matrix);
-    test::check_untouched(s0, s);
-    const auto rep = dp.step(twice, data, s, 1e-4);
-    CHECK(rep.status == Status::singular_matrix);
-    CHECK(rep.rejected == 0);  // not retried: a smaller step cannot cure it
-    test::check_untouched(s0, s);
+    check_refused_singular(twice, data, scenes::chain_initial_state(twice), rk4, dp);
   }
   // (b) The three-link chain with link 1's mass made negative (M_rr = -m I): the body's
   // condensation fails; with the mass restored the same integrator objects step as fresh ones.
@@ -279,13 +289,9 @@ TEST_CASE("singular_matrix through the explicit integrators: dependent joints, a
   hana::at_c<1>(bad.bodies).mass = -hana::at_c<1>(bad.bodies).mass;
   system::SceneData<SceneT> data(scene);
   const system::State<SceneT> s0 = scenes::chain_initial_state(scene);
-  system::State<SceneT> s = s0;
   integrators::RK4<SceneT> rk4(scene);
   integrators::DormandPrince45<SceneT> dp(scene);
-  CHECK(rk4.step(bad, data, s, 1e-4).status == Status::singular_matrix);
-  test::check_untouched(s0, s);
-  CHECK(dp.step(bad, data, s, 1e-4).status == Status::singular_matrix);
-  test::check_untouched(s0, s);
+  check_refused_singular(bad, data, s0, rk4, dp);
   check_usable(scene, rk4, integrators::RK4<SceneT>(scene), s0, 1e-4);
   check_usable(scene, dp, integrators::DormandPrince45<SceneT>(scene), s0, 1e-5);
 }

@@ -106,6 +106,13 @@ void check_time_derivatives(const SceneT& scene, unsigned seed) {
   CHECK((fd_gamma - d0.gamma).norm() <= 1e-6 * std::max(1.0, d0.gamma.norm()));
 }
 
+/// A rigid link on a driven revolute at the ground (the Swing schedule), no gravity.
+auto driven_rigid_link() {
+  joints::GroundAnchor<double> pivot;
+  return system::make_scene(hana::make_tuple(scenes::make_link<0>({})),
+                            hana::make_tuple(joints::make_driven<JointKind::revolute, joints::ground, 0>(Swing{}, 0, 0, pivot)),
+                            hana::make_tuple());
+}
 }  // namespace
 
 TEST_CASE("driven joints: c_dot = J v + c_t and gamma equal differences in time along the motion") {
@@ -116,10 +123,7 @@ TEST_CASE("driven joints: c_dot = J v + c_t and gamma equal differences in time 
 }
 
 TEST_CASE("driven revolute: a rigid link follows its schedule, and the drive torque is I theta_dd") {
-  joints::GroundAnchor<double> pivot;
-  const auto scene = system::make_scene(hana::make_tuple(scenes::make_link<0>({})),
-                                        hana::make_tuple(joints::make_driven<JointKind::revolute, joints::ground, 0>(Swing{}, 0, 0, pivot)),
-                                        hana::make_tuple());
+  const auto scene = driven_rigid_link();
   using SceneT = std::decay_t<decltype(scene)>;
   static_assert(SceneT::rheonomic && SceneT::nc == 6);
   // Projection off: with it the schedule would hold to its tolerance whatever c_t and gamma were.
@@ -186,10 +190,7 @@ TEST_CASE("driven joints with projection or Baumgarte on: the schedule is the ta
   // would stop the drive (rate error ~1 rad/s); at the wrong time it would lag theta_d by h theta_d'.
   // With Baumgarte on (projection off), the stabilised acceleration rows must use the full
   // c_dot = J v + c_t: without c_t the 2 alpha c_dot term alone brakes the drive.
-  joints::GroundAnchor<double> pivot;
-  const auto scene = system::make_scene(hana::make_tuple(scenes::make_link<0>({})),
-                                        hana::make_tuple(joints::make_driven<JointKind::revolute, joints::ground, 0>(Swing{}, 0, 0, pivot)),
-                                        hana::make_tuple());
+  const auto scene = driven_rigid_link();
   using SceneT = std::decay_t<decltype(scene)>;
   const stabilization::Baumgarte baumgarte{20.0, 20.0};  // 1/s: the drift's time constant 25 ms
   // Fixed steps of 1 ms (RK4, generalized-alpha) or Dormand-Prince's own, over 1 s; the schedule

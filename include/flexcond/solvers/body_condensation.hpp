@@ -82,12 +82,6 @@ template <class SceneT, int B>
 using AttachedRowsOf =
     typename detail::AttachedRowsOf<SceneT, B, std::make_integer_sequence<int, SceneT::num_attached(B)>>::type;
 
-/// Calls f(k_constant) for every attachment k of a pattern.
-template <class Rows, class F>
-constexpr void for_each_attachment(F&& f) {
-  static_for<Rows::count>([&](auto kc) { f(kc); });
-}
-
 namespace detail {
 /// Direct form: the body's joint rows on its modes.
 template <class S, int R, int NM, int NA, bool Gram>
@@ -255,7 +249,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     // Phi_a_s M_ya_s^T = Ca (N M_ya_s^T), N M_ya_s^T = [N (M_ua S)^T A^T, N (M_wa S)^T].
     mr.Z.template leftCols<3>().noalias() = mr.blocks().gram_u * d.A.transpose();
     mr.Z.template rightCols<3>().noalias() = mr.blocks().modes_t.transpose().lazyProduct(mr.Mw_t);
-    for_each_attachment<Rows>([&](auto mc) {
+    static_for<Rows::count>([&](auto mc) {
       constexpr int m = decltype(mc)::value, L = Rows::offset(m), Rm = Rows::rows[m];
       c.Phi_bar.template middleRows<Rm>(L).noalias() -=
           mr.Ca.template middleRows<Rm>(L).lazyProduct(mr.Z.template middleRows<6>(6 * m));
@@ -268,11 +262,11 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     for (int k = 0; k < R; ++k) detail::forward_substitute<6>(c.condensed_mass_L, c.Y.col(k));
   if constexpr (Gram) {
     // N_bar block (p, q) = Ca_p G_pq Ca_q^T: 6 x 6 node-pair blocks, independent of NM.
-    for_each_attachment<Rows>([&](auto pc) {
+    static_for<Rows::count>([&](auto pc) {
       constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
       const Eigen::Matrix<S, Rp, 6 * NA> CG =
           mr.Ca.template middleRows<Rp>(Lp).lazyProduct(mr.blocks().gram.template block<6, 6 * NA>(6 * p, 0));
-      for_each_attachment<Rows>([&](auto qc) {
+      static_for<Rows::count>([&](auto qc) {
         constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
         if constexpr (q <= p) {
           c.N_bar.template block<Rp, Rq>(Lp, Lq).noalias() =
@@ -329,7 +323,7 @@ void add_modal_rhs(const CondensationBlocks<S, NM, Rows, Gram>& c, Eigen::Matrix
   const auto& mr = c.modal_rows;
   if constexpr (Gram) {
     const Eigen::Matrix<S, 6 * Rows::count, 1> w = mr.blocks().modes_t.transpose().lazyProduct(c.f_a);
-    for_each_attachment<Rows>([&](auto mc) {
+    static_for<Rows::count>([&](auto mc) {
       constexpr int m = decltype(mc)::value, L = Rows::offset(m), Rm = Rows::rows[m];
       out.template segment<Rm>(L).noalias() += mr.Ca.template middleRows<Rm>(L).lazyProduct(w.template segment<6>(6 * m));
     });
@@ -358,7 +352,7 @@ void modal_recovery(const CondensationBlocks<S, NM, Rows, Gram>& c, S* x) noexce
   if constexpr (Gram) {
     // Phi_a_s^T lambda = N^T (Ca^T lambda), Ca^T lambda node block by node block.
     Eigen::Matrix<S, 6 * Rows::count, 1> w;
-    for_each_attachment<Rows>([&](auto mc) {
+    static_for<Rows::count>([&](auto mc) {
       constexpr int m = decltype(mc)::value, L = Rows::offset(m), Rm = Rows::rows[m];
       w.template segment<6>(6 * m).noalias() =
           mr.Ca.template middleRows<Rm>(L).transpose().lazyProduct(c.lambda.template segment<Rm>(L));

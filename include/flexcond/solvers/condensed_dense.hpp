@@ -16,22 +16,21 @@ namespace detail {
 template <class S, int NM, class Rows, bool Gram, std::size_t K>
 void put_condensed_blocks(MatrixX<S>& m, int o, const std::array<int, K>& g, const CondensationBlocks<S, NM, Rows, Gram>& c) noexcept {
   m.template block<6, 6>(o, o) = c.condensed_mass;
-  for_each_attachment<Rows>([&](auto pc) {
+  static_for<Rows::count>([&](auto pc) {
     constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
     const int gp = g[p];
     m.template block<Rp, 6>(gp, o) = c.Phi_bar.template middleRows<Rp>(Lp);
     m.template block<6, Rp>(o, gp) = c.Phi_bar.template middleRows<Rp>(Lp).transpose();
-    for_each_attachment<Rows>([&](auto qc) {
+    static_for<Rows::count>([&](auto qc) {
       constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
       m.template block<Rp, Rq>(gp, g[q]) -= c.N_bar.template block<Rp, Rq>(Lp, Lq);
     });
   });
 }
-/// out[g[k] ...] -= the body's stacked rows of attachment k.
-template <class S, int NM, class Rows, bool Gram, std::size_t K>
-void subtract_rows(VectorX<S>& out, const std::array<int, K>& g, const Eigen::Matrix<S, Rows::total, 1>& rows,
-                   const CondensationBlocks<S, NM, Rows, Gram>&) noexcept {
-  for_each_attachment<Rows>([&](auto mc) {
+/// out[g[k] ...] -= the body's stacked rows of attachment k (pattern Rows).
+template <class Rows, class S, std::size_t K>
+void subtract_rows(VectorX<S>& out, const std::array<int, K>& g, const Eigen::Matrix<S, Rows::total, 1>& rows) noexcept {
+  static_for<Rows::count>([&](auto mc) {
     constexpr int m = decltype(mc)::value;
     out.template segment<Rows::rows[m]>(g[m]) -= rows.template segment<Rows::rows[m]>(Rows::offset(m));
   });
@@ -76,7 +75,7 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
       rhs_.template segment<6>(6 * b) = c.f;
       c.rhs.setZero();
       add_modal_rhs(c, c.rhs);
-      detail::subtract_rows(rhs_, bordered_rows<b>, c.rhs, c);
+      detail::subtract_rows<typename std::decay_t<decltype(c)>::Attachments>(rhs_, bordered_rows<b>, c.rhs);
     });
     solution_.noalias() = lu_.solve(rhs_);
     if (!solution_.allFinite()) return Status::non_finite;
