@@ -42,48 +42,7 @@ class DormandPrince45 {
   Solver& solver() noexcept { return solver_; }
 
   /// One accepted step starting with the trial step h (use the previous report's h_next).
-  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
-    Report rep;
-    if (!state.q.allFinite() || !state.v.allFinite()) {  // no step size can fix the input
-      rep.status = Status::non_finite;
-      return rep;
-    }
-    h = std::min(h, opt_.h_max);
-    for (;;) {
-      if (!(h >= opt_.h_min) || !std::isfinite(h)) {
-        rep.status = Status::step_too_small;
-        return rep;
-      }
-      const Status s = attempt(scene, data, state, h, rep.error_norm);
-      const bool ok = s == Status::ok && rep.error_norm <= Scalar(1);
-      // Standard controller: safety 0.9, growth limited to [0.2, 5]; non-finite trial -> shrink.
-      const Scalar factor = (s == Status::ok && rep.error_norm > Scalar(0))
-                                ? std::clamp(Scalar(0.9) * std::pow(rep.error_norm, Scalar(-0.2)), Scalar(0.2), Scalar(5))
-                                : (s == Status::ok ? Scalar(5) : Scalar(0.2));
-      if (ok) {
-        if (opt_.project) {
-          rep.status = stabilization::project(scene, data, solver_, projection_, q_new_, v_new_, rep.constraint_violation,
-                                              opt_.projection);
-          if (rep.status != Status::ok) return rep;
-        }
-        state.q = q_new_;
-        state.v = v_new_;
-        state.t += h;
-        rep.h_used = h;
-        rep.h_next = std::min(h * factor, opt_.h_max);
-        return rep;
-      }
-      if (s == Status::singular_matrix) {  // a smaller step will not fix a singular system
-        rep.status = s;
-        return rep;
-      }
-      if (++rep.rejected > opt_.max_rejections) {
-        rep.status = s == Status::ok ? Status::not_converged : s;
-        return rep;
-      }
-      h *= factor;
-    }
-  }
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept;
 
  private:
   // Dormand-Prince coefficients (Hairer, Norsett & Wanner, Table II.5.2), in double and rounded
@@ -150,5 +109,52 @@ class DormandPrince45 {
   typename State::VelocityVector kv_[7], v_stage_, v_new_, ev_;
   VectorN<Scalar, SceneT::nc> c_dot_ = VectorN<Scalar, SceneT::nc>::Zero();
 };
+
+// Out of the class body, so not inline: a unit that declares the class extern
+// (FLEXCOND_EXTERN_INTEGRATORS, integrators/instantiate.hpp) compiles none of the step.
+template <class SceneT, class Solver>
+auto DormandPrince45<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& data, State& state,
+                                           Scalar h) noexcept -> Report {
+  Report rep;
+  if (!state.q.allFinite() || !state.v.allFinite()) {  // no step size can fix the input
+    rep.status = Status::non_finite;
+    return rep;
+  }
+  h = std::min(h, opt_.h_max);
+  for (;;) {
+    if (!(h >= opt_.h_min) || !std::isfinite(h)) {
+      rep.status = Status::step_too_small;
+      return rep;
+    }
+    const Status s = attempt(scene, data, state, h, rep.error_norm);
+    const bool ok = s == Status::ok && rep.error_norm <= Scalar(1);
+    // Standard controller: safety 0.9, growth limited to [0.2, 5]; non-finite trial -> shrink.
+    const Scalar factor = (s == Status::ok && rep.error_norm > Scalar(0))
+                              ? std::clamp(Scalar(0.9) * std::pow(rep.error_norm, Scalar(-0.2)), Scalar(0.2), Scalar(5))
+                              : (s == Status::ok ? Scalar(5) : Scalar(0.2));
+    if (ok) {
+      if (opt_.project) {
+        rep.status = stabilization::project(scene, data, solver_, projection_, q_new_, v_new_, rep.constraint_violation,
+                                            opt_.projection);
+        if (rep.status != Status::ok) return rep;
+      }
+      state.q = q_new_;
+      state.v = v_new_;
+      state.t += h;
+      rep.h_used = h;
+      rep.h_next = std::min(h * factor, opt_.h_max);
+      return rep;
+    }
+    if (s == Status::singular_matrix) {  // a smaller step will not fix a singular system
+      rep.status = s;
+      return rep;
+    }
+    if (++rep.rejected > opt_.max_rejections) {
+      rep.status = s == Status::ok ? Status::not_converged : s;
+      return rep;
+    }
+    h *= factor;
+  }
+}
 
 }  // namespace flexcond::integrators

@@ -124,41 +124,7 @@ class GeneralizedAlpha {
 
   /// Advances state by h (in substeps if Newton needs them, Options::max_halvings). `data` is
   /// scratch, as for RK4::step(). On failure state is untouched.
-  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
-    Report rep;
-    if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
-    rep = attempt(scene, data, state, h);
-    // Newton failing to converge, or diverging to non-finite values from a finite state, is what
-    // a smaller step can cure; a singular matrix is not.
-    const auto retry = [](Status st) { return st == Status::not_converged || st == Status::non_finite; };
-    if (!retry(rep.status) || opt_.max_halvings == 0) return rep;
-    save_carried();
-    for (int k = 1; k <= opt_.max_halvings; ++k) {
-      const int n = 1 << k;
-      trial_ = state;
-      Status st = Status::ok;
-      for (int i = 0; i < n && st == Status::ok; ++i) {
-        const Report sub = attempt(scene, data, trial_, h / Scalar(n));
-        st = sub.status;
-        rep.iterations += sub.iterations;
-        rep.evaluations += sub.evaluations;
-        rep.factorizations += sub.factorizations;
-        rep.kinematic_evaluations += sub.kinematic_evaluations;
-        rep.correction = sub.correction;
-        rep.constraint_violation = sub.constraint_violation;
-      }
-      if (st == Status::ok) {
-        state = trial_;
-        rep.status = Status::ok;
-        rep.substeps = n;
-        return rep;
-      }
-      restore_carried();
-      rep.status = st;
-      if (!retry(st)) break;
-    }
-    return rep;
-  }
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept;
 
  private:
   /// One step of h without substeps; step() has checked state and h (substeps start from a state
@@ -313,5 +279,45 @@ class GeneralizedAlpha {
                    dlambda_ = ConstraintVector::Zero(), r_c_ = ConstraintVector::Zero(),
                    c_dot_ = ConstraintVector::Zero(), lambda_prev_ = ConstraintVector::Zero();
 };
+
+// Out of the class body, so not inline: a unit that declares the class extern
+// (FLEXCOND_EXTERN_INTEGRATORS, integrators/instantiate.hpp) compiles none of the step.
+template <class SceneT, class Solver>
+auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& data, State& state,
+                                            Scalar h) noexcept -> Report {
+  Report rep;
+  if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
+  rep = attempt(scene, data, state, h);
+  // Newton failing to converge, or diverging to non-finite values from a finite state, is what
+  // a smaller step can cure; a singular matrix is not.
+  const auto retry = [](Status st) { return st == Status::not_converged || st == Status::non_finite; };
+  if (!retry(rep.status) || opt_.max_halvings == 0) return rep;
+  save_carried();
+  for (int k = 1; k <= opt_.max_halvings; ++k) {
+    const int n = 1 << k;
+    trial_ = state;
+    Status st = Status::ok;
+    for (int i = 0; i < n && st == Status::ok; ++i) {
+      const Report sub = attempt(scene, data, trial_, h / Scalar(n));
+      st = sub.status;
+      rep.iterations += sub.iterations;
+      rep.evaluations += sub.evaluations;
+      rep.factorizations += sub.factorizations;
+      rep.kinematic_evaluations += sub.kinematic_evaluations;
+      rep.correction = sub.correction;
+      rep.constraint_violation = sub.constraint_violation;
+    }
+    if (st == Status::ok) {
+      state = trial_;
+      rep.status = Status::ok;
+      rep.substeps = n;
+      return rep;
+    }
+    restore_carried();
+    rep.status = st;
+    if (!retry(st)) break;
+  }
+  return rep;
+}
 
 }  // namespace flexcond::integrators

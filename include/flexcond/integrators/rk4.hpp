@@ -34,42 +34,7 @@ class RK4 {
   /// Advances state by h. `data` is scratch for the step: afterwards it holds the last stage's
   /// or the projection's quantities, not those of the new state; call system::evaluate() before
   /// reading energies or accelerations of the new state.
-  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
-    Report rep;
-    if (!(h > 0) || !std::isfinite(h)) {
-      rep.status = Status::step_too_small;
-      return rep;
-    }
-    if (opt_.check_stability && h > h_limit_) {
-      rep.status = Status::step_unstable;
-      return rep;
-    }
-    const Scalar c[4] = {Scalar(0), Scalar(0.5), Scalar(0.5), Scalar(1)};
-    for (int s = 0; s < 4; ++s) {
-      q_stage_ = state.q;
-      v_stage_ = state.v;
-      if (s > 0) {
-        q_stage_.noalias() += (c[s] * h) * kq_[s - 1];
-        v_stage_.noalias() += (c[s] * h) * kv_[s - 1];
-        system::normalize_quaternions<SceneT>(q_stage_);
-      }
-      rep.evaluations++;
-      rep.factorizations++;
-      if ((rep.status = rates(scene, data, state.t + c[s] * h, q_stage_, v_stage_, kq_[s], kv_[s])) != Status::ok) return rep;
-    }
-    q_new_ = state.q;
-    v_new_ = state.v;
-    q_new_.noalias() += (h / Scalar(6)) * (kq_[0] + Scalar(2) * kq_[1] + Scalar(2) * kq_[2] + kq_[3]);
-    v_new_.noalias() += (h / Scalar(6)) * (kv_[0] + Scalar(2) * kv_[1] + Scalar(2) * kv_[2] + kv_[3]);
-    system::normalize_quaternions<SceneT>(q_new_);
-    if ((rep.status = finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project, opt_.projection, rep)) !=
-        Status::ok)
-      return rep;
-    state.q = q_new_;
-    state.v = v_new_;
-    state.t += h;
-    return rep;
-  }
+  Report step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept;
 
  private:
   using PositionVector = typename State::PositionVector;
@@ -92,5 +57,46 @@ class RK4 {
   VelocityVector kv_[4], v_stage_, v_new_;
   VectorN<Scalar, SceneT::nc> c_dot_ = VectorN<Scalar, SceneT::nc>::Zero();
 };
+
+// Out of the class body, so not inline: a unit that declares the class extern
+// (FLEXCOND_EXTERN_INTEGRATORS, integrators/instantiate.hpp) compiles none of the step.
+template <class SceneT, class Solver>
+auto RK4<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept
+    -> Report {
+  Report rep;
+  if (!(h > 0) || !std::isfinite(h)) {
+    rep.status = Status::step_too_small;
+    return rep;
+  }
+  if (opt_.check_stability && h > h_limit_) {
+    rep.status = Status::step_unstable;
+    return rep;
+  }
+  const Scalar c[4] = {Scalar(0), Scalar(0.5), Scalar(0.5), Scalar(1)};
+  for (int s = 0; s < 4; ++s) {
+    q_stage_ = state.q;
+    v_stage_ = state.v;
+    if (s > 0) {
+      q_stage_.noalias() += (c[s] * h) * kq_[s - 1];
+      v_stage_.noalias() += (c[s] * h) * kv_[s - 1];
+      system::normalize_quaternions<SceneT>(q_stage_);
+    }
+    rep.evaluations++;
+    rep.factorizations++;
+    if ((rep.status = rates(scene, data, state.t + c[s] * h, q_stage_, v_stage_, kq_[s], kv_[s])) != Status::ok) return rep;
+  }
+  q_new_ = state.q;
+  v_new_ = state.v;
+  q_new_.noalias() += (h / Scalar(6)) * (kq_[0] + Scalar(2) * kq_[1] + Scalar(2) * kq_[2] + kq_[3]);
+  v_new_.noalias() += (h / Scalar(6)) * (kv_[0] + Scalar(2) * kv_[1] + Scalar(2) * kv_[2] + kv_[3]);
+  system::normalize_quaternions<SceneT>(q_new_);
+  if ((rep.status = finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project, opt_.projection, rep)) !=
+      Status::ok)
+    return rep;
+  state.q = q_new_;
+  state.v = v_new_;
+  state.t += h;
+  return rep;
+}
 
 }  // namespace flexcond::integrators

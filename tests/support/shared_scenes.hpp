@@ -1,0 +1,25 @@
+#pragma once
+// The pendulum chains many test programs step. Their integrators (RK4, Dormand-Prince,
+// generalized-alpha with the structured solver) are compiled once for the whole suite, in
+// support/shared_scenes.cpp and, for the single pendulum of the accuracy study, in
+// support/study_single.cpp; every test group includes this header first (tests/CMakeLists.txt),
+// so a group that steps these scenes compiles none of their steps itself.
+#include "flexcond/integrators/instantiate.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+
+namespace flexcond::test {
+/// The scene of scenes::make_pendulum_chain<N, NM>(link) with its default gravity.
+template <int N, int NM>
+using PendulumChain = decltype(scenes::make_pendulum_chain<N, NM>(std::declval<const body::FlexibleBodyModel<NM, double>&>()));
+}  // namespace flexcond::test
+
+// support/shared_scenes.cpp
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<10, 4>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<10, 8>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 0>)
+// support/study_single.cpp
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 1>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 2>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 4>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 8>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 16>)
