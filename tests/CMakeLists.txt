@@ -148,6 +148,19 @@ flexcond_test(test_no_allocation_variants system/test_no_allocation_variants.cpp
 target_compile_definitions(test_no_allocation_variants PRIVATE NDEBUG)
 target_compile_options(test_no_allocation_variants PRIVATE -Wno-mismatched-new-delete)
 
+# The shared steps stay shared: the groups that step the shared scenes compile none of those steps
+# again (nm on the objects; a step made inline again, or an alias that no longer names the tests'
+# scene type, fails here).
+add_test(NAME test_shared_steps
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DSHARED=$<TARGET_OBJECTS:flexcond_shared_scenes>"
+                 "-DUNITS=$<TARGET_OBJECTS:tests_system>|$<TARGET_OBJECTS:tests_effects>|$<TARGET_OBJECTS:tests_integrators>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_steps.cmake)
+add_test(NAME test_shared_steps_study
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DSHARED=$<TARGET_OBJECTS:flexcond_study_single>"
+                 "-DUNITS=$<TARGET_OBJECTS:tests_integrators>|$<TARGET_OBJECTS:tests_integrators_long>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_steps.cmake)
+set_tests_properties(test_shared_steps test_shared_steps_study PROPERTIES LABELS unit)
+
 # Generator of support/pendulum_tip_reference.hpp (run once, by hand; see the header).
 add_executable(make_pendulum_tip_reference EXCLUDE_FROM_ALL tools/make_pendulum_tip_reference.cpp)
 target_link_libraries(make_pendulum_tip_reference PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond
