@@ -115,6 +115,9 @@ flexcond_test_group(tests_integrators TESTS
   test_hard_cases integrators/test_hard_cases.cpp
   test_generalized_alpha integrators/test_generalized_alpha.cpp
   test_template_extremes integrators/test_template_extremes.cpp)
+# Hard case 1 alone runs about 2.5 min, longer than all other tests together on the other core:
+# started first (ctest -j), it ends the run; started in turn, it ran on after everything else.
+set_tests_properties(test_hard_cases PROPERTIES COST 1000)
 flexcond_test_group(tests_integrators_long LABELS long TESTS
   test_hard_cases_implicit integrators/test_hard_cases_implicit.cpp)
 
