@@ -84,7 +84,8 @@ if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES)
   target_link_libraries(flexcond_spin_up_runs PUBLIC flexcond::setup flexcond::kernels flexcond::flexcond PRIVATE flexcond_warnings)
 endif()
 # The accuracy study's single-pendulum runs (flexcond/study/), shared by the study program
-# (bench/accuracy_vs_time.cpp) and the advisor's test.
+# (bench/accuracy_vs_time.cpp) and the test groups (the advisor's runs and the single pendulum's
+# integrator steps, tests/support/shared_scenes.hpp).
 if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_BENCH)
   add_library(flexcond_study_single OBJECT support/study_single.cpp)
   target_link_libraries(flexcond_study_single PUBLIC flexcond::setup flexcond::kernels flexcond::flexcond PRIVATE flexcond_warnings)

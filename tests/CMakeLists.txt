@@ -156,12 +156,12 @@ target_compile_options(test_no_allocation_variants PRIVATE -Wno-mismatched-new-d
 # scene type, fails here).
 add_test(NAME test_shared_steps
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DSHARED=$<TARGET_OBJECTS:flexcond_shared_scenes>"
-                 "-DUNITS=$<TARGET_OBJECTS:tests_system>|$<TARGET_OBJECTS:tests_effects>|$<TARGET_OBJECTS:tests_integrators>"
+                 "-DUNITS=$<TARGET_OBJECTS:tests_system>|$<TARGET_OBJECTS:tests_effects>|$<TARGET_OBJECTS:tests_integrators>|$<TARGET_OBJECTS:tests_integrators_long>|$<TARGET_OBJECTS:tests_float>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_steps.cmake)
 add_test(NAME test_shared_steps_study
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DSHARED=$<TARGET_OBJECTS:flexcond_study_single>"
-                 "-DUNITS=$<TARGET_OBJECTS:tests_integrators>|$<TARGET_OBJECTS:tests_integrators_long>"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_steps.cmake)
+                 "-DUNITS=$<TARGET_OBJECTS:tests_integrators>|$<TARGET_OBJECTS:tests_integrators_long>" -DEVERY_SCENE=OFF
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_shared_steps.cmake)  # the study's unit steps 32 and 120 modes too
 set_tests_properties(test_shared_steps test_shared_steps_study PROPERTIES LABELS unit)
 
 # Generator of support/pendulum_tip_reference.hpp (run once, by hand; see the header).

@@ -1,8 +1,10 @@
 # The shared steps are shared (support/shared_scenes.hpp): every integrator step the shared unit
-# defines is, in each test object UNITS names, at most referred to (nm type U), never compiled again,
-# and each object refers to at least one of them. Fails if an extern declaration stops working (a
-# step made inline again, a scene alias that no longer names the type the tests build).
-#   cmake -DNM=<nm> -DSHARED=<object> "-DUNITS=<object>|<object>..." -P check_shared_steps.cmake
+# defines is, in each test object UNITS names, at most referred to (nm type U), never compiled again;
+# each object refers to at least one of them; and every scene type the shared unit steps is stepped
+# from there by some object. Fails if an extern declaration stops working (a step made inline
+# again) or a scene alias no longer names the type the tests build (nobody refers to that scene).
+#   cmake -DNM=<nm> -DSHARED=<object> "-DUNITS=<object>|<object>..." [-DEVERY_SCENE=OFF] -P check_shared_steps.cmake
+# EVERY_SCENE=OFF for a shared unit that also steps scenes of its own (the study's).
 # Mangled names: [A-Za-z0-9_] only, safe in CMake lists.
 cmake_minimum_required(VERSION 3.25)
 function(step_symbols object out_defined out_undefined)
@@ -29,6 +31,19 @@ endfunction()
 
 string(REPLACE "|" ";" UNITS "${UNITS}")  # '|': a ';' would split the ctest command line
 step_symbols(${SHARED} shared unused)
+# The scene (and solver) of a step: its template arguments, the same mangled text for all three
+# integrators of one scene.
+function(scene_of symbol out)
+  string(REGEX MATCH "(3RK4|15DormandPrince45|16GeneralizedAlpha)(I.*)4step" m "${symbol}")
+  set(${out} "${CMAKE_MATCH_2}" PARENT_SCOPE)
+endfunction()
+set(scenes "")
+foreach(s IN LISTS shared)
+  scene_of(${s} k)
+  list(APPEND scenes "${k}")
+endforeach()
+list(REMOVE_DUPLICATES scenes)
+set(stepped "")
 list(LENGTH shared n_shared)
 if(n_shared EQUAL 0)
   message(FATAL_ERROR "the shared unit ${SHARED} defines no integrator step")
@@ -43,6 +58,8 @@ foreach(unit IN LISTS UNITS)
     endif()
     if(s IN_LIST undefined)
       math(EXPR used "${used} + 1")
+      scene_of(${s} k)
+      list(APPEND stepped "${k}")
     endif()
   endforeach()
   list(LENGTH again n_again)
@@ -54,3 +71,13 @@ foreach(unit IN LISTS UNITS)
   endif()
   message(STATUS "${unit}: refers to ${used} of the ${n_shared} shared steps, compiles none")
 endforeach()
+if(DEFINED EVERY_SCENE AND NOT EVERY_SCENE)
+  return()
+endif()
+list(LENGTH scenes n_scenes)
+foreach(k IN LISTS scenes)
+  if(NOT k IN_LIST stepped)
+    message(FATAL_ERROR "no unit steps the shared scene ${k} (of ${n_scenes}): does its alias still name the tests' type?")
+  endif()
+endforeach()
+message(STATUS "all ${n_scenes} shared scenes are stepped from the shared unit")

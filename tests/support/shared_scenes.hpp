@@ -2,8 +2,8 @@
 // The pendulum chains many test programs step. Their integrators (RK4, Dormand-Prince,
 // generalized-alpha with the structured solver) are compiled once for the whole suite, in
 // support/shared_scenes.cpp and, for the single pendulum of the accuracy study, in
-// support/study_single.cpp; every test group includes this header first (tests/CMakeLists.txt),
-// so a group that steps these scenes compiles none of their steps itself.
+// support/study_single.cpp; every test group not labelled quick includes this header first
+// (tests/CMakeLists.txt), so it compiles none of these scenes' steps itself (test_shared_steps).
 #include "flexcond/integrators/instantiate.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 

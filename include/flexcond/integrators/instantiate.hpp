@@ -1,9 +1,9 @@
 #pragma once
 // Explicit instantiation of the three integrators for one scene type (and solver), for a program
 // that steps the same scene from several translation units. Compiling a step instantiates the
-// whole per-scene tree below it (evaluation, condensation, solver, projection: about 15 s of
-// g++ -O2 for the ten-link chain, per integrator and unit); with these, one unit pays for it and
-// the others compile only the declarations:
+// whole per-scene tree below it (evaluation, condensation, solver, projection: with g++ -O2, about
+// 17 s for the ten-link chain's first integrator in a unit, a few seconds for the other two); with
+// these, one unit pays for it and the others compile only the declarations:
 //
 //   // my_scene.hpp, included by every unit
 //   using MyScene = decltype(make_my_scene(...));
