@@ -6,13 +6,10 @@
 
 namespace flexcond::study {
 RunResult run_single_pendulum(const RunConfig& c) { return detail::run_chain_modes<1>(c); }
-
-template <int NM>
-using SinglePendulum = decltype(scenes::make_pendulum_chain<1, NM>(std::declval<const body::FlexibleBodyModel<NM, double>&>()));
 }  // namespace flexcond::study
 
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::study::SinglePendulum<1>)
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::study::SinglePendulum<2>)
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::study::SinglePendulum<4>)
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::study::SinglePendulum<8>)
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::study::SinglePendulum<16>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<1, 1>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<1, 2>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<1, 4>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<1, 8>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<1, 16>)

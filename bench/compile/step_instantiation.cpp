@@ -19,7 +19,7 @@
 using namespace flexcond;
 
 template <int N, int NM>
-using Chain = decltype(scenes::make_pendulum_chain<N, NM>(std::declval<const body::FlexibleBodyModel<NM, double>&>()));
+using Chain = scenes::PendulumChain<N, NM>;
 using Chain10 = Chain<10, 4>;
 
 #if FC_CASE == 3

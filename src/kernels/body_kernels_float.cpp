@@ -1,4 +1,5 @@
 // The precompiled body kernels in float (core/precompiled_kernels.hpp): body_dynamics and
 // body_kinematics for the listed mode counts.
 #define FLEXCOND_INSTANTIATE_KERNELS 2
+#define FLEXCOND_KERNEL_LAYER FLEXCOND_KERNEL_LAYER_BODY
 #include "flexcond/body/body_dynamics.hpp"

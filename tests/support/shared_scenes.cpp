@@ -2,6 +2,6 @@
 // program (tests/support/shared_scenes.hpp).
 #include "support/shared_scenes.hpp"
 
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::test::PendulumChain<10, 4>)
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::test::PendulumChain<10, 8>)
-FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::test::PendulumChain<1, 0>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<10, 4>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<10, 8>)
+FLEXCOND_INSTANTIATE_INTEGRATORS(flexcond::scenes::PendulumChain<1, 0>)

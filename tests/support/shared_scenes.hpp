@@ -7,19 +7,13 @@
 #include "flexcond/integrators/instantiate.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 
-namespace flexcond::test {
-/// The scene of scenes::make_pendulum_chain<N, NM>(link) with its default gravity.
-template <int N, int NM>
-using PendulumChain = decltype(scenes::make_pendulum_chain<N, NM>(std::declval<const body::FlexibleBodyModel<NM, double>&>()));
-}  // namespace flexcond::test
-
 // support/shared_scenes.cpp
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<10, 4>)
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<10, 8>)
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 0>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<10, 4>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<10, 8>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<1, 0>)
 // support/study_single.cpp
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 1>)
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 2>)
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 4>)
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 8>)
-FLEXCOND_EXTERN_INTEGRATORS(flexcond::test::PendulumChain<1, 16>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<1, 1>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<1, 2>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<1, 4>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<1, 8>)
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::PendulumChain<1, 16>)

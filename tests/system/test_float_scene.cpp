@@ -29,8 +29,8 @@ namespace {
 // twice, a tolerance never met) fails while rounding noise does not.
 constexpr double rk4_bound = 2.5e-6, ga_bound = 4e-6;
 
-using FloatChain = decltype(scenes::make_pendulum_chain<10, 8, float>(scenes::default_link<8>()));
-using DoubleChain = decltype(scenes::make_pendulum_chain<10, 8>(scenes::default_link<8>()));
+using FloatChain = scenes::PendulumChain<10, 8, float>;
+using DoubleChain = scenes::PendulumChain<10, 8>;
 
 static_assert(std::is_same_v<FloatChain::Scalar, float> && std::is_same_v<DoubleChain::Scalar, double>);
 static_assert(std::is_same_v<system::State<FloatChain>::PositionVector::Scalar, float>);

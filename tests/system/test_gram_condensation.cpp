@@ -118,9 +118,9 @@ void check_forms_agree(const SceneT& scene, int trials = 3) {
 }  // namespace
 
 TEST_CASE("Gram form: automatic takes it from gram_min_modes modes on, never on a rigid body") {
-  using Chain8 = decltype(scenes::make_pendulum_chain<2, 8>(body::FlexibleBodyModel<8, double>{}));
-  using Chain32 = decltype(scenes::make_pendulum_chain<2, 32>(body::FlexibleBodyModel<32, double>{}));
-  using Rigid = decltype(scenes::make_pendulum_chain<2, 0>(body::FlexibleBodyModel<0, double>{}));
+  using Chain8 = scenes::PendulumChain<2, 8>;
+  using Chain32 = scenes::PendulumChain<2, 32>;
+  using Rigid = scenes::PendulumChain<2, 0>;
   static_assert(solvers::gram_min_modes > 8 && solvers::gram_min_modes <= 32);
   CHECK_FALSE(solvers::uses_gram<Chain8, 0, CondensationForm::automatic>);
   CHECK(solvers::uses_gram<Chain32, 0, CondensationForm::automatic>);
@@ -158,7 +158,7 @@ TEST_CASE("Gram form: a new scene at the address of an old one gets its own Gram
   scenes::LinkSpec long_spec;
   long_spec.length = 1.5;
   const body::FlexibleBodyModel<16, double> long_link = scenes::make_link<16>(long_spec);
-  using SceneT = decltype(scenes::make_pendulum_chain<3, 16>(short_link));
+  using SceneT = scenes::PendulumChain<3, 16>;
   std::optional<SceneT> slot;
   slot.emplace(scenes::make_pendulum_chain<3, 16>(short_link));
   const SceneT* first_address = &*slot;

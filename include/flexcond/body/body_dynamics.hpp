@@ -174,7 +174,7 @@ S strain_energy(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<D
 template <int N, class S>
 using ConstSegment = Eigen::Map<const Eigen::Matrix<S, N, 1>>;
 
-#if FLEXCOND_KERNELS_DOUBLE || FLEXCOND_KERNELS_FLOAT
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_BODY) || FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_BODY)
 #define FLEXCOND_BODY_KERNELS(NM, S)                                                                                \
   FLEXCOND_KERNEL_LINKAGE template void body_dynamics<InertiaCoupling::full, true, NM, S, ConstSegment<7 + NM, S>, \
                                                       ConstSegment<6 + NM, S>>(                                    \
@@ -183,10 +183,10 @@ using ConstSegment = Eigen::Map<const Eigen::Matrix<S, N, 1>>;
   FLEXCOND_KERNEL_LINKAGE template void body_kinematics<NM, S, ConstSegment<7 + NM, S>, ConstSegment<6 + NM, S>>(  \
       FlexibleBodyData<NM, S>&, const Eigen::MatrixBase<ConstSegment<7 + NM, S>>&,                                 \
       const Eigen::MatrixBase<ConstSegment<6 + NM, S>>&) noexcept;
-#if FLEXCOND_KERNELS_DOUBLE
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_BODY)
 FLEXCOND_FOR_EACH_KERNEL_DOUBLE(FLEXCOND_BODY_KERNELS)
 #endif
-#if FLEXCOND_KERNELS_FLOAT
+#if FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_BODY)
 FLEXCOND_FOR_EACH_KERNEL_FLOAT(FLEXCOND_BODY_KERNELS)
 #endif
 #undef FLEXCOND_BODY_KERNELS

@@ -284,7 +284,7 @@ concept JointType = requires(const J& j) {
   { j.anchor } -> std::convertible_to<GroundAnchor<typename J::Scalar>>;
 };
 
-#if FLEXCOND_KERNELS_DOUBLE || FLEXCOND_KERNELS_FLOAT
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_JOINT) || FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_JOINT)
 // The built-in kinds between the ground and a body and between two bodies of the same mode count.
 #define FLEXCOND_JOINT_KERNELS_OF_KIND(K, NM, S)                                                                     \
   FLEXCOND_KERNEL_LINKAGE template void                                                                              \
@@ -300,10 +300,10 @@ concept JointType = requires(const J& j) {
   FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::revolute, NM, S)  \
   FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::fixed, NM, S)     \
   FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::prismatic, NM, S)
-#if FLEXCOND_KERNELS_DOUBLE
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_JOINT)
 FLEXCOND_FOR_EACH_KERNEL_DOUBLE(FLEXCOND_JOINT_KERNELS)
 #endif
-#if FLEXCOND_KERNELS_FLOAT
+#if FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_JOINT)
 FLEXCOND_FOR_EACH_KERNEL_FLOAT(FLEXCOND_JOINT_KERNELS)
 #endif
 #undef FLEXCOND_JOINT_KERNELS

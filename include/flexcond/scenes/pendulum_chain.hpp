@@ -49,6 +49,11 @@ auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link,
   return make_pendulum_chain<N, NM, S>(link, boost::hana::make_tuple(effects::Gravity{gravity}));
 }
 
+/// The type of make_pendulum_chain<N, NM, S>(link) (gravity only): what a unit names to declare or
+/// share the chain's integrators (integrators/instantiate.hpp) or to hold it as a member.
+template <int N, int NM, class S = double>
+using PendulumChain = decltype(make_pendulum_chain<N, NM, S>(std::declval<const body::FlexibleBodyModel<NM, double>&>()));
+
 /// Released at rest, straight along the direction `angle` (rad, from +x about z; 0 is the seed's
 /// horizontal release, -pi/6 the release 30 deg below the horizontal).
 template <class SceneT>

@@ -14,6 +14,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "flexcond/core/precompiled_kernels.hpp"
 #include "flexcond/solvers/small_cholesky.hpp"
 #include "flexcond/solvers/solver_base.hpp"
 
@@ -364,6 +365,28 @@ void modal_recovery(const CondensationBlocks<S, NM, Rows, Gram>& c, S* x) noexce
   xb.template tail<NM>() = c.scale.cwiseProduct(t);
 }
 
+/// The forward half of a body's substitution in the range-space solve (condensed_structured.hpp):
+/// f_i and S r_a from r = [r_y; r_a] (condense_rhs), g = L_i^-1 f_i and the body's share of Eq. 1's
+/// right-hand side, c.rhs = Y^T g + Phi_a_s S r_a = Phi_bar M_i^-1 f_i + Phi_a_s S r_a.
+template <class S, int NM, class Rows, bool Gram>
+void condensed_rhs(CondensationBlocks<S, NM, Rows, Gram>& c, const S* r) noexcept {
+  condense_rhs(c, r);
+  c.g = c.f;
+  detail::forward_substitute<6>(c.condensed_mass_L, c.g);
+  c.rhs.noalias() = c.Y.transpose().lazyProduct(c.g);
+  add_modal_rhs(c, c.rhs);
+}
+
+/// The backward half given c.lambda: alpha_i = M_i^-1 (f_i - Phi_bar^T lambda_i) = L_i^-T (g - Y lambda_i),
+/// then Eq. 2 into the body's segment x (6 + NM).
+template <class S, int NM, class Rows, bool Gram>
+void recover_body(CondensationBlocks<S, NM, Rows, Gram>& c, S* x) noexcept {
+  c.alpha = c.g;
+  c.alpha.noalias() -= c.Y.lazyProduct(c.lambda);
+  detail::backward_substitute<6>(c.condensed_mass_L, c.alpha);
+  modal_recovery(c, x);
+}
+
 /// Copies body B's share of the multipliers (scene row order) into c.lambda.
 template <int B, class SceneT, class Blocks>
 void gather_multipliers(Blocks& c, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& lambda) noexcept {
@@ -372,5 +395,47 @@ void gather_multipliers(Blocks& c, const Eigen::Ref<const VectorX<typename Scene
     c.lambda.template segment<R>(decltype(lc)::value) = lambda.template segment<R>(SceneT::row_offset(j));
   });
 }
+
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_CONDENSATION) || FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_CONDENSATION)
+// The condensation of one body shape (scalar, modes, attachment pattern R..., form G).
+#define FLEXCOND_CONDENSATION_KERNELS(NM, S, G, ...)                                                                 \
+  FLEXCOND_KERNEL_LINKAGE template Status condense_blocks<S, NM, AttachedRows<__VA_ARGS__>, G>(                      \
+      CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const body::FlexibleBodyData<NM, S>&, const S*,     \
+      const GramSource<S, NM, AttachedRows<__VA_ARGS__>::count>&) noexcept;                                         \
+  FLEXCOND_KERNEL_LINKAGE template void condense_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                           \
+      CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const S*) noexcept;                                 \
+  FLEXCOND_KERNEL_LINKAGE template void add_modal_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                          \
+      const CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&,                                               \
+      Eigen::Matrix<S, AttachedRows<__VA_ARGS__>::total, 1>&) noexcept;                                             \
+  FLEXCOND_KERNEL_LINKAGE template void modal_recovery<S, NM, AttachedRows<__VA_ARGS__>, G>(                         \
+      const CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, S*) noexcept;                                 \
+  FLEXCOND_KERNEL_LINKAGE template void condensed_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                          \
+      CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const S*) noexcept;                                 \
+  FLEXCOND_KERNEL_LINKAGE template void recover_body<S, NM, AttachedRows<__VA_ARGS__>, G>(                           \
+      CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, S*) noexcept;
+#define FLEXCOND_CONDENSATION_DIRECT_DOUBLE(NM, S) \
+  FLEXCOND_FOR_EACH_ATTACHMENT_DOUBLE(FLEXCOND_CONDENSATION_KERNELS, NM, S, false)
+#define FLEXCOND_CONDENSATION_GRAM_DOUBLE(NM, S) FLEXCOND_FOR_EACH_ATTACHMENT_DOUBLE(FLEXCOND_CONDENSATION_KERNELS, NM, S, true)
+#define FLEXCOND_CONDENSATION_DIRECT_FLOAT(NM, S) FLEXCOND_FOR_EACH_ATTACHMENT_FLOAT(FLEXCOND_CONDENSATION_KERNELS, NM, S, false)
+#define FLEXCOND_CONDENSATION_GRAM_FLOAT(NM, S) FLEXCOND_FOR_EACH_ATTACHMENT_FLOAT(FLEXCOND_CONDENSATION_KERNELS, NM, S, true)
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_CONDENSATION)
+#if FLEXCOND_KERNEL_PART != 2
+FLEXCOND_FOR_EACH_KERNEL_DOUBLE_1(FLEXCOND_CONDENSATION_DIRECT_DOUBLE)
+#endif
+#if FLEXCOND_KERNEL_PART != 1
+FLEXCOND_FOR_EACH_KERNEL_DOUBLE_2(FLEXCOND_CONDENSATION_DIRECT_DOUBLE)
+FLEXCOND_FOR_EACH_GRAM_KERNEL_DOUBLE(FLEXCOND_CONDENSATION_GRAM_DOUBLE)
+#endif
+#endif
+#if FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_CONDENSATION)
+FLEXCOND_FOR_EACH_KERNEL_FLOAT(FLEXCOND_CONDENSATION_DIRECT_FLOAT)
+FLEXCOND_FOR_EACH_GRAM_KERNEL_FLOAT(FLEXCOND_CONDENSATION_GRAM_FLOAT)
+#endif
+#undef FLEXCOND_CONDENSATION_GRAM_FLOAT
+#undef FLEXCOND_CONDENSATION_DIRECT_FLOAT
+#undef FLEXCOND_CONDENSATION_GRAM_DOUBLE
+#undef FLEXCOND_CONDENSATION_DIRECT_DOUBLE
+#undef FLEXCOND_CONDENSATION_KERNELS
+#endif
 
 }  // namespace flexcond::solvers

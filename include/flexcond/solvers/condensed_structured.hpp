@@ -46,11 +46,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
-      condense_rhs(c, rhs_v.data() + SceneT::v_offset(b));
-      c.g = c.f;
-      detail::forward_substitute<6>(c.condensed_mass_L, c.g);
-      c.rhs.noalias() = c.Y.transpose().lazyProduct(c.g);
-      add_modal_rhs(c, c.rhs);
+      condensed_rhs(c, rhs_v.data() + SceneT::v_offset(b));
       for_each_attached<SceneT, b>([&](auto jc, auto lc, auto) {
         constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
         lambda.template segment<R>(SceneT::row_offset(j)) += c.rhs.template segment<R>(decltype(lc)::value);
@@ -62,11 +58,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       gather_multipliers<b, SceneT>(c, lambda);
-      // alpha_i = M_i^-1 (f_i - Phi_bar^T lambda_i) = L_i^-T (L_i^-1 f_i - Y lambda_i)
-      c.alpha = c.g;
-      c.alpha.noalias() -= c.Y.lazyProduct(c.lambda);
-      detail::backward_substitute<6>(c.condensed_mass_L, c.alpha);
-      modal_recovery(c, x.data() + SceneT::v_offset(b));
+      recover_body(c, x.data() + SceneT::v_offset(b));  // alpha_i, then Eq. 2
     });
     if (!x.allFinite()) return Status::non_finite;
     return Status::ok;

@@ -115,7 +115,7 @@ RunResult run_chain(const RunConfig& c) {
   spec.method = c.method;
   spec.elements = c.elements;
   const auto link = std::make_unique<const body::FlexibleBodyModel<NM, double>>(scenes::make_link<NM>(spec));
-  using SceneT = decltype(scenes::make_pendulum_chain<N, NM>(*link));
+  using SceneT = scenes::PendulumChain<N, NM>;
   const auto scene = std::make_unique<const SceneT>(scenes::make_pendulum_chain<N, NM>(*link));
 
   RunResult out;

@@ -3,6 +3,7 @@
 // the constraint rate c_dot = Phi_q v and the residual of the constrained equations of motion
 //   r_v = f - M x - Phi_q^T lambda,   r_c = gamma - Phi_q x,
 // which Newton iterations on a frozen factorisation correct.
+#include "flexcond/core/precompiled_kernels.hpp"
 #include "flexcond/system/scene_data.hpp"
 
 namespace flexcond::system {
@@ -91,5 +92,26 @@ void dynamic_residual(const SceneData<SceneT>& data, const Eigen::Ref<const Vect
     detail::side_residual(Jy, Ja, x.data() + o, lambda.data() + g, r_v.data() + o, r_c.data() + g);
   });
 }
+
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_SCENE) || FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_SCENE)
+// Per mode count, and per joint side of R rows.
+#define FLEXCOND_SIDE_KERNELS(NM, S, R)                                                                       \
+  FLEXCOND_KERNEL_LINKAGE template void detail::add_side_rate<R, NM, S>(                                      \
+      const Eigen::Matrix<S, R, 6>&, const Eigen::Matrix<S, R, NM>&, const S*, S*) noexcept;                  \
+  FLEXCOND_KERNEL_LINKAGE template void detail::side_residual<R, NM, S>(                                      \
+      const Eigen::Matrix<S, R, 6>&, const Eigen::Matrix<S, R, NM>&, const S*, const S*, S*, S*) noexcept;
+#define FLEXCOND_RESIDUAL_KERNELS(NM, S)                                                                      \
+  FLEXCOND_KERNEL_LINKAGE template void detail::body_residual<NM, S>(const body::FlexibleBodyData<NM, S>&,    \
+                                                                     const S*, S*) noexcept;                  \
+  FLEXCOND_FOR_EACH_JOINT_ROWS(FLEXCOND_SIDE_KERNELS, NM, S)
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_SCENE)
+FLEXCOND_FOR_EACH_KERNEL_DOUBLE(FLEXCOND_RESIDUAL_KERNELS)
+#endif
+#if FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_SCENE)
+FLEXCOND_FOR_EACH_KERNEL_FLOAT(FLEXCOND_RESIDUAL_KERNELS)
+#endif
+#undef FLEXCOND_RESIDUAL_KERNELS
+#undef FLEXCOND_SIDE_KERNELS
+#endif
 
 }  // namespace flexcond::system

@@ -1,6 +1,7 @@
 #pragma once
 // The scene's state, sized by the scene's type, and the kinematic map q_dot(q, v):
 // r_dot as is, p_dot = 1/2 p (x) (0, omega'), a_dot as is.
+#include "flexcond/core/precompiled_kernels.hpp"
 #include "flexcond/system/scene.hpp"
 
 namespace flexcond::system {
@@ -87,6 +88,19 @@ void body_retract(S* q, const S* delta) noexcept {
   qb.template tail<NM>() += db.template tail<NM>();
 }
 }  // namespace detail
+
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_SCENE) || FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_SCENE)
+#define FLEXCOND_STATE_KERNELS(NM, S)                                                                 \
+  FLEXCOND_KERNEL_LINKAGE template void detail::body_position_rate<NM, S>(const S*, const S*, S*) noexcept; \
+  FLEXCOND_KERNEL_LINKAGE template void detail::body_retract<NM, S>(S*, const S*) noexcept;
+#if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_SCENE)
+FLEXCOND_FOR_EACH_KERNEL_DOUBLE(FLEXCOND_STATE_KERNELS)
+#endif
+#if FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_SCENE)
+FLEXCOND_FOR_EACH_KERNEL_FLOAT(FLEXCOND_STATE_KERNELS)
+#endif
+#undef FLEXCOND_STATE_KERNELS
+#endif
 
 template <class SceneT>
 void position_rate(const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
