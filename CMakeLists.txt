@@ -78,6 +78,22 @@ target_compile_definitions(flexcond_kernels INTERFACE FLEXCOND_PRECOMPILED_KERNE
 if(FLEXCOND_TOP_LEVEL)
   target_link_libraries(flexcond_kernels PRIVATE $<BUILD_INTERFACE:flexcond_warnings>)
 endif()
+# flexcond-reduce: reduce a body once and write it as a body file or a generated header for a
+# run-time-only target (tools/flexcond_reduce.cpp, reduction/body_export.hpp).
+add_executable(flexcond-reduce tools/flexcond_reduce.cpp)
+add_executable(flexcond::reduce ALIAS flexcond-reduce)
+set_target_properties(flexcond-reduce PROPERTIES EXPORT_NAME reduce)
+target_link_libraries(flexcond-reduce PRIVATE flexcond::setup flexcond::flexcond)
+if(FLEXCOND_TOP_LEVEL)
+  target_link_libraries(flexcond-reduce PRIVATE flexcond_warnings)
+endif()
+include(cmake/flexcond_body.cmake)  # flexcond_add_body(): a body reduced at build time, shipped as a header
+# The default link (8 ECB modes) as flexcond-reduce ships it: the run-time-only example (hil_loop)
+# and the tests of the shipped body take it from here.
+if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES)
+  flexcond_add_body(flexcond_default_link_8 NAME default_link_8 ARGS --modes 8)
+endif()
+
 # The spin-up beam's runs at 4, 8, 16 and 32 modes, shared by its example and its test.
 if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES)
   add_library(flexcond_spin_up_runs OBJECT support/spin_up_runs.cpp)
@@ -111,9 +127,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS flexcond flexcond_setup flexcond_kernels EXPORT flexcondTargets FILE_SET HEADERS
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS flexcond-reduce EXPORT flexcondTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT flexcondTargets NAMESPACE flexcond:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)
 configure_package_config_file(cmake/flexcondConfig.cmake.in
   ${PROJECT_BINARY_DIR}/flexcondConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/flexcondConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/flexcondConfig.cmake ${PROJECT_BINARY_DIR}/flexcondConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/flexcond_body.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)

@@ -22,9 +22,11 @@ add_executable(single_pendulum single_pendulum.cpp)
 target_link_libraries(single_pendulum PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
 
 # A control loop at 1 ms frames: sensors, a PD torque input, one step (run-time headers only).
+# The link is the body flexcond-reduce wrote at build time (flexcond_add_body, CMakeLists.txt):
+# no set-up header and no set-up library, as on a target.
 add_executable(hil_loop hil_loop.cpp)
-target_link_libraries(hil_loop PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
-target_compile_definitions(hil_loop PRIVATE FLEXCOND_RUNTIME_ONLY)  # no set-up header, as on a target
+target_link_libraries(hil_loop PRIVATE flexcond_default_link_8 flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_compile_definitions(hil_loop PRIVATE FLEXCOND_RUNTIME_ONLY)
 if(FLEXCOND_BUILD_TESTS)
   # The loop must run its frames (controller stable, every step ok) and report its frame times.
   flexcond_example_test(example_hil_loop MATCH "frame time .*median" COMMAND hil_loop --t-end 2)

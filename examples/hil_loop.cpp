@@ -1,8 +1,9 @@
 // A hardware-in-the-loop style control loop on the ten-link flexible pendulum: every 1 ms frame
 // reads sensors (joint 0 angle and rate, the tip of link 10, the reaction at the pivot), computes
 // a PD torque for joint 0 tracking a reference swing, writes it to the scene's input block, and
-// takes one generalized-alpha step. Only run-time headers are included (the link model comes
-// from the set-up unit), as on an embedded target.
+// takes one generalized-alpha step. Only run-time headers are included and no set-up library is
+// linked, as on an embedded target: the link model is the default link reduced once at build time
+// by flexcond-reduce and compiled in as data (default_link_8.hpp, flexcond_add_body in CMake).
 //
 //   hil_loop [--t-end 5] [--step 1e-3] [--kp 5000] [--kd 100] [--filter 0.02]
 //
@@ -27,9 +28,9 @@
 #include "flexcond/effects/damping.hpp"
 #include "flexcond/effects/loads.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
-#include "flexcond/scenes/default_link.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "flexcond/system/sensors.hpp"
+#include "default_link_8.hpp"  // generated: flexcond-reduce --modes 8
 
 using namespace flexcond;
 
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
   // Scene: gravity (effect 0), an actuator on joint 0, the pivot (effect 1, one input), and 1 %
   // structural damping on every mode (effect 2).
   const auto scene = scenes::make_pendulum_chain<10, 8>(
-      scenes::default_link<8>(), boost::hana::make_tuple(effects::Gravity{}, effects::JointActuator<0>{},
+      flexcond_bodies::default_link_8(), boost::hana::make_tuple(effects::Gravity{}, effects::JointActuator<0>{},
                                                          effects::ModalDamping<>{0.0, 0.0, 0.01}));
   using SceneT = std::decay_t<decltype(scene)>;
   system::SceneData<SceneT> data(scene);

@@ -83,6 +83,11 @@ function(flexcond_test name source)
   set_tests_properties(${name} PROPERTIES LABELS "${FT_LABELS}")
 endfunction()
 
+# The default link as flexcond-reduce ships it (a generated header and a body file, made at build
+# time; CMakeLists.txt), for the tests that check the shipped body against the in-process one and
+# on a run-time-only build.
+get_target_property(FLEXCOND_DEFAULT_LINK_8_FILE flexcond_default_link_8 FLEXCOND_BODY_FILE)
+
 # FE, reduction and body models against analytic beams and the full-order model (set-up wing).
 flexcond_test_group(tests_setup LABELS unit quick TESTS
   test_fem_element fem/test_beam_element.cpp
@@ -94,7 +99,10 @@ flexcond_test_group(tests_setup LABELS unit quick TESTS
   test_section_loads reduction/test_section_loads.cpp        # strain / bending-moment sensor
   test_body_dynamics body/test_body_dynamics.cpp
   test_full_order body/test_full_order.cpp
-  test_dependent_basis integrators/test_dependent_basis.cpp)
+  test_dependent_basis integrators/test_dependent_basis.cpp
+  test_body_file body/test_body_file.cpp)                   # the shipped body (flexcond-reduce)
+target_link_libraries(tests_setup PRIVATE flexcond_default_link_8)
+target_compile_definitions(tests_setup PRIVATE FLEXCOND_DEFAULT_LINK_8_FILE="${FLEXCOND_DEFAULT_LINK_8_FILE}")
 
 # The solvers against each other (dense, sparse, structured). The float scene and the Gram form
 # use scenes of their own (float, 16 and 32 modes): in one group with these they cost more than
@@ -108,7 +116,8 @@ flexcond_test_group(tests_gram TESTS test_gram_condensation system/test_gram_con
 flexcond_test_group(tests_system TESTS
   test_conservation system/test_conservation.cpp
   test_limits system/test_limits.cpp
-  test_redesign_guards system/test_redesign_guards.cpp)
+  test_redesign_guards system/test_redesign_guards.cpp
+  test_assembly system/test_assembly.cpp)                    # a consistent state from a rough pose
 
 # The integrators and the hard cases.
 flexcond_test_group(tests_integrators TESTS
@@ -208,6 +217,17 @@ add_test(NAME test_runtime_wing
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:test_runtime_wing> "-DMATCH=runtime wing: ok"
                  -P ${PROJECT_SOURCE_DIR}/cmake/run_and_match.cmake)  # exit code 0 and the line
 set_tests_properties(test_runtime_wing PROPERTIES LABELS unit)
+
+# A shipped body on a run-time-only build: no set-up header or library, no exceptions, no RTTI.
+add_executable(test_runtime_body runtime/runtime_body_file.cpp)
+target_link_libraries(test_runtime_body PRIVATE flexcond_default_link_8 flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_compile_definitions(test_runtime_body PRIVATE FLEXCOND_RUNTIME_ONLY
+                           FLEXCOND_DEFAULT_LINK_8_FILE="${FLEXCOND_DEFAULT_LINK_8_FILE}")
+target_compile_options(test_runtime_body PRIVATE -fno-exceptions -fno-rtti)
+add_test(NAME test_runtime_body
+         COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:test_runtime_body> "-DMATCH=runtime body file: ok"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/run_and_match.cmake)
+set_tests_properties(test_runtime_body PROPERTIES LABELS unit)
 
 # scripts/test.sh --quick: the groups labelled quick, built alone.
 add_custom_target(flexcond_quick_tests DEPENDS tests_setup tests_joints)

@@ -29,6 +29,25 @@ void put_side_rows(MatrixX<S>& m, int g, int o, const Eigen::Matrix<S, R, 6>& Jy
 }
 }  // namespace detail
 
+/// The augmented matrix [M + diag(shift), Phi_q^T; Phi_q, 0] of the last evaluation into m
+/// ((nv + nc) x (nv + nc), zeroed first); shift: nv entries of the modal shift, or null.
+template <class SceneT>
+void assemble_augmented(const system::SceneData<SceneT>& data, const ShiftVector<SceneT>* shift,
+                        MatrixX<typename SceneT::Scalar>& m) noexcept {
+  constexpr int nv = SceneT::nv;
+  m.setZero();
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value, o = SceneT::v_offset(b);
+    detail::put_body_mass(m, o, system::hana::at_c<b>(data.bodies), shift ? shift->data() + o + 6 : nullptr);
+    for_each_attached<SceneT, b>([&](auto jc, auto, auto is_i) {
+      constexpr int j = decltype(jc)::value;
+      const auto& jb = system::hana::at_c<j>(data.joints);
+      if constexpr (decltype(is_i)::value) detail::put_side_rows(m, nv + SceneT::row_offset(j), o, jb.Jy_i, jb.Ja_i);
+      else detail::put_side_rows(m, nv + SceneT::row_offset(j), o, jb.Jy_j, jb.Ja_j);
+    });
+  });
+}
+
 template <class SceneT>
 class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
  public:
@@ -41,17 +60,7 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
 
   Status factor(const SceneT&, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr) noexcept {
-    matrix_.setZero();
-    static_for<SceneT::num_bodies>([&](auto bc) {
-      constexpr int b = decltype(bc)::value, o = SceneT::v_offset(b);
-      detail::put_body_mass(matrix_, o, system::hana::at_c<b>(data.bodies), shift ? shift->data() + o + 6 : nullptr);
-      for_each_attached<SceneT, b>([&](auto jc, auto, auto is_i) {
-        constexpr int j = decltype(jc)::value;
-        const auto& jb = system::hana::at_c<j>(data.joints);
-        if constexpr (decltype(is_i)::value) detail::put_side_rows(matrix_, nv + SceneT::row_offset(j), o, jb.Jy_i, jb.Ja_i);
-        else detail::put_side_rows(matrix_, nv + SceneT::row_offset(j), o, jb.Jy_j, jb.Ja_j);
-      });
-    });
+    assemble_augmented(data, shift, matrix_);
     lu_.compute(matrix_);
     return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;
   }

@@ -1,0 +1,190 @@
+// Assembly from a rough pose (system/assembly.hpp): the ten-link chain 5 cm and 0.05 rad off in
+// every body, the spatial four-bar and the planar four-bar of revolute joints (redundant rows in
+// 3D) reach their joints to 1e-12, checked by an evaluation of their own; the velocity correction
+// is the mass-orthogonal projection; a fixed pose stays bit for bit; an unreachable pose is
+// refused with the state untouched.
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <random>
+
+#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/system/assembly.hpp"
+#include "support/check_untouched.hpp"
+#include "support/four_bar.hpp"
+
+using namespace flexcond;
+
+namespace {
+/// Every body moved by up to `offset` (m) and turned by up to `angle` (rad) about a random axis;
+/// velocities random O(1) (rigid and modal rates).
+template <class SceneT>
+system::State<SceneT> roughen(const system::State<SceneT>& s0, unsigned seed, double offset, double angle) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  system::State<SceneT> s = s0;
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    for (int i = 0; i < 3; ++i) s.position(b)[i] += offset * u(gen);
+    const Vector3d axis = Vector3d(u(gen), u(gen), u(gen)).normalized();
+    s.set_rotation(b, (s.rotation(b) * Eigen::Quaterniond(Eigen::AngleAxisd(angle * u(gen), axis))).normalized());
+  }
+  for (int i = 0; i < SceneT::nv; ++i) s.v[i] = u(gen);
+  return s;
+}
+
+/// max |c(q)| and max |Phi_q v + c_t| from an evaluation of the test's own.
+template <class SceneT>
+std::pair<double, double> violations(const SceneT& scene, const system::State<SceneT>& s) {
+  system::SceneData<SceneT> data(scene);
+  data.time = s.t;
+  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+  VectorX<double> c_dot(SceneT::nc);
+  system::constraint_rate(data, s.v, c_dot);
+  return {data.value.cwiseAbs().maxCoeff(), c_dot.cwiseAbs().maxCoeff()};
+}
+
+/// The mass matrix at s (the augmented matrix's leading block).
+template <class SceneT>
+MatrixX<double> mass_matrix(const SceneT& scene, const system::State<SceneT>& s) {
+  system::SceneData<SceneT> data(scene);
+  REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+  MatrixX<double> m(SceneT::nv + SceneT::nc, SceneT::nv + SceneT::nc);
+  solvers::assemble_augmented<SceneT>(data, nullptr, m);
+  return m.topLeftCorner(SceneT::nv, SceneT::nv);
+}
+
+/// The RSSR four-bar with its two spherical joints replaced by revolutes: planar, so in 3D three
+/// of its 20 rows depend on the others (rank 17 for 18 rigid coordinates, one degree of freedom).
+template <class Link>
+auto planar_four_bar(const Link& link) {
+  namespace hana = boost::hana;
+  using joints::ground;
+  joints::GroundAnchor<double> far_pivot;
+  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
+  return system::make_scene(hana::make_tuple(link, link, link),
+                            hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Revolute<0, 1>{1, 0, {}},
+                                             joints::Revolute<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
+                            hana::make_tuple(effects::Gravity{}));
+}
+}  // namespace
+
+TEST_CASE("assembly: the ten-link chain 5 cm and 0.05 rad off in every body reaches its joints") {
+  const auto scene = scenes::make_pendulum_chain<10, 4>(scenes::make_link<4>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  const system::State<SceneT> exact = scenes::chain_initial_state(scene, 1.0, -0.5);
+  system::State<SceneT> s = roughen(exact, 1, 0.05, 0.05);
+  const system::State<SceneT> given = s;
+  REQUIRE(violations(scene, s).first > 0.02);  // really rough
+  const system::AssemblyReport rep = system::assemble(scene, s);
+  MESSAGE("ten-link chain: " << rep.iterations << " corrections, |c| " << rep.position_residual << ", |c_dot| "
+                             << rep.velocity_residual << ", moved by up to " << rep.correction << ", rank " << rep.rank);
+  REQUIRE(rep.status == Status::ok);
+  const auto [c, c_dot] = violations(scene, s);
+  CHECK(c <= 1e-12);
+  CHECK(c_dot <= 1e-12);
+  CHECK(rep.position_residual == doctest::Approx(c).epsilon(1e-9));
+  CHECK(rep.rank == SceneT::nc);   // a chain has no dependent rows
+  CHECK(rep.iterations <= 8);      // Gauss-Newton converges quadratically from 5 cm
+  CHECK(rep.correction > 0.01);
+  // The modal coordinates and rates are kept by default.
+  for (int b = 0; b < SceneT::num_bodies; ++b)
+    for (int i = 0; i < 4; ++i) {
+      CHECK(s.q[SceneT::q_offset(b) + 7 + i] == given.q[SceneT::q_offset(b) + 7 + i]);
+      CHECK(s.v[SceneT::v_offset(b) + 6 + i] == given.v[SceneT::v_offset(b) + 6 + i]);
+    }
+  // The velocity correction dv = v_assembled - v_given is the smallest in the mass metric among those
+  // that make v consistent with the modal rates kept, so dv^T M w = 0 for every consistent w that is
+  // zero on the modal rates. w: the difference of two assembled velocities with the same modal rates.
+  system::State<SceneT> third = s;
+  for (int i = 0; i < SceneT::nv; ++i)
+    if (i % (6 + 4) < 6) third.v[i] = std::sin(2.0 + i);
+  REQUIRE(system::assemble(scene, third).status == Status::ok);
+  const VectorX<double> w = third.v - s.v;
+  const VectorX<double> dv = s.v - given.v;
+  const MatrixX<double> M = mass_matrix(scene, s);
+  const double orth = std::abs(dv.dot(M * w)) / (std::sqrt(dv.dot(M * dv)) * std::sqrt(w.dot(M * w)));
+  MESSAGE("|dv^T M w| / (|dv|_M |w|_M) = " << orth);
+  CHECK(orth <= 1e-10);
+}
+
+TEST_CASE("assembly: a fixed pose stays bit for bit; a pose the joints cannot take is refused untouched") {
+  const auto scene = scenes::make_pendulum_chain<10, 4>(scenes::make_link<4>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  const system::State<SceneT> exact = scenes::chain_initial_state(scene, 1.0, -0.5);
+  system::State<SceneT> s = roughen(exact, 2, 0.05, 0.05);
+  // Body 0 back on its pivot, at rest, and kept there (its velocity too): the rest of the chain moves.
+  s.position(0) = exact.position(0);
+  s.set_rotation(0, exact.rotation(0));
+  s.v.segment<6>(0).setZero();
+  const system::State<SceneT> given = s;
+  system::AssemblyOptions opt;
+  system::fix_pose<SceneT>(opt, 0);
+  const system::AssemblyReport fixed = system::assemble(scene, s, opt);
+  MESSAGE("body 0 fixed: " << to_string(fixed.status) << ", " << fixed.iterations << " corrections, |c| "
+                           << fixed.position_residual << ", |c_dot| " << fixed.velocity_residual);
+  REQUIRE(fixed.status == Status::ok);
+  CHECK(std::memcmp(s.q.data(), given.q.data(), sizeof(double) * 7) == 0);
+  CHECK(std::memcmp(s.v.data(), given.v.data(), sizeof(double) * 6) == 0);
+  CHECK(violations(scene, s).first <= 1e-12);
+  // Body 0 fixed 5 cm off its pivot: no motion of the others can close joint 0.
+  system::State<SceneT> off = given;
+  off.position(0).x() += 0.05;
+  const system::State<SceneT> before = off;
+  const system::AssemblyReport rep = system::assemble(scene, off, opt);
+  MESSAGE("unreachable: " << to_string(rep.status) << " after " << rep.iterations << ", |c| " << rep.position_residual);
+  CHECK(rep.status == Status::not_converged);
+  CHECK(rep.position_residual >= 0.04);
+  test::check_untouched(before, off);
+  // Bad input named.
+  system::AssemblyOptions wrong;
+  wrong.fixed.assign(3, true);
+  CHECK_THROWS_WITH_AS(system::assemble(scene, off, wrong), doctest::Contains("one entry per velocity coordinate"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("assembly: the spatial four-bar and the planar four-bar (dependent rows in 3D) from rough poses") {
+  const body::FlexibleBodyModel<4, double> link = scenes::make_link<4>({});
+  {
+    const auto scene = test::rssr_four_bar(link);
+    using SceneT = std::decay_t<decltype(scene)>;
+    system::State<SceneT> s = roughen(test::four_bar_square(scene), 3, 0.05, 0.05);
+    const system::AssemblyReport rep = system::assemble(scene, s);
+    MESSAGE("RSSR four-bar: " << rep.iterations << " corrections, rank " << rep.rank << " of " << SceneT::nc);
+    REQUIRE(rep.status == Status::ok);
+    CHECK(rep.rank == SceneT::nc);
+    const auto [c, c_dot] = violations(scene, s);
+    CHECK(c <= 1e-12);
+    CHECK(c_dot <= 1e-12);
+  }
+  {
+    const auto scene = planar_four_bar(link);
+    using SceneT = std::decay_t<decltype(scene)>;
+    static_assert(SceneT::nc == 20);
+    const system::State<SceneT> rough = roughen(test::four_bar_square(scene), 4, 0.05, 0.05);
+    // The dependent rows are those of the rigid motion: out-of-plane modal rates, kept as given,
+    // leave velocity rows no rigid rate can satisfy (refused, the state untouched) ...
+    system::State<SceneT> s = rough;
+    const system::AssemblyReport kept = system::assemble(scene, s);
+    MESSAGE("planar four-bar, modal rates kept: " << to_string(kept.status) << ", |c_dot| " << kept.velocity_residual);
+    CHECK(kept.status == Status::not_converged);
+    CHECK(kept.velocity_residual > 1e-3);
+    test::check_untouched(rough, s);
+    // ... with the modal rates at rest the rigid rates assemble, and corrected with the rest they do too.
+    for (int b = 0; b < 3; ++b) s.v.segment<4>(SceneT::v_offset(b) + 6).setZero();
+    for (bool adjust : {false, true}) {
+      system::State<SceneT> x = adjust ? rough : s;
+      system::AssemblyOptions opt;
+      opt.adjust_modes = adjust;
+      const system::AssemblyReport rep = system::assemble(scene, x, opt);
+      MESSAGE("planar four-bar, adjust_modes " << adjust << ": " << rep.iterations << " corrections, rank " << rep.rank
+                                               << " of " << SceneT::nc << ", |c| " << rep.position_residual << ", |c_dot| "
+                                               << rep.velocity_residual);
+      REQUIRE(rep.status == Status::ok);
+      CHECK(rep.rank == (adjust ? SceneT::nc : 17));  // the modal columns make every row independent
+      const auto [c, c_dot] = violations(scene, x);
+      CHECK(c <= 1e-12);
+      CHECK(c_dot <= 1e-12);
+    }
+  }
+}
