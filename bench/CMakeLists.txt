@@ -8,5 +8,6 @@ target_link_libraries(bench_step PRIVATE flexcond::setup flexcond::kernels flexc
 
 # The accuracy-versus-time study (no Google Benchmark: whole runs timed with steady_clock).
 add_executable(accuracy_vs_time accuracy_vs_time.cpp ${PROJECT_SOURCE_DIR}/support/study_ten_link.cpp
+               ${PROJECT_SOURCE_DIR}/support/study_ten_link_many.cpp
                $<TARGET_OBJECTS:flexcond_study_single>)
 target_link_libraries(accuracy_vs_time PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings Threads::Threads)

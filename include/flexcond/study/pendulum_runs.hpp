@@ -111,6 +111,8 @@ inline void check_config(const RunConfig& c) {
 template <int N, int NM>
 RunResult run_chain(const RunConfig& c) {
   check_config(c);
+  if (NM == full_modes && (c.integrator != Integrator::generalized_alpha || c.elements != 20))
+    throw std::invalid_argument("flexcond::study: the full model (120 modes) runs with GA on 20 elements only");
   scenes::LinkSpec spec;
   spec.method = c.method;
   spec.elements = c.elements;
@@ -145,24 +147,27 @@ RunResult run_chain(const RunConfig& c) {
   return out;
 }
 
+/// run_chain<N, M> for c.modes == M among Modes; `found` says whether it was one of them (so a
+/// chain's mode counts can be compiled in several units, each taking its share).
+template <int N, int... Modes>
+RunResult run_chain_modes_in(const RunConfig& c, bool& found) {
+  RunResult out;
+  found = ((c.modes == Modes ? (out = run_chain<N, Modes>(c), true) : false) || ...);
+  return out;
+}
+
+[[noreturn]] inline void modes_not_compiled(const RunConfig& c) {
+  throw std::invalid_argument("flexcond::study: " + std::to_string(c.modes) +
+                              " modes are not compiled (1, 2, 4, 8, 16, 32, 120)");
+}
+
 /// Dispatch on the run-time mode count to the compiled ones (study_modes).
 template <int N>
 RunResult run_chain_modes(const RunConfig& c) {
-  switch (c.modes) {
-    case 1: return run_chain<N, 1>(c);
-    case 2: return run_chain<N, 2>(c);
-    case 4: return run_chain<N, 4>(c);
-    case 8: return run_chain<N, 8>(c);
-    case 16: return run_chain<N, 16>(c);
-    case 32: return run_chain<N, 32>(c);
-    case full_modes:
-      if (c.integrator != Integrator::generalized_alpha || c.elements != 20)
-        throw std::invalid_argument("flexcond::study: the full model (120 modes) runs with GA on 20 elements only");
-      return run_chain<N, full_modes>(c);
-    default:
-      throw std::invalid_argument("flexcond::study: " + std::to_string(c.modes) +
-                                  " modes are not compiled (1, 2, 4, 8, 16, 32, 120)");
-  }
+  bool found = false;
+  RunResult out = run_chain_modes_in<N, 1, 2, 4, 8, 16, 32, full_modes>(c, found);
+  if (!found) modes_not_compiled(c);
+  return out;
 }
 
 }  // namespace detail
