@@ -86,7 +86,9 @@ void write_body_header(const std::string& path, const body::ReducedBody& r, cons
       << " attachment nodes (body/body_values.hpp, format " << body::body_format_version
       << "); run-time wing only.\n#include <cstdint>\n\n#include \"flexcond/body/body_values.hpp\"\n\nnamespace " << ns
       << " {\n\nstatic_assert(flexcond::body::body_format_version == " << body::body_format_version
-      << ", \"flexcond: " << name << " was generated for another body format; generate it again\");\n\n"
+      << ", \"flexcond: " << name << " was generated for another body format; generate it again\");\n"
+      << "static_assert(" << nodes << " <= flexcond::body::max_attachment_nodes, \"flexcond: " << name << " has " << nodes
+      << " attachment nodes; define FLEXCOND_MAX_ATTACHMENT_NODES higher\");\n\n"
       << "inline constexpr double " << name << "_values[] = {\n";
   body::for_each_body_field(r, [&](const char* field, const double* p, int n) {
     out << "    // " << field << "\n   ";
