@@ -224,6 +224,7 @@ target_link_libraries(test_runtime_body PRIVATE flexcond_default_link_8 flexcond
 target_compile_definitions(test_runtime_body PRIVATE FLEXCOND_RUNTIME_ONLY
                            FLEXCOND_DEFAULT_LINK_8_FILE="${FLEXCOND_DEFAULT_LINK_8_FILE}")
 target_compile_options(test_runtime_body PRIVATE -fno-exceptions -fno-rtti)
+target_include_directories(test_runtime_body PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME test_runtime_body
          COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:test_runtime_body> "-DMATCH=runtime body file: ok"
                  -P ${PROJECT_SOURCE_DIR}/cmake/run_and_match.cmake)

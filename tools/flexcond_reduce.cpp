@@ -41,12 +41,6 @@ int integer(const std::string& key, const char* text) {
   if (end == text || *end != '\0') usage_error(key + " takes an integer, got '" + text + "'");
   return static_cast<int>(v);
 }
-bool identifier(const std::string& s) {
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':')) return false;
-  return true;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,8 +76,6 @@ int main(int argc, char** argv) {
   }
   if (modes < 0) usage_error("--modes is required (0 for a rigid body)");
   if (header.empty() && file.empty()) usage_error("nothing to write: give --header and/or --file");
-  if (!identifier(name) || name.find(':') != std::string::npos) usage_error("--name must be a C++ identifier, got '" + name + "'");
-  if (!identifier(ns)) usage_error("--namespace must be a C++ namespace name, got '" + ns + "'");
   try {
     spec.material = fem::Material::from_poisson(E, nu, rho);
     spec.section = fem::Section::rectangle(b, h);
@@ -94,8 +86,9 @@ int main(int argc, char** argv) {
                   "damping ratio %g",
                   spec.length, spec.elements, b, h, E, nu, rho, modes, reduction::to_string(spec.method),
                   spec.damping_ratio);
-    if (!file.empty()) reduction::save_body_file(file, body);
+    // The header first: it checks the name and namespace, so a bad one writes nothing.
     if (!header.empty()) reduction::write_body_header(header, body, name, ns, source);
+    if (!file.empty()) reduction::save_body_file(file, body);
     std::printf("flexcond-reduce: %s, %d modes, %zu attachment nodes, checksum %016llx%s%s%s%s\n", name.c_str(), modes,
                 body.nodes.size(), static_cast<unsigned long long>(body::body_checksum(body)),
                 file.empty() ? "" : " -> ", file.c_str(), header.empty() ? "" : " -> ", header.c_str());

@@ -1,6 +1,7 @@
 // Writing a reduced body as a body file or a generated header (reduction/body_export.hpp).
 #include "flexcond/reduction/body_export.hpp"
 
+#include <cctype>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,31 @@ void require_columns(long cols, int nm, const std::string& what) {
   if (cols != nm)
     throw std::invalid_argument("flexcond: reduced body field " + what + " has " + std::to_string(cols) +
                                 " mode columns, the body " + std::to_string(nm));
+}
+
+bool is_identifier(const std::string& s) {
+  static const char* const keywords[] = {"alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch",
+      "char", "class", "const", "constexpr", "continue", "default", "delete", "do", "double", "else", "enum", "explicit",
+      "export", "extern", "false", "float", "for", "friend", "goto", "if", "inline", "int", "long", "namespace", "new",
+      "noexcept", "not", "nullptr", "operator", "or", "private", "protected", "public", "register", "return", "short",
+      "signed", "sizeof", "static", "struct", "switch", "template", "this", "throw", "true", "try", "typedef", "typename",
+      "union", "unsigned", "using", "virtual", "void", "volatile", "while"};
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  for (const char* k : keywords)
+    if (s == k) return false;
+  return true;
+}
+/// a or a::b::c, each part an identifier.
+bool is_namespace(const std::string& s) {
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t sep = s.find("::", start);
+    if (!is_identifier(s.substr(start, sep == std::string::npos ? std::string::npos : sep - start))) return false;
+    if (sep == std::string::npos) return true;
+    start = sep + 2;
+  }
 }
 
 void write_or_throw(const std::string& path, const std::string& text) {
@@ -75,8 +101,13 @@ void save_body_file(const std::string& path, const body::ReducedBody& r) {
 }
 
 void write_body_header(const std::string& path, const body::ReducedBody& r, const std::string& name,
-                       const std::string& ns, const std::string& source) {
+                       const std::string& ns, const std::string& source_text) {
   check_reduced_body(r);
+  if (!is_identifier(name)) throw std::invalid_argument("flexcond: a body header's name must be a C++ identifier, got '" + name + "'");
+  if (!is_namespace(ns)) throw std::invalid_argument("flexcond: a body header's namespace must be a C++ namespace name, got '" + ns + "'");
+  std::string source = source_text;  // one comment line
+  for (char& c : source)
+    if (c == '\n' || c == '\r') c = ' ';
   const int nodes = static_cast<int>(r.nodes.size());
   char checksum[24];
   std::snprintf(checksum, sizeof checksum, "0x%016" PRIx64 "ull", body::body_checksum(r));

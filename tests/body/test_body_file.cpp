@@ -18,6 +18,7 @@
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "default_link_8.hpp"
 #include "support/body_values.hpp"
+#include "support/check_untouched.hpp"
 
 using namespace flexcond;
 
@@ -103,7 +104,30 @@ TEST_CASE("damaged, mismatched and missing body files are refused by name and li
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(cut) + 1, '\n'));
     CHECK_MESSAGE(msg.find("line " + std::to_string(line)) != std::string::npos, msg);
   }
-  refused("version.fcbody", "flexcond-body 2\n" + text.substr(text.find('\n') + 1), "version 2");
+  refused("version.fcbody", "flexcond-body 2\n" + text.substr(text.find('\n') + 1), "version 1, not 2");
+  // A field one value short: its line, and the next field's name where a value belongs.
+  {
+    const std::size_t at = text.find("\nJ0 ");
+    const std::size_t eol = text.find('\n', at + 1);
+    const std::size_t last = text.rfind(' ', eol);
+    const std::string msg = refused("short.fcbody", text.substr(0, last) + text.substr(eol), "expected field 'J0'");
+    CHECK_MESSAGE(msg.find("found max_frequency") != std::string::npos, msg);
+  }
+  refused("long.fcbody", text.substr(0, text.find("\nJ0 ") + 4) + std::string(80, '1') + text.substr(text.find("\nJ0 ") + 4),
+          "longer than 63 characters");
+  refused("trailing.fcbody", text + "end\n", "nothing may follow 'end'");
+  {
+    std::string inf = text;
+    const std::size_t at = inf.find("\nJ0 ") + 4;
+    inf.replace(at, inf.find(' ', at) - at, "inf");
+    refused("inf.fcbody", inf, "expected field 'J0'");
+  }
+  {
+    std::string sum = text;
+    const std::size_t at = sum.find("checksum ") + 9;
+    sum.insert(at, "0x");
+    refused("checksum.fcbody", sum, "expected 'checksum <16 hex digits>'");
+  }
   refused("junk.fcbody", "solid\n", "not a flexcond body file");
   refused("end.fcbody", text.substr(0, text.rfind("end")), "expected 'end'");
   // A file of 4 modes where the type asks for 8.
@@ -117,6 +141,7 @@ TEST_CASE("damaged, mismatched and missing body files are refused by name and li
     const body::BodyFileStatus st = load_into_sentinel<4>(temp_path("missing.fcbody"), untouched);
     CHECK_FALSE(st.ok);
     CHECK(std::string(st.message).find("cannot open") != std::string::npos);
+    CHECK(untouched);
   }
   // The writer refuses what it cannot write exactly.
   body::ReducedBody bad = r;
@@ -126,6 +151,13 @@ TEST_CASE("damaged, mismatched and missing body files are refused by name and li
   bad = r;
   bad.H.pop_back();
   CHECK_THROWS_AS(reduction::save_body_file(temp_path("short.fcbody"), bad), std::invalid_argument);
+  // A generated header must be C++: its name an identifier, its namespace a namespace name.
+  CHECK_THROWS_WITH_AS(reduction::write_body_header(temp_path("x.hpp"), r, "class", "ns", "-"),
+                       doctest::Contains("C++ identifier"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reduction::write_body_header(temp_path("x.hpp"), r, "link", "a::", "-"),
+                       doctest::Contains("namespace name"), std::invalid_argument);
+  CHECK_NOTHROW(reduction::write_body_header(temp_path("x.hpp"), r, "link", "a::b", "two\nlines"));
+  CHECK(read_text(temp_path("x.hpp")).find("\nlines") == std::string::npos);
 }
 
 TEST_CASE("the generated header (flexcond-reduce at build time) is the default link, and so is its run") {
@@ -148,9 +180,7 @@ TEST_CASE("the generated header (flexcond-reduce at build time) is the default l
     for (int i = 0; i < 100; ++i) REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
     return s;
   };
+  // Bit-identical models and the same code: the same state, bit for bit.
   const auto a = run(in_process), b = run(shipped);
-  const double scale = a.q.cwiseAbs().maxCoeff();
-  MESSAGE("max |q_shipped - q_in_process| / max |q| = " << (a.q - b.q).cwiseAbs().maxCoeff() / scale);
-  CHECK((a.q - b.q).cwiseAbs().maxCoeff() <= 1e-15 * scale);
-  CHECK((a.v - b.v).cwiseAbs().maxCoeff() <= 1e-15 * a.v.cwiseAbs().maxCoeff());
+  CHECK(test::untouched(a, b));
 }

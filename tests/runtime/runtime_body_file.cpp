@@ -1,7 +1,7 @@
 // A shipped body on a run-time-only target: this program includes no set-up header
 // (FLEXCOND_RUNTIME_ONLY), is compiled with -fno-exceptions -fno-rtti and links no set-up library
 // (no FE, no Spectra). It takes the default link from the header flexcond-reduce generated at
-// build time and from the body file written beside it, checks that the two agree bit for bit
+// build time and from the body file written beside it, checks that the two agree value for value
 // and with the header's checksum, and steps the ten-link pendulum with both for 0.2 s.
 // (tests/body/test_body_file.cpp checks the same header against the in-process reduction.)
 #include <cstdio>
@@ -11,6 +11,7 @@
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "default_link_8.hpp"
+#include "support/body_values.hpp"
 
 #if defined(__cpp_exceptions) || defined(__GXX_RTTI)
 #error "this unit must be compiled with -fno-exceptions -fno-rtti"
@@ -51,6 +52,10 @@ int main() {
     std::printf("checksums differ: header data %016llx, header constant %016llx, file %016llx\n",
                 static_cast<unsigned long long>(h), static_cast<unsigned long long>(flexcond_bodies::default_link_8_checksum),
                 static_cast<unsigned long long>(body::body_checksum(from_file)));
+    return 1;
+  }
+  if (!test::same_body_values(from_header, from_file)) {
+    std::printf("the header's and the file's values differ\n");
     return 1;
   }
   system::State<Chain> a, b;

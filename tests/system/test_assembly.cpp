@@ -113,10 +113,10 @@ TEST_CASE("assembly: a fixed pose stays bit for bit; a pose the joints cannot ta
   using SceneT = std::decay_t<decltype(scene)>;
   const system::State<SceneT> exact = scenes::chain_initial_state(scene, 1.0, -0.5);
   system::State<SceneT> s = roughen(exact, 2, 0.05, 0.05);
-  // Body 0 back on its pivot, at rest, and kept there (its velocity too): the rest of the chain moves.
+  // Body 0 back on its pivot, turning about it, and kept so (its velocity too): the rest moves.
   s.position(0) = exact.position(0);
   s.set_rotation(0, exact.rotation(0));
-  s.v.segment<6>(0).setZero();
+  s.v.segment<6>(0) << 0.0, 0.0, 0.0, 0.0, 0.0, 0.3;  // turning about its pivot axis (body z = global z)
   const system::State<SceneT> given = s;
   system::AssemblyOptions opt;
   system::fix_pose<SceneT>(opt, 0);

@@ -77,13 +77,21 @@ std::uint64_t body_checksum(const Model& m) noexcept {
   return c.value;
 }
 
+/// A model with NM modes and `nodes` default attachment nodes, for its values to be filled in
+/// field by field (nodes <= max_attachment_nodes).
+template <int NM>
+FlexibleBodyModel<NM, double> model_with_nodes(int nodes) noexcept {
+  FlexibleBodyModel<NM, double> m;
+  for (int k = 0; k < nodes; ++k) m.nodes.push_back({});
+  return m;
+}
+
 /// The model with NM modes and `nodes` attachment nodes from its values in file order (a
 /// generated body header's constexpr array). The caller guarantees the count,
 /// body_value_count(NM, nodes); nodes <= max_attachment_nodes.
 template <int NM>
 FlexibleBodyModel<NM, double> model_from_values(const double* values, int nodes) noexcept {
-  FlexibleBodyModel<NM, double> m;
-  for (int k = 0; k < nodes; ++k) m.nodes.push_back({});
+  FlexibleBodyModel<NM, double> m = model_with_nodes<NM>(nodes);
   const double* v = values;
   for_each_body_field(m, [&](const char*, double* p, int n) {
     std::memcpy(p, v, sizeof(double) * static_cast<std::size_t>(n));

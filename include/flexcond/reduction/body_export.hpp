@@ -26,6 +26,8 @@ void save_body_file(const std::string& path, const body::ReducedBody& r);
 ///   inline constexpr std::uint64_t <name>_checksum;     body_checksum of them
 ///   inline body::FlexibleBodyModel<nm, double> <name>(); the model, built from the values
 /// `source` is a line of text saying what the body was made from (kept in the header's comment).
+/// Throws std::invalid_argument when name is not a C++ identifier or ns not a namespace name
+/// (a or a::b), std::runtime_error when the file cannot be written.
 void write_body_header(const std::string& path, const body::ReducedBody& r, const std::string& name,
                        const std::string& ns, const std::string& source);
 

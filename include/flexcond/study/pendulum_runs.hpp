@@ -157,8 +157,9 @@ RunResult run_chain_modes_in(const RunConfig& c, bool& found) {
 }
 
 [[noreturn]] inline void modes_not_compiled(const RunConfig& c) {
-  throw std::invalid_argument("flexcond::study: " + std::to_string(c.modes) +
-                              " modes are not compiled (1, 2, 4, 8, 16, 32, 120)");
+  std::string compiled;
+  for (int m : study_modes) compiled += (compiled.empty() ? "" : ", ") + std::to_string(m);
+  throw std::invalid_argument("flexcond::study: " + std::to_string(c.modes) + " modes are not compiled (" + compiled + ")");
 }
 
 /// Dispatch on the run-time mode count to the compiled ones (study_modes).

@@ -162,6 +162,10 @@ AssemblyReport assemble(const SceneT& scene, State<SceneT>& state, const Assembl
   // Velocities at the assembled pose (evaluated again: the line search may have left a trial in data).
   if ((rep.status = violation(s, c)) != Status::ok) return rep;
   rep.position_residual = c;
+  if (!(c <= opt.tolerance || c <= opt.attainable)) {  // e.g. a fixed quaternion that is not of unit length
+    rep.status = Status::not_converged;
+    return rep;
+  }
   solvers::assemble_augmented<SceneT>(data, nullptr, augmented);
   constraint_rate(data, s.v, rhs);
   if (!detail::assembly_correction<SceneT>(augmented, free, rhs, delta, rep.rank)) {
