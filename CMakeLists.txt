@@ -53,7 +53,8 @@ endif()
 # only the copy into a fixed-size model (body/reduced_body.hpp) is a template, so no user unit
 # parses an eigen-solver. The run-time wing never includes it.
 file(GLOB FLEXCOND_SETUP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/fem/*.cpp
-     ${PROJECT_SOURCE_DIR}/src/reduction/*.cpp ${PROJECT_SOURCE_DIR}/src/scenes/*.cpp)
+     ${PROJECT_SOURCE_DIR}/src/reduction/*.cpp ${PROJECT_SOURCE_DIR}/src/scenes/*.cpp
+     ${PROJECT_SOURCE_DIR}/src/import/*.cpp)
 add_library(flexcond_setup ${FLEXCOND_SETUP_SOURCES})
 add_library(flexcond::setup ALIAS flexcond_setup)
 set_target_properties(flexcond_setup PROPERTIES EXPORT_NAME setup OUTPUT_NAME flexcond_setup

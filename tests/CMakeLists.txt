@@ -232,3 +232,15 @@ set_tests_properties(test_runtime_body PROPERTIES LABELS unit)
 
 # scripts/test.sh --quick: the groups labelled quick, built alone.
 add_custom_target(flexcond_quick_tests DEPENDS tests_setup tests_joints)
+
+# FE import: CalculiX writes the matrices of a solid link meshed by the test (calculix-ccx), and
+# Matrix Market files round-trip the beam link's.
+find_program(FLEXCOND_CCX ccx)
+if(NOT FLEXCOND_CCX)
+  set(FLEXCOND_CCX ccx)  # the test fails naming it (scripts/test.sh installs calculix-ccx)
+endif()
+flexcond_test_group(tests_import TESTS
+  test_calculix import/test_calculix.cpp
+  test_matrix_market import/test_matrix_market.cpp)
+target_compile_definitions(tests_import PRIVATE FLEXCOND_CCX="${FLEXCOND_CCX}"
+                           FLEXCOND_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/import_work")

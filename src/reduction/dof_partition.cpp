@@ -21,14 +21,25 @@ DofPartition make_partition(int num_nodes, int reference_node, const std::vector
     if (!seen.insert(nb).second)
       throw std::invalid_argument("flexcond: boundary node " + std::to_string(nb) + " is listed twice");
   }
-  DofPartition p;
-  p.num_dofs = 6 * num_nodes;
-  for (int d = 0; d < 6; ++d) p.r.push_back(6 * reference_node + d);
+  std::vector<int> r, b;
+  for (int d = 0; d < 6; ++d) r.push_back(6 * reference_node + d);
   for (int nb : boundary_nodes)
-    for (int d = 0; d < 6; ++d) p.b.push_back(6 * nb + d);
+    for (int d = 0; d < 6; ++d) b.push_back(6 * nb + d);
+  return make_dof_partition(6 * num_nodes, std::move(r), std::move(b));
+}
+
+DofPartition make_dof_partition(int num_dofs, std::vector<int> r, std::vector<int> b) {
+  DofPartition p;
+  p.num_dofs = num_dofs;
+  p.r = std::move(r);
+  p.b = std::move(b);
   std::vector<char> used(p.num_dofs, 0);
-  for (int i : p.r) used[i] = 1;
-  for (int i : p.b) used[i] = 1;
+  for (const std::vector<int>* list : {&p.r, &p.b})
+    for (int i : *list) {
+      if (i < 0 || i >= num_dofs || used[i])
+        throw std::invalid_argument("flexcond: DOF partition: DOF " + std::to_string(i) + " is out of range or repeated");
+      used[i] = 1;
+    }
   for (int i = 0; i < p.num_dofs; ++i)
     if (!used[i]) p.s.push_back(i);
   return p;

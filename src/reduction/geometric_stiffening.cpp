@@ -50,7 +50,11 @@ body::ReducedGeometricStiffness reduced_geometric_stiffness(const fem::BeamMesh&
   body::ReducedGeometricStiffness out;
   out.nm = nm;
   if (nm <= 0) return out;
-  if (mesh.num_dofs() != fe.num_dofs()) setup_error("flexcond: modal_geometric_stiffness: mesh and FE model differ");
+  if (mesh.num_dofs() != fe.num_dofs() || !fe.node_dof_start.empty())
+    setup_error("flexcond: modal_geometric_stiffness: mesh and FE model differ (a beam mesh's model is needed)");
+  for (const AttachmentSpec& a : nodes)
+    if (a.interface_point >= 0 || a.fe_node < 0 || a.fe_node >= fe.num_nodes())
+      setup_error("flexcond: modal_geometric_stiffness: every attachment must be a node of the beam mesh");
   if (basis.num_modes() < nm || basis.Phi.rows() != fe.num_dofs())
     setup_error("flexcond: modal_geometric_stiffness: the basis has too few modes or the wrong DOF count");
   if (nodes.size() > static_cast<std::size_t>(body::max_attachment_nodes))

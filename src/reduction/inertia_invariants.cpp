@@ -28,17 +28,22 @@ body::ReducedBody reduced_body(const fem::FEModel& fe, const ModalBasis& basis, 
                                 "orthonormalise it first (reduction::reduce does)");
 
   // w = Gamma_t u + Gamma_r(a) omega + Phi a_dot with Gamma_r(a) = Gamma_r0 + sum_j a_j Gamma_rj.
+  // A translation-only node (a solid's) carries no rotation rows.
   MatrixXd Gt = MatrixXd::Zero(n, 3), Gr0 = MatrixXd::Zero(n, 3);
   Eigen::VectorXd X0 = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < nn; ++k) {
-    Gt.block<3, 3>(6 * k, 0).setIdentity();
-    Gr0.block<3, 3>(6 * k, 0) = -skew(fe.nodes[k]);
-    Gr0.block<3, 3>(6 * k + 3, 0).setIdentity();
-    X0.segment<3>(6 * k) = fe.nodes[k];
+    const int i = fe.first_dof(k);
+    Gt.block<3, 3>(i, 0).setIdentity();
+    Gr0.block<3, 3>(i, 0) = -skew(fe.nodes[k]);
+    if (fe.has_rotations(k)) Gr0.block<3, 3>(i + 3, 0).setIdentity();
+    X0.segment<3>(i) = fe.nodes[k];
   }
   std::vector<MatrixXd> Grj(nm, MatrixXd::Zero(n, 3));
   for (int j = 0; j < nm; ++j)
-    for (int k = 0; k < nn; ++k) Grj[j].block<3, 3>(6 * k, 0) = -skew(Phi.block<3, 1>(6 * k, j));
+    for (int k = 0; k < nn; ++k) {
+      const int i = fe.first_dof(k);
+      Grj[j].block<3, 3>(i, 0) = -skew(Phi.block<3, 1>(i, j));
+    }
 
   const MatrixXd MGt = fe.M * Gt, MGr0 = fe.M * Gr0, MPhi = fe.M * Phi;
   body::ReducedBody m;
@@ -89,15 +94,29 @@ body::ReducedBody reduced_body(const fem::FEModel& fe, const ModalBasis& basis, 
                                 " attachment nodes, more than FLEXCOND_MAX_ATTACHMENT_NODES (" +
                                 std::to_string(body::max_attachment_nodes) + "); define it higher");
   for (const AttachmentSpec& a : nodes) {
-    if (a.fe_node < 0 || a.fe_node >= nn)
-      throw std::invalid_argument("flexcond: attachment node " + std::to_string(a.fe_node) + " is not an FE node");
+    const bool at_point = a.interface_point >= 0;
+    const std::string what = at_point ? "attachment at interface point " + std::to_string(a.interface_point)
+                                      : "attachment node " + std::to_string(a.fe_node);
+    if (at_point && a.interface_point >= static_cast<int>(basis.points.size()))
+      throw std::invalid_argument("flexcond: " + what + ": the basis has " + std::to_string(basis.points.size()) +
+                                  " interface points");
+    if (!at_point && (a.fe_node < 0 || a.fe_node >= nn))
+      throw std::invalid_argument("flexcond: " + what + " is not an FE node");
     if (!(a.frame.transpose() * a.frame - Matrix3d::Identity()).isZero(1e-9) || !(a.frame.determinant() > 0.0))
-      throw std::invalid_argument("flexcond: attachment frame of node " + std::to_string(a.fe_node) +
-                                  " is not a rotation matrix");
+      throw std::invalid_argument("flexcond: frame of " + what + " is not a rotation matrix");
     body::ReducedBody::Node node;
-    node.s = fe.nodes[a.fe_node];
-    node.Phi = Phi.middleRows(6 * a.fe_node, 3);
-    node.Psi = Phi.middleRows(6 * a.fe_node + 3, 3);
+    if (at_point) {
+      const PointModes& p = basis.points[a.interface_point];
+      node.s = p.position;
+      node.Phi = p.rows.topLeftCorner(3, nm);
+      node.Psi = p.rows.bottomLeftCorner(3, nm);
+    } else {
+      const int i = fe.first_dof(a.fe_node);
+      node.s = fe.nodes[a.fe_node];
+      node.Phi = Phi.middleRows(i, 3);
+      // A translation-only node has no rotation of its own: its frame turns with the body frame.
+      node.Psi = fe.has_rotations(a.fe_node) ? MatrixXd(Phi.middleRows(i + 3, 3)) : MatrixXd::Zero(3, nm);
+    }
     node.frame = a.frame;
     m.nodes.push_back(node);
   }

@@ -17,6 +17,8 @@ body::ReducedSectionLoads reduced_section_loads(const fem::BeamMesh& mesh, const
   if (nodes.size() > static_cast<std::size_t>(body::max_attachment_nodes))
     throw std::invalid_argument("flexcond: modal_section_loads: more attachment nodes than FLEXCOND_MAX_ATTACHMENT_NODES");
   for (const AttachmentSpec& n : nodes) {
+    if (n.interface_point >= 0)
+      throw std::invalid_argument("flexcond: modal_section_loads: section loads are read at beam nodes, not at interface points");
     const fem::BeamElementDef* start = nullptr;
     const fem::BeamElementDef* end = nullptr;
     for (const fem::BeamElementDef& e : mesh.elements) {

@@ -26,9 +26,12 @@ struct DofPartition {
   }
 };
 
-/// The partition of a model with num_nodes nodes; throws std::invalid_argument for an unknown,
-/// repeated or reference boundary node.
+/// The partition of a model with num_nodes nodes of 6 DOFs; throws std::invalid_argument for an
+/// unknown, repeated or reference boundary node.
 DofPartition make_partition(int num_nodes, int reference_node, const std::vector<int>& boundary_nodes);
+
+/// The partition by DOF: r and b as given (disjoint, in range), s the rest ascending.
+DofPartition make_dof_partition(int num_dofs, std::vector<int> r, std::vector<int> b);
 
 /// The blocks of a symmetric matrix in the partition's order [s, b] (reference rows dropped).
 struct PartitionedMatrix {

@@ -12,9 +12,16 @@
 
 namespace flexcond::reduction {
 
+/// A node of the reduced body: an FE node, or an interface point of the basis (interface_point
+/// >= 0, fe_node unused). A translation-only FE node's frame turns with the body frame only.
 struct AttachmentSpec {
-  int fe_node;                                  ///< FE node index
+  int fe_node = -1;                             ///< FE node index
   Matrix3d frame = Matrix3d::Identity();        ///< node frame C_k (columns: axes in the body frame)
+  int interface_point = -1;                     ///< index into ModalBasis::points
+
+  static AttachmentSpec at_point(int point, const Matrix3d& frame = Matrix3d::Identity()) {
+    return {-1, frame, point};
+  }
 };
 
 struct BodyModelOptions {

@@ -1,0 +1,168 @@
+// CalculiX import (declared in flexcond/import/calculix.hpp).
+#include "flexcond/import/calculix.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "line_reader.hpp"
+
+namespace flexcond::import {
+
+namespace {
+using detail::LineReader;
+
+/// Keyword and its parameters (upper case; values as written) of a "*KEYWORD, A=B, C" line.
+struct Keyword {
+  std::string name;
+  std::map<std::string, std::string> params;
+};
+
+Keyword parse_keyword(const std::string& line) {
+  Keyword k;
+  std::size_t start = 1, comma;
+  bool first = true;
+  do {
+    comma = line.find(',', start);
+    std::string item = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    item = b == std::string::npos ? std::string() : item.substr(b, e - b + 1);
+    if (first) {
+      k.name = detail::upper(item);
+      first = false;
+    } else if (!item.empty()) {
+      const auto eq = item.find('=');
+      std::string key = detail::upper(item.substr(0, eq)), value = eq == std::string::npos ? "" : item.substr(eq + 1);
+      while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
+      const auto vb = value.find_first_not_of(" \t");
+      k.params[key] = vb == std::string::npos ? std::string() : value.substr(vb);
+    }
+    start = comma + 1;
+  } while (comma != std::string::npos);
+  return k;
+}
+
+void read_deck(const std::string& path, InpMesh& mesh, int depth) {
+  if (depth > 16) throw std::invalid_argument("flexcond: " + path + ": *INCLUDE nested deeper than 16 files");
+  LineReader r(path);
+  std::string line;
+  enum class Block { none, node, nset, nset_generate } block = Block::none;
+  std::string set;  // the set a *NODE or *NSET block adds to
+  while (r.next(line)) {
+    if (line.rfind("**", 0) == 0 || line.find_first_not_of(" \t") == std::string::npos) continue;
+    if (line[0] == '*') {
+      const Keyword k = parse_keyword(line);
+      block = Block::none;
+      set.clear();
+      if (k.name == "NODE") {
+        block = Block::node;
+        if (k.params.count("NSET")) set = detail::upper(k.params.at("NSET"));
+      } else if (k.name == "NSET") {
+        if (!k.params.count("NSET") || k.params.at("NSET").empty()) r.fail("*NSET needs NSET=<name>");
+        set = detail::upper(k.params.at("NSET"));
+        mesh.node_sets[set];
+        block = k.params.count("GENERATE") ? Block::nset_generate : Block::nset;
+      } else if (k.name == "INCLUDE") {
+        if (!k.params.count("INPUT") || k.params.at("INPUT").empty()) r.fail("*INCLUDE needs INPUT=<file>");
+        std::filesystem::path inc = k.params.at("INPUT");
+        if (inc.is_relative()) inc = std::filesystem::path(path).parent_path() / inc;
+        read_deck(inc.string(), mesh, depth + 1);
+      }
+      continue;
+    }
+    const std::vector<std::string> f = detail::fields(line, true);
+    if (f.empty()) continue;
+    switch (block) {
+      case Block::node: {
+        if (f.size() < 2 || f.size() > 4) r.fail("a *NODE line is 'label, x[, y[, z]]'");
+        const int label = detail::to_int(r, f[0], "node label");
+        if (label <= 0) r.fail("node label " + f[0] + " is not positive");
+        Vector3d x = Vector3d::Zero();
+        for (std::size_t i = 1; i < f.size(); ++i) x[static_cast<int>(i) - 1] = detail::to_double(r, f[i], "coordinate");
+        if (!mesh.nodes.emplace(label, x).second) r.fail("node " + f[0] + " is defined twice");
+        if (!set.empty()) mesh.node_sets[set].push_back(label);
+        break;
+      }
+      case Block::nset:
+        for (const std::string& item : f) {
+          if (std::isdigit(static_cast<unsigned char>(item[0])) || item[0] == '-') {
+            mesh.node_sets[set].push_back(detail::to_int(r, item, "node label"));
+          } else {
+            const auto other = mesh.node_sets.find(detail::upper(item));
+            if (other == mesh.node_sets.end()) r.fail("node set '" + item + "' is not defined before its use");
+            const std::vector<int> copy = other->second;
+            mesh.node_sets[set].insert(mesh.node_sets[set].end(), copy.begin(), copy.end());
+          }
+        }
+        break;
+      case Block::nset_generate: {
+        if (f.size() < 2 || f.size() > 3) r.fail("a *NSET, GENERATE line is 'first, last[, increment]'");
+        const int a = detail::to_int(r, f[0], "first"), b = detail::to_int(r, f[1], "last");
+        const int inc = f.size() == 3 ? detail::to_int(r, f[2], "increment") : 1;
+        if (inc <= 0 || b < a) r.fail("GENERATE needs first <= last and an increment > 0");
+        for (long v = a; v <= b; v += inc) mesh.node_sets[set].push_back(static_cast<int>(v));
+        break;
+      }
+      case Block::none:
+        break;
+    }
+  }
+}
+
+/// A ccx matrix file: "row col value" a line, 1-based, upper triangle; mirrored.
+fem::SparseMatrix read_ccx_matrix(const std::string& path, int n) {
+  LineReader r(path);
+  std::string line;
+  std::vector<Eigen::Triplet<double>> t;
+  while (r.next(line)) {
+    const std::vector<std::string> f = detail::fields(line, false);
+    if (f.empty()) continue;
+    if (f.size() != 3) r.fail("a matrix line is 'row col value', got " + std::to_string(f.size()) + " fields");
+    const int i = detail::to_int(r, f[0], "row"), j = detail::to_int(r, f[1], "column");
+    const double v = detail::to_double(r, f[2], "value");
+    if (i < 1 || j < 1 || i > n || j > n)
+      r.fail("entry (" + f[0] + ", " + f[1] + ") is outside the " + std::to_string(n) + " DOFs of the .dof file");
+    if (i > j) r.fail("entry (" + f[0] + ", " + f[1] + ") is below the diagonal; CalculiX writes the upper triangle");
+    t.emplace_back(i - 1, j - 1, v);
+    if (i != j) t.emplace_back(j - 1, i - 1, v);
+  }
+  fem::SparseMatrix A(n, n);
+  bool repeated = false;
+  A.setFromTriplets(t.begin(), t.end(), [&repeated](double a, double b) {
+    repeated = true;
+    return a + b;
+  });
+  if (repeated) throw std::invalid_argument("flexcond: " + path + ": an entry is given twice");
+  return A;
+}
+}  // namespace
+
+InpMesh read_inp_mesh(const std::string& path) {
+  InpMesh mesh;
+  read_deck(path, mesh, 0);
+  return mesh;
+}
+
+FEPart read_calculix(const std::string& job, const std::string& inp) {
+  const InpMesh mesh = read_inp_mesh(inp.empty() ? job + ".inp" : inp);
+  std::vector<std::pair<int, int>> rows;
+  {
+    LineReader r(job + ".dof");
+    std::string line;
+    while (r.next(line)) {
+      const std::vector<std::string> f = detail::fields(line, false);
+      if (f.empty()) continue;
+      const auto dot = f[0].find('.');
+      if (f.size() != 1 || dot == std::string::npos) r.fail("a .dof line is 'node.dof', got '" + line + "'");
+      const int node = detail::to_int(r, f[0].substr(0, dot), "node");
+      const int dof = detail::to_int(r, f[0].substr(dot + 1), "DOF");
+      if (mesh.nodes.find(node) == mesh.nodes.end()) r.fail("node " + std::to_string(node) + " is not in the input deck");
+      rows.emplace_back(node, dof);
+    }
+    if (rows.empty()) r.fail("no DOFs");
+  }
+  const int n = static_cast<int>(rows.size());
+  const fem::SparseMatrix K = read_ccx_matrix(job + ".sti", n), M = read_ccx_matrix(job + ".mas", n);
+  return make_part(M, K, rows, mesh.nodes, mesh.node_sets, job + ".{sti,mas,dof}");
+}
+
+}  // namespace flexcond::import
