@@ -23,11 +23,16 @@ find_package(Boost 1.74 REQUIRED)  # Hana is header-only
 # set-up library's own sources include it.
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 
-# The run-time wing: header-only (scene, step, solvers, integrators, effects, sensors).
+# The run-time wing: header-only (scene, step, solvers, integrators, effects, sensors, output),
+# flexcond::runtime (flexcond::flexcond is the same target).
 add_library(flexcond INTERFACE)
+add_library(flexcond::runtime ALIAS flexcond)
 add_library(flexcond::flexcond ALIAS flexcond)
+set_target_properties(flexcond PROPERTIES EXPORT_NAME runtime)
 target_compile_features(flexcond INTERFACE cxx_std_20)
 file(GLOB_RECURSE FLEXCOND_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/flexcond/*.hpp)
+# The accuracy study's tools serve this repository's benchmarks and tests: not installed.
+list(FILTER FLEXCOND_HEADERS EXCLUDE REGEX "/flexcond/study/")
 target_sources(flexcond INTERFACE
   FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include FILES ${FLEXCOND_HEADERS})
 target_link_libraries(flexcond INTERFACE Eigen3::Eigen Boost::headers)
@@ -133,6 +138,7 @@ install(EXPORT flexcondTargets NAMESPACE flexcond:: DESTINATION ${CMAKE_INSTALL_
 configure_package_config_file(cmake/flexcondConfig.cmake.in
   ${PROJECT_BINARY_DIR}/flexcondConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/flexcondConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/flexcond)
 install(FILES ${PROJECT_BINARY_DIR}/flexcondConfig.cmake ${PROJECT_BINARY_DIR}/flexcondConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/flexcond_body.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)

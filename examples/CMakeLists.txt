@@ -12,6 +12,13 @@ function(flexcond_example_test name)
   set_tests_properties(${name} PROPERTIES LABELS unit)
 endfunction()
 
+# README.md's program, shown whole (the suite checks the copy: test_doc_excerpts).
+add_executable(quick_start quick_start.cpp)
+target_link_libraries(quick_start PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+if(FLEXCOND_BUILD_TESTS)
+  flexcond_example_test(example_quick_start MATCH "t = 1.000 s: tip of link 10 at" COMMAND quick_start)
+endif()
+
 add_executable(reduction_accuracy reduction_accuracy.cpp)
 target_link_libraries(reduction_accuracy PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
 
@@ -66,4 +73,24 @@ if(FLEXCOND_BUILD_TESTS)
   flexcond_example_test(example_single_pendulum MATCH "max \\|tip deflection\\| = [0-9.]+e-0[2-4] m"
                         COMMAND single_pendulum --modes 4 --t-end 0.2)
   flexcond_example_test(example_reduction_accuracy MATCH "Reference: all [0-9]+ modes" COMMAND reduction_accuracy)
+endif()
+
+# A chain of solid links from CalculiX (scripts/solid_link.sh): the deck writer (set-up wing) and
+# the run (run-time only: the body file and its visual part, the beam link as a generated header).
+add_executable(solid_link_deck solid_link_deck.cpp)
+target_link_libraries(solid_link_deck PRIVATE flexcond::setup flexcond::flexcond flexcond_warnings)
+add_executable(solid_link_pendulum solid_link_pendulum.cpp)
+target_link_libraries(solid_link_pendulum PRIVATE flexcond_default_link_8 flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_compile_definitions(solid_link_pendulum PRIVATE FLEXCOND_RUNTIME_ONLY)
+
+# A spatial arm of a beam, a CalculiX solid and a rigid payload (docs/guide.md walks through it).
+add_executable(spatial_arm spatial_arm.cpp)
+target_link_libraries(spatial_arm PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+if(FLEXCOND_BUILD_TESTS)
+  find_program(FLEXCOND_CCX ccx)
+  # The arm runs 1 s of frames from its rough pose, assembled first, and writes its VTK series.
+  flexcond_example_test(example_spatial_arm MATCH "rough pose: step not_assembled" "assembled: ok"
+                        "shoulder tracking error" "arm.pvd"
+                        COMMAND spatial_arm --t-end 1 --vtk --every 100 --work ${CMAKE_BINARY_DIR}/results/spatial_arm_smoke
+                                --ccx ${FLEXCOND_CCX})
 endif()

@@ -4,7 +4,8 @@
 #   scripts/test.sh --quick    # the tests labelled quick, built alone, for work between edits
 # Further arguments go to ctest (e.g. -R test_reduction).
 source "$(dirname "$0")/common.sh"
-flexcond_install_deps calculix-ccx  # the CalculiX round trip (tests/import)
+# The CalculiX round trip (tests/import) and the VTK read-back (meshio).
+flexcond_install_deps calculix-ccx python3-meshio
 cd "$FLEXCOND_ROOT"
 quick=0
 if [ "${1:-}" = "--quick" ]; then

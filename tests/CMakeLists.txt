@@ -239,8 +239,26 @@ find_program(FLEXCOND_CCX ccx)
 if(NOT FLEXCOND_CCX)
   set(FLEXCOND_CCX ccx)  # the test fails naming it (scripts/test.sh installs calculix-ccx)
 endif()
+# The VTK read-back uses Debian's python3 with meshio (python3-meshio).
 flexcond_test_group(tests_import TESTS
   test_calculix import/test_calculix.cpp
-  test_matrix_market import/test_matrix_market.cpp)
-target_compile_definitions(tests_import PRIVATE FLEXCOND_CCX="${FLEXCOND_CCX}"
+  test_matrix_market import/test_matrix_market.cpp
+  test_vtk_output output/test_vtk_output.cpp)
+target_compile_definitions(tests_import PRIVATE FLEXCOND_CCX="${FLEXCOND_CCX}" FLEXCOND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            FLEXCOND_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/import_work")
+
+# The guide's excerpts are the files they name (scripts/check_doc_excerpts.py), and its
+# flexcond-reduce command lines run as written.
+add_test(NAME test_doc_excerpts
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_doc_excerpts.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_SOURCE_DIR}/docs/guide.md ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME test_reduce_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/reduce_cli.sh $<TARGET_FILE:flexcond-reduce>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reduce_cli)
+set_tests_properties(test_doc_excerpts test_reduce_cli PROPERTIES LABELS "unit;quick")
+
+# An install into a temporary prefix and a consumer built against it (tests/deploy/): config file,
+# exported targets, flexcond-reduce at the consumer's build time, no study headers installed.
+add_test(NAME test_deploy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/run.sh ${CMAKE_BINARY_DIR}
+                                  ${CMAKE_CURRENT_BINARY_DIR}/deploy_work)
+set_tests_properties(test_deploy PROPERTIES LABELS unit COST 500 TIMEOUT 900)

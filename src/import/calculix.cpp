@@ -1,9 +1,11 @@
 // CalculiX import (declared in flexcond/import/calculix.hpp).
 #include "flexcond/import/calculix.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
+#include "flexcond/output/visual_mesh.hpp"
 #include "line_reader.hpp"
 
 namespace flexcond::import {
@@ -45,8 +47,10 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
   if (depth > 16) throw std::invalid_argument("flexcond: " + path + ": *INCLUDE nested deeper than 16 files");
   LineReader r(path);
   std::string line;
-  enum class Block { none, node, nset, nset_generate } block = Block::none;
+  enum class Block { none, node, nset, nset_generate, element } block = Block::none;
   std::string set;  // the set a *NODE or *NSET block adds to
+  std::string type;  // of an *ELEMENT block
+  bool continued = false;  // the last element line ended with a comma
   while (r.next(line)) {
     if (line.rfind("**", 0) == 0 || line.find_first_not_of(" \t") == std::string::npos) continue;
     if (line[0] == '*') {
@@ -61,6 +65,11 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
         set = detail::upper(k.params.at("NSET"));
         mesh.node_sets[set];
         block = k.params.count("GENERATE") ? Block::nset_generate : Block::nset;
+      } else if (k.name == "ELEMENT") {
+        if (!k.params.count("TYPE") || k.params.at("TYPE").empty()) r.fail("*ELEMENT needs TYPE=<type>");
+        type = detail::upper(k.params.at("TYPE"));
+        block = Block::element;
+        continued = false;
       } else if (k.name == "INCLUDE") {
         if (!k.params.count("INPUT") || k.params.at("INPUT").empty()) r.fail("*INCLUDE needs INPUT=<file>");
         std::filesystem::path inc = k.params.at("INPUT");
@@ -102,6 +111,17 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
         for (long v = a; v <= b; v += inc) mesh.node_sets[set].push_back(static_cast<int>(v));
         break;
       }
+      case Block::element: {
+        std::size_t first = 0;
+        if (!continued) {
+          mesh.elements.push_back({detail::to_int(r, f[0], "element label"), type, {}});
+          first = 1;
+        }
+        for (std::size_t i = first; i < f.size(); ++i)
+          mesh.elements.back().nodes.push_back(detail::to_int(r, f[i], "node label"));
+        continued = line.find_last_not_of(" \t") != std::string::npos && line[line.find_last_not_of(" \t")] == ',';
+        break;
+      }
       case Block::none:
         break;
     }
@@ -134,6 +154,51 @@ fem::SparseMatrix read_ccx_matrix(const std::string& path, int n) {
   if (repeated) throw std::invalid_argument("flexcond: " + path + ": an entry is given twice");
   return A;
 }
+/// VTK's cell and node order of a deck element type, or {0, {}} when VTK has no such cell.
+std::pair<output::CellType, std::vector<int>> vtk_cell(const std::string& type) {
+  using output::CellType;
+  auto is = [&](std::initializer_list<const char*> names) {
+    for (const char* n : names)
+      if (type == n) return true;
+    return false;
+  };
+  auto identity = [](int n) {
+    std::vector<int> o(n);
+    for (int i = 0; i < n; ++i) o[i] = i;
+    return o;
+  };
+  if (is({"C3D4", "C3D4H"})) return {CellType::tetra, identity(4)};
+  if (is({"C3D10", "C3D10M", "C3D10H"})) return {CellType::quadratic_tetra, identity(10)};
+  if (is({"C3D8", "C3D8R", "C3D8I", "C3D8H"})) return {CellType::hexahedron, identity(8)};
+  if (is({"C3D20", "C3D20R", "C3D20H", "C3D20RH"})) return {CellType::quadratic_hexahedron, identity(20)};
+  if (is({"S3", "S3R"})) return {CellType::triangle, identity(3)};
+  if (is({"S4", "S4R"})) return {CellType::quad, identity(4)};
+  if (is({"S6"})) return {CellType::quadratic_triangle, identity(6)};
+  if (is({"S8", "S8R"})) return {CellType::quadratic_quad, identity(8)};
+  if (is({"B31", "B31R", "T3D2"})) return {CellType::line, identity(2)};
+  if (is({"B32", "B32R", "T3D3"})) return {CellType::quadratic_edge, {0, 2, 1}};  // ends first, then the middle
+  return {CellType::vertex, {}};
+}
+
+void add_cells(FEPart& part, const std::vector<InpElement>& elements) {
+  for (const InpElement& e : elements) {
+    const auto [cell, order] = vtk_cell(e.type);
+    bool drawable = !order.empty() && order.size() == e.nodes.size();
+    std::vector<int> idx;
+    for (std::size_t i = 0; drawable && i < order.size(); ++i) {
+      const int label = e.nodes[static_cast<std::size_t>(order[i])];
+      const auto it = std::lower_bound(part.labels.begin(), part.labels.end(), label);
+      drawable = it != part.labels.end() && *it == label;
+      if (drawable) idx.push_back(static_cast<int>(it - part.labels.begin()));
+    }
+    if (!drawable) {
+      ++part.undrawn_elements;
+      continue;
+    }
+    part.cell_types.push_back(static_cast<std::uint8_t>(cell));
+    part.cell_nodes.insert(part.cell_nodes.end(), idx.begin(), idx.end());
+  }
+}
 }  // namespace
 
 InpMesh read_inp_mesh(const std::string& path) {
@@ -162,7 +227,9 @@ FEPart read_calculix(const std::string& job, const std::string& inp) {
   }
   const int n = static_cast<int>(rows.size());
   const fem::SparseMatrix K = read_ccx_matrix(job + ".sti", n), M = read_ccx_matrix(job + ".mas", n);
-  return make_part(M, K, rows, mesh.nodes, mesh.node_sets, job + ".{sti,mas,dof}");
+  FEPart part = make_part(M, K, rows, mesh.nodes, mesh.node_sets, job + ".{sti,mas,dof}");
+  add_cells(part, mesh.elements);
+  return part;
 }
 
 }  // namespace flexcond::import

@@ -1,5 +1,6 @@
 // The flexible link of the examples (declared in flexcond/scenes/link_spec.hpp, flexible_link.hpp,
 // link_derived.hpp and default_link.hpp).
+#include <cmath>
 #include "flexcond/scenes/flexible_link.hpp"
 
 #include <algorithm>
@@ -15,10 +16,21 @@ namespace flexcond::scenes {
 
 namespace detail {
 fem::BeamMesh link_mesh(const LinkSpec& spec) {
+  if (!(spec.length > 0.0) || !std::isfinite(spec.length))
+    throw std::invalid_argument("flexcond: a link's length must be positive and finite, got " + std::to_string(spec.length));
   return fem::straight_beam(Vector3d::Zero(), Vector3d(spec.length, 0, 0), spec.elements);
 }
 fem::FEModel link_fe(const LinkSpec& spec) { return fem::assemble(link_mesh(spec), spec.material, spec.section, spec.beam); }
-std::vector<reduction::AttachmentSpec> link_nodes(const LinkSpec& spec) { return {{0}, {spec.elements}}; }
+std::vector<reduction::AttachmentSpec> link_nodes(const LinkSpec& spec) {
+  std::vector<reduction::AttachmentSpec> nodes = {{0}, {spec.elements}};
+  for (double x : spec.sensors) {
+    if (!(x >= 0.0 && x <= spec.length))
+      throw std::invalid_argument("flexcond: a link's sensor at " + std::to_string(x) + " m is not on the link (0 .. " +
+                                  std::to_string(spec.length) + " m)");
+    nodes.push_back({static_cast<int>(std::lround(x / spec.length * spec.elements))});
+  }
+  return nodes;
+}
 
 reduction::ModalBasis link_basis(const LinkSpec& spec, const fem::FEModel& fe, int nm) {
   if (nm < 0) throw std::invalid_argument("flexcond: a link's mode count must be >= 0, got " + std::to_string(nm));

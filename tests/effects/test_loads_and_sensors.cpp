@@ -58,15 +58,21 @@ TEST_CASE("JointActuator: a torque on the first joint of a resting rigid two-lin
   // Absolute link angles, both links along x at rest, no gravity: the double pendulum's mass
   // matrix [[I + m L^2, m L L/2], [m L L/2, I]] times the angular accelerations = [tau, 0].
   const double tau = 2.5;
-  const auto scene = scenes::make_pendulum_chain<2, 0>(scenes::make_link<0>({}),
-                                                       hana::make_tuple(effects::JointActuator<0>{}));
+  const auto scene = scenes::make_pendulum_chain<2, 0>(
+      scenes::make_link<0>({}), hana::make_tuple(effects::Gravity{Vector3d::Zero()}, effects::JointActuator<0>{}));
   using SceneT = std::decay_t<decltype(scene)>;
-  static_assert(SceneT::num_inputs == 1);
+  static_assert(SceneT::num_inputs == 1 && SceneT::num_effects == 2);
+  // Without a Gravity of its own, the chain keeps gravity (appended after the effects given).
+  using WithGravity = decltype(scenes::make_pendulum_chain<2, 0>(scenes::make_link<0>({}),
+                                                                 hana::make_tuple(effects::JointActuator<0>{})));
+  static_assert(WithGravity::num_effects == 2 && WithGravity::effect_index<effects::Gravity>() == 1 &&
+                WithGravity::effect_index<effects::JointActuator<0>>() == 0);
   Eigen::Matrix2d M;
   M << I_end + mass * L * L, mass * L * L / 2, mass * L * L / 2, I_end;
   const Eigen::Vector2d expected = M.lu().solve(Eigen::Vector2d(tau, 0.0));
   system::SceneData<SceneT> data(scene);
-  data.input<0>()[0] = tau;
+  data.input_of<effects::JointActuator<0>>()[0] = tau;  // by type: the same block as input<1>()
+  CHECK(data.inputs[0] == tau);
   const system::State<SceneT> s = scenes::chain_initial_state(scene);
   const auto check = [&](auto solver) {
     solve_at(scene, data, solver, s);
@@ -78,7 +84,7 @@ TEST_CASE("JointActuator: a torque on the first joint of a resting rigid two-lin
   check(solvers::CondensedDense<SceneT>(scene));
   check(solvers::Conventional<SceneT>(scene));
   // Input off: nothing moves.
-  data.input<0>()[0] = 0.0;
+  data.input<1>()[0] = 0.0;
   solvers::CondensedStructured<SceneT> solver(scene);
   solve_at(scene, data, solver, s);
   CHECK(data.v_dot.norm() == 0.0);

@@ -132,7 +132,8 @@ TEST_CASE("ECB with interface points at the end faces: the clamped link's freque
   const reduction::ModalBasis ecb = reduction::reduce(part.fe, points, spec);
   REQUIRE(ecb.num_modes() == 14);
   for (int i = 0; i < 4; ++i) {
-    INFO("mode " << i + 1 << ": flexcond " << ecb.omega()[i] << " rad/s, ccx " << c.omega_rigid_tip[i]);
+    MESSAGE("mode " << i + 1 << ": flexcond " << ecb.omega()[i] << " rad/s, ccx " << c.omega_rigid_tip[i]
+                    << ", relative difference " << rel(ecb.omega()[i], c.omega_rigid_tip[i]));
     CHECK(rel(ecb.omega()[i], c.omega_rigid_tip[i]) <= 1e-4);
   }
   // The points sit at the face centres and carry the modes' motion of their faces.

@@ -10,6 +10,7 @@
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/system/assembly.hpp"
 #include "flexcond/system/energy.hpp"
 #include "support/check_untouched.hpp"
 #include "support/energy.hpp"
@@ -174,6 +175,8 @@ system::State<SceneT> vibrating(const SceneT& scene) {
   system::State<SceneT> s = scenes::chain_initial_state(scene);
   for (int b = 0; b < SceneT::num_bodies; ++b)
     for (int j = 0; j < SceneT::nm[b]; ++j) s.v[SceneT::v_offset(b) + 6 + j] = 0.1;
+  // The bodies' rigid rates take up what the modal rates do at the joints (the modal rates stay).
+  REQUIRE(system::assemble(scene, s).status == Status::ok);
   return s;
 }
 
@@ -236,10 +239,19 @@ TEST_CASE("Dormand-Prince status contract: step_too_small, not_converged, a fail
     typename DP::Options opt;
     opt.project = true;
     opt.projection.max_iterations = 1;
-    DP dp(scene, opt);
     system::State<SceneT> off = released;
     off.position(2).y() += 0.1;
     system::State<SceneT> s = off;
+    {
+      // By default the step refuses a state that far off its joints, untouched, naming the gap.
+      DP checked(scene, opt);
+      const typename DP::Report refused = checked.step(scene, data, s, 1e-5);
+      CHECK(refused.status == Status::not_assembled);
+      CHECK(refused.constraint_violation == doctest::Approx(0.1).epsilon(1e-6));
+      test::check_untouched(off, s);
+    }
+    opt.assembly.enabled = false;  // what the projection does with it
+    DP dp(scene, opt);
     const typename DP::Report rep = dp.step(scene, data, s, 1e-5);
     CHECK(rep.status == Status::not_converged);
     test::check_untouched(off, s);

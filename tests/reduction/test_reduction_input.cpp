@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "flexcond/reduction/modal_basis.hpp"
+#include "flexcond/scenes/link_spec.hpp"
 #include "support/steel_link.hpp"
 
 using namespace flexcond;
@@ -108,4 +109,24 @@ TEST_CASE("matrix errors: non-square, non-symmetric, indefinite, NaN") {
     fe.nodes[2].y() = std::numeric_limits<double>::quiet_NaN();
     CHECK_THROWS_WITH_AS(reduce(fe, spec_for({4})), doctest::Contains("node coordinates"), std::invalid_argument);
   }
+}
+
+TEST_CASE("a beam link: sensor points become attachment nodes; a length that is not positive is refused") {
+  scenes::LinkSpec spec;
+  spec.sensors = {0.5, 0.26};
+  const body::ReducedBody r = scenes::reduce_link(spec, 4);
+  REQUIRE(r.nodes.size() == 4);
+  CHECK(r.nodes[2].s.isApprox(Vector3d(0.5, 0, 0), 1e-15));
+  CHECK(r.nodes[3].s.isApprox(Vector3d(0.25, 0, 0), 1e-15));  // the nearest of the 21 FE nodes
+  CHECK(r.nodes[2].Phi.norm() > 0.0);                          // mid-span moves with the modes
+  // The root and tip stay nodes 0 and 1: the body is the same otherwise.
+  const body::ReducedBody plain = scenes::reduce_link(scenes::LinkSpec{}, 4);
+  CHECK(r.mass == plain.mass);
+  CHECK((r.nodes[1].Phi - plain.nodes[1].Phi).norm() == 0.0);
+  spec.sensors = {1.5};
+  CHECK_THROWS_WITH_AS(scenes::reduce_link(spec, 4), doctest::Contains("is not on the link"), std::invalid_argument);
+  scenes::LinkSpec negative;
+  negative.length = -0.8;
+  CHECK_THROWS_WITH_AS(scenes::reduce_link(negative, 4), doctest::Contains("length must be positive"),
+                       std::invalid_argument);
 }

@@ -20,6 +20,7 @@
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/system/assembly.hpp"
 #include "support/placement.hpp"
 #include "support/solver_list.hpp"
 #include "support/state_of.hpp"
@@ -206,28 +207,37 @@ Counted count_dopri(const SceneT& scene, integrators::DormandPrince45<SceneT, So
 template <class Solver, class SceneT>
 void check_all_integrators(const SceneT& scene, const test::StateOf<SceneT>& s0, double h_explicit) {
   INFO("solver " << std::string(Solver::name));
+  // The integrators refuse a state off its joints (Options::assembly): start from s0 assembled at
+  // its time (a driven joint fixes its pose there). Set-up code, outside every counting window;
+  // assemble() works in double, and a float scene's s0 is consistent to float round-off.
+  test::StateOf<SceneT> start = s0;
+  const auto assembled = [&](test::StateOf<SceneT>& x) {
+    if constexpr (std::is_same_v<typename SceneT::Scalar, double>) REQUIRE(system::assemble(scene, x).status == Status::ok);
+  };
+  assembled(start);
   typename integrators::RK4<SceneT, Solver>::Options ro;
   ro.baumgarte = {10.0, 10.0};
   integrators::RK4<SceneT, Solver> rk4(scene, ro);
-  const Counted a = count_steps(scene, rk4, s0, h_explicit);
+  const Counted a = count_steps(scene, rk4, start, h_explicit);
 
-  auto other = s0;  // a state the integrator did not leave: forces the restart path
+  auto other = start;  // a state the integrator did not leave: forces the restart path
   other.v *= 0.5;
   other.t = 0.25;
+  assembled(other);
   Counted b[2];  // projection masses held (default), fresh
   for (int fresh = 0; fresh < 2; ++fresh) {
     typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
     go.baumgarte = {10.0, 10.0};
     go.projection_masses = fresh == 1 ? stabilization::ProjectionMasses::fresh : stabilization::ProjectionMasses::held;
     integrators::GeneralizedAlpha<SceneT, Solver> ga(scene, go);
-    b[fresh] = count_ga_with_restarts(scene, ga, s0, other, 1e-3);
+    b[fresh] = count_ga_with_restarts(scene, ga, start, other, 1e-3);
   }
 
   typename integrators::DormandPrince45<SceneT, Solver>::Options po;
   po.project = true;
   po.baumgarte = {10.0, 10.0};
   integrators::DormandPrince45<SceneT, Solver> dp(scene, po);
-  const Counted c = count_dopri(scene, dp, s0, h_explicit);
+  const Counted c = count_dopri(scene, dp, start, h_explicit);
 
   MESSAGE(std::string(Solver::name) << ": allocations in 10 steps: RK4 " << a.allocations
                        << ", generalized-alpha (3 restarts) " << b[0].allocations << " (fresh projection "

@@ -12,6 +12,8 @@ enum class Status {
   non_finite,       ///< NaN or Inf in the input state or produced by the step
   step_too_small,   ///< the step size is not positive and finite, or adaptive control went below h_min
   step_unstable,    ///< an explicit method's step exceeds its stability limit h omega_max
+  not_assembled,    ///< the state given violates its constraints beyond the integrator's assembly check
+                    ///< (system::assemble makes it consistent)
 };
 
 constexpr std::string_view to_string(Status s) noexcept {
@@ -22,6 +24,7 @@ constexpr std::string_view to_string(Status s) noexcept {
     case Status::non_finite: return "non_finite";
     case Status::step_too_small: return "step_too_small";
     case Status::step_unstable: return "step_unstable";
+    case Status::not_assembled: return "not_assembled";
   }
   return "unknown";
 }

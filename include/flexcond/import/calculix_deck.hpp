@@ -12,7 +12,7 @@ namespace flexcond::import {
 /// A link along x from 0 to length, section width (y) x height (z) centred on the x axis.
 struct BrickLink {
   double length = 1.0, width = 0.02, height = 0.02;
-  int nx = 20, ny = 1, nz = 1;  ///< elements along x, y, z
+  int nx = 20, ny = 2, nz = 2;  ///< elements along x, y, z
   double E = 2.0e11, nu = 0.3, rho = 7800.0;
 };
 

@@ -5,6 +5,7 @@
 #ifdef FLEXCOND_RUNTIME_ONLY
 #error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
 #endif
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +20,11 @@ struct FEPart {
   std::vector<int> labels;                           ///< the FE code's number of each node
   std::map<std::string, std::vector<int>> node_sets; ///< upper-case name -> labels, as the input lists them
   std::string source;                                ///< what it was read from (for messages)
+  /// The mesh's cells for drawing (output::CellType, node indices), and the elements of types
+  /// that cannot be drawn.
+  std::vector<std::uint8_t> cell_types;
+  std::vector<int> cell_nodes;
+  int undrawn_elements = 0;
 
   /// The index of the node numbered `label`; throws std::invalid_argument when it has no DOFs.
   int node(int label) const;

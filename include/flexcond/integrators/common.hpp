@@ -62,6 +62,61 @@ Status finish_step(const SceneT& scene, system::SceneData<SceneT>& data, Solver&
   return Status::ok;
 }
 
+/// How far from its constraints a state may be when an integrator meets it first: the user's
+/// initial state, or a state changed between steps. Beyond either bound the step returns
+/// Status::not_assembled (the report's constraint_violation says by how much) and leaves the
+/// state as it is, instead of pulling it onto the constraints silently; system::assemble() makes
+/// such a state consistent. A state the integrator left itself is not checked again.
+template <class S>
+struct BasicAssemblyCheck {
+  bool enabled = true;
+  S position = tolerance_for<S>(1e-6, 100.0);  ///< max |c(q, t)| (m, rad)
+  S velocity = tolerance_for<S>(1e-6, 100.0);  ///< max |c_dot| = |Phi_q v + c_t| (m/s, rad/s)
+};
+
+/// The state an integrator left after its last successful step.
+template <class SceneT>
+class LastState {
+ public:
+  bool holds(const system::State<SceneT>& s) const noexcept { return valid_ && s.t == t_ && s.q == q_ && s.v == v_; }
+  void keep(const system::State<SceneT>& s) noexcept {
+    t_ = s.t;
+    q_ = s.q;
+    v_ = s.v;
+    valid_ = true;
+  }
+  void forget() noexcept { valid_ = false; }
+
+ private:
+  bool valid_ = false;
+  typename SceneT::Scalar t_ = 0;
+  typename system::State<SceneT>::PositionVector q_;
+  typename system::State<SceneT>::VelocityVector v_;
+};
+
+/// The assembly check of a state met for the first time (BasicAssemblyCheck): one kinematic
+/// evaluation at (t, q, v). violation: max |c| found, or max |c_dot| when the positions pass.
+template <class SceneT>
+Status check_assembled(const SceneT& scene, system::SceneData<SceneT>& data, const system::State<SceneT>& state,
+                       const BasicAssemblyCheck<typename SceneT::Scalar>& check,
+                       Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot_scratch, typename SceneT::Scalar& violation,
+                       int& kinematic_evaluations) noexcept {
+  if constexpr (SceneT::nc == 0) {
+    return Status::ok;
+  } else {
+    if (!check.enabled) return Status::ok;
+    data.time = state.t;
+    ++kinematic_evaluations;
+    if (const Status s = system::evaluate_kinematics(scene, data, state.q, state.v); s != Status::ok) return s;
+    violation = data.value.cwiseAbs().maxCoeff();
+    if (!(violation <= check.position)) return Status::not_assembled;
+    system::constraint_rate(data, state.v, c_dot_scratch);
+    violation = c_dot_scratch.cwiseAbs().maxCoeff();
+    if (!(violation <= check.velocity)) return Status::not_assembled;
+    return Status::ok;
+  }
+}
+
 /// The checks every fixed step starts with: a positive finite h and a finite state.
 template <class StateT>
 Status check_step_input(const StateT& state, typename StateT::Scalar h) noexcept {

@@ -28,6 +28,7 @@ class DormandPrince45 {
     bool project = false;
     stabilization::BasicProjectionOptions<Scalar> projection{};
     stabilization::BasicBaumgarte<Scalar> baumgarte{};
+    BasicAssemblyCheck<Scalar> assembly{};  ///< a state met first must satisfy its constraints
   };
   struct Report {
     Status status = Status::ok;
@@ -36,6 +37,7 @@ class DormandPrince45 {
     int rejected = 0;
     Scalar error_norm = Scalar(0);   ///< scaled RMS error of the accepted step (<= 1)
     Scalar constraint_violation = Scalar(0);
+    int kinematic_evaluations = 0;  ///< the assembly check of a state met first
   };
 
   explicit DormandPrince45(const SceneT& scene, Options opt = {}) : opt_(opt), solver_(scene) {}
@@ -108,6 +110,7 @@ class DormandPrince45 {
   typename State::PositionVector kq_[7], q_stage_, q_new_, eq_;
   typename State::VelocityVector kv_[7], v_stage_, v_new_, ev_;
   VectorN<Scalar, SceneT::nc> c_dot_ = VectorN<Scalar, SceneT::nc>::Zero();
+  LastState<SceneT> last_;
 };
 
 // Out of the class body, so not inline: a unit that declares the class extern
@@ -120,6 +123,10 @@ auto DormandPrince45<SceneT, Solver>::step(const SceneT& scene, system::SceneDat
     rep.status = Status::non_finite;
     return rep;
   }
+  if (!last_.holds(state) &&
+      (rep.status = check_assembled(scene, data, state, opt_.assembly, c_dot_, rep.constraint_violation,
+                                    rep.kinematic_evaluations)) != Status::ok)
+    return rep;
   h = std::min(h, opt_.h_max);
   for (;;) {
     if (!(h >= opt_.h_min) || !std::isfinite(h)) {
@@ -141,6 +148,7 @@ auto DormandPrince45<SceneT, Solver>::step(const SceneT& scene, system::SceneDat
       state.q = q_new_;
       state.v = v_new_;
       state.t += h;
+      last_.keep(state);
       rep.h_used = h;
       rep.h_next = std::min(h * factor, opt_.h_max);
       return rep;

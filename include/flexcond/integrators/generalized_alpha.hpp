@@ -88,6 +88,7 @@ class GeneralizedAlpha {
     stabilization::ProjectionMasses projection_masses = stabilization::ProjectionMasses::held;
     stabilization::BasicProjectionOptions<Scalar> projection{};
     stabilization::BasicBaumgarte<Scalar> baumgarte{};
+    BasicAssemblyCheck<Scalar> assembly{};  ///< a state met first must satisfy its constraints
   };
 
   explicit GeneralizedAlpha(const SceneT& scene, Options opt = {})
@@ -287,7 +288,16 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
                                             Scalar h) noexcept -> Report {
   Report rep;
   if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
+  const bool continues = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
+  int checked = 0;
+  if (!continues &&
+      (rep.status = check_assembled(scene, data, state, opt_.assembly, c_dot_, rep.constraint_violation, checked)) !=
+          Status::ok) {
+    rep.kinematic_evaluations = checked;
+    return rep;
+  }
   rep = attempt(scene, data, state, h);
+  rep.kinematic_evaluations += checked;
   // Newton failing to converge, or diverging to non-finite values from a finite state, is what
   // a smaller step can cure; a singular matrix is not.
   const auto retry = [](Status st) { return st == Status::not_converged || st == Status::non_finite; };

@@ -21,6 +21,7 @@ class RK4 {
     stabilization::BasicProjectionOptions<Scalar> projection{};
     stabilization::BasicBaumgarte<Scalar> baumgarte{};
     bool check_stability = true;  ///< refuse h > rk4_step_limit(scene) with step_unstable
+    BasicAssemblyCheck<Scalar> assembly{};  ///< a state met first must satisfy its constraints
   };
 
   explicit RK4(const SceneT& scene, Options opt = {})
@@ -52,6 +53,7 @@ class RK4 {
   Options opt_;
   Scalar h_limit_;
   Solver solver_;
+  LastState<SceneT> last_;
   stabilization::ProjectionWorkspace<SceneT> projection_;
   PositionVector kq_[4], q_stage_, q_new_;
   VelocityVector kv_[4], v_stage_, v_new_;
@@ -72,6 +74,10 @@ auto RK4<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& d
     rep.status = Status::step_unstable;
     return rep;
   }
+  if (!last_.holds(state) &&
+      (rep.status = check_assembled(scene, data, state, opt_.assembly, c_dot_, rep.constraint_violation,
+                                    rep.kinematic_evaluations)) != Status::ok)
+    return rep;
   const Scalar c[4] = {Scalar(0), Scalar(0.5), Scalar(0.5), Scalar(1)};
   for (int s = 0; s < 4; ++s) {
     q_stage_ = state.q;
@@ -96,6 +102,7 @@ auto RK4<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& d
   state.q = q_new_;
   state.v = v_new_;
   state.t += h;
+  last_.keep(state);
   return rep;
 }
 

@@ -16,7 +16,7 @@ namespace flexcond::scenes::detail {
 /// spec.elements equal elements along the body x axis, node 0 at the origin.
 fem::BeamMesh link_mesh(const LinkSpec& spec);
 fem::FEModel link_fe(const LinkSpec& spec);
-/// Attachment node 0 at the root (the reference node), 1 at the tip.
+/// Attachment node 0 at the root (the reference node), 1 at the tip, then one per sensor.
 std::vector<reduction::AttachmentSpec> link_nodes(const LinkSpec& spec);
 /// The modal basis make_link uses for nm modes (empty for nm = 0).
 reduction::ModalBasis link_basis(const LinkSpec& spec, const fem::FEModel& fe, int nm);

@@ -5,6 +5,7 @@
 #ifdef FLEXCOND_RUNTIME_ONLY
 #error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
 #endif
+#include <vector>
 #include "flexcond/body/reduced_body.hpp"
 #include "flexcond/fem/beam_options.hpp"
 #include "flexcond/fem/material.hpp"
@@ -13,7 +14,7 @@
 namespace flexcond::scenes {
 
 /// A straight link along its body x axis, frame clamped at the root node (attachment node 0),
-/// the tip node (attachment node 1) as the CB/ECB boundary. Defaults: theory brief section 10.
+/// the tip node (attachment node 1) as the CB/ECB boundary. Defaults: the seed's ten-link pendulum.
 struct LinkSpec {
   double length = 1.0;
   int elements = 20;
@@ -23,6 +24,9 @@ struct LinkSpec {
   reduction::Method method = reduction::Method::enhanced_craig_bampton;
   int fixed_interface_modes = -1;  ///< kept CB/ECB fixed-interface modes; -1: chosen from NM
   double damping_ratio = 0.0;      ///< modal damping zeta
+  /// Sensor points: distances from the root (m); each becomes an attachment node (2, 3, ... in
+  /// this order) at the FE node nearest to it, for sensors (and loads) without being a boundary.
+  std::vector<double> sensors{};
 };
 
 /// The link's reduced body with nm modes: FE model (flexible_link.hpp), reduction by spec.method,

@@ -2,6 +2,7 @@
 // Run-time scene of the seed's validation model (theory brief section 10): N identical
 // flexible links, link 0 pinned to the ground at the origin, link k's root (node 0) pinned to
 // link k-1's tip (node 1), revolute axes along global z, gravity along -y.
+#include <boost/hana/append.hpp>
 #include <boost/hana/tuple.hpp>
 #include <cmath>
 #include <type_traits>
@@ -31,14 +32,19 @@ auto chain_scene(const body::FlexibleBodyModel<NM, S>& link, Effects effects) {
 }  // namespace detail
 
 /// The chain with the effects given (a hana tuple: gravity, loads, actuators; effects/*.hpp).
-/// Joint 0 pins link 0 to the ground, joint k (k >= 1) pins link k to link k - 1.
+/// Joint 0 pins link 0 to the ground, joint k (k >= 1) pins link k to link k - 1. Gravity along
+/// -y is kept unless the tuple names an effects::Gravity of its own (Gravity{Vector3d::Zero()}
+/// for none): it is appended after the effects given, so their input indices stay as written.
 template <int N, int NM, class S = double, class... E>
-auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link, boost::hana::tuple<E...> effects) {
+auto make_pendulum_chain(const body::FlexibleBodyModel<NM, double>& link, boost::hana::tuple<E...> fx) {
   static_assert(N >= 1, "flexcond: a chain needs at least one link");
-  if constexpr (std::is_same_v<S, double>)
-    return detail::chain_scene<N>(link, std::move(effects));
-  else
-    return detail::chain_scene<N>(body::cast_model<S>(link), std::move(effects));
+  if constexpr (!(std::is_same_v<E, effects::Gravity> || ...)) {
+    return make_pendulum_chain<N, NM, S>(link, boost::hana::append(std::move(fx), effects::Gravity{}));
+  } else if constexpr (std::is_same_v<S, double>) {
+    return detail::chain_scene<N>(link, std::move(fx));
+  } else {
+    return detail::chain_scene<N>(body::cast_model<S>(link), std::move(fx));
+  }
 }
 
 /// The chain in scalar S (default double) from a link made by the set-up wing (double); for

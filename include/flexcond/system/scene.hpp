@@ -108,6 +108,18 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
     return o;
   }
   static constexpr int num_inputs = input_offset(num_effects);
+  /// The index of the scene's one effect of type Effect (inputs by type: SceneData::input_of).
+  template <class Effect>
+  static constexpr int effect_index() {
+    constexpr std::array<bool, sizeof...(E) + 1> is{std::is_same_v<E, Effect>..., false};
+    int found = -1, count = 0;
+    for (int i = 0; i < static_cast<int>(sizeof...(E)); ++i)
+      if (is[static_cast<std::size_t>(i)]) {
+        found = i;
+        ++count;
+      }
+    return count == 1 ? found : -1 - count;  // -1: none, below -1: several
+  }
 
   static constexpr int nq = q_offset(num_bodies);
   static constexpr int nv = v_offset(num_bodies);

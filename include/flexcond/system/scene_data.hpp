@@ -47,6 +47,15 @@ struct SceneData<Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>>>
   auto input() const noexcept {
     return inputs.template segment<SceneT::input_sizes[e]>(SceneT::input_offset(e));
   }
+  /// The inputs of the scene's effect of type Effect, e.g. input_of<effects::JointActuator<0>>():
+  /// no index to keep in step with the effect tuple. The scene must hold exactly one such effect.
+  template <class Effect>
+  auto input_of() noexcept {
+    constexpr int e = SceneT::template effect_index<Effect>();
+    static_assert(e != -1, "flexcond: input_of<Effect>: the scene has no effect of this type");
+    static_assert(e >= 0, "flexcond: input_of<Effect>: the scene has several effects of this type; use input<index>()");
+    return input<e>();
+  }
 
   explicit SceneData(const SceneT&) {}
 };

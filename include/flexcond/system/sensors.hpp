@@ -4,6 +4,7 @@
 // integrator ended with) for the bodies it touches only, never by evaluating the whole scene.
 // Modal coordinates are read from the state directly (State::modes<B>()).
 #include <cmath>
+#include <limits>
 
 #include "flexcond/body/body_dynamics.hpp"
 #include "flexcond/joints/joint.hpp"
@@ -28,24 +29,46 @@ struct NodeReading {
   Vector3<S> angular_velocity;                  ///< of the node frame, global: A (omega' + Psi_k a_dot)
 };
 
+namespace detail {
+/// Node `node` of body B at the state: the reading without its acceleration (NaN) and the node's
+/// kinematics, whose bias and Jacobians give the acceleration from v_dot.
+template <int B, class SceneT>
+joints::NodeVector<SceneT::nm[B], typename SceneT::Scalar> node_reading(const SceneT& scene, const State<SceneT>& state,
+                                                                         int node,
+                                                                         NodeReading<typename SceneT::Scalar>& out) noexcept {
+  using S = typename SceneT::Scalar;
+  const auto& n = hana::at_c<B>(scene.bodies).nodes[static_cast<std::size_t>(node)];
+  const body::FlexibleBodyData<SceneT::nm[B], S> d = body_kinematics_at<B>(state);
+  joints::NodeVector<SceneT::nm[B], S> p = joints::node_point(n, d);
+  out.position = p.value;
+  out.velocity = p.rate;
+  out.acceleration.setConstant(std::numeric_limits<S>::quiet_NaN());
+  out.angular_velocity = d.A * (d.w + n.Psi * d.adot);
+  return p;
+}
+}  // namespace detail
+
 /// Node `node` of body B at the state; the acceleration from the generalized accelerations
 /// v_dot of that state (GeneralizedAlpha::accelerations_at_end(), or a solve).
 template <int B, class SceneT>
 NodeReading<typename SceneT::Scalar> read_node(const SceneT& scene, const State<SceneT>& state,
                                                const VectorN<typename SceneT::Scalar, SceneT::nv>& v_dot,
                                                int node) noexcept {
-  using S = typename SceneT::Scalar;
   constexpr int NM = SceneT::nm[B], o = SceneT::v_offset(B);
-  const auto& n = hana::at_c<B>(scene.bodies).nodes[static_cast<std::size_t>(node)];
-  const body::FlexibleBodyData<NM, S> d = body_kinematics_at<B>(state);
-  const joints::NodeVector<NM, S> p = joints::node_point(n, d);
-  NodeReading<S> out;
-  out.position = p.value;
-  out.velocity = p.rate;
+  NodeReading<typename SceneT::Scalar> out;
+  const auto p = detail::node_reading<B>(scene, state, node, out);
   out.acceleration = p.bias;
   out.acceleration.noalias() += p.J_y * v_dot.template segment<6>(o);
   if constexpr (NM > 0) out.acceleration.noalias() += p.J_a * v_dot.template segment<NM>(o + 6);
-  out.angular_velocity = d.A * (d.w + n.Psi * d.adot);
+  return out;
+}
+
+/// Node `node` of body B at the state without a solve: position, velocity and the node frame's
+/// angular velocity; the acceleration is NaN (it needs the accelerations of the state).
+template <int B, class SceneT>
+NodeReading<typename SceneT::Scalar> read_node(const SceneT& scene, const State<SceneT>& state, int node) noexcept {
+  NodeReading<typename SceneT::Scalar> out;
+  detail::node_reading<B>(scene, state, node, out);
   return out;
 }
 
