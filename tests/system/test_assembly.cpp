@@ -10,7 +10,15 @@
 
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/solvers/condensed_dense.hpp"
+#include "flexcond/solvers/condensed_structured.hpp"
+#include "flexcond/solvers/conventional.hpp"
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/solvers/conventional_sparse.hpp"
 #include "flexcond/system/assembly.hpp"
+#include "flexcond/system/dependent_rows.hpp"
+#include "flexcond/system/energy.hpp"
+#include "flexcond/system/evaluate.hpp"
 #include "support/check_untouched.hpp"
 #include "support/four_bar.hpp"
 
@@ -57,7 +65,7 @@ MatrixX<double> mass_matrix(const SceneT& scene, const system::State<SceneT>& s)
 /// The RSSR four-bar with its two spherical joints replaced by revolutes: planar, so in 3D three
 /// of its 20 rows depend on the others (rank 17 for 18 rigid coordinates, one degree of freedom).
 template <class Link>
-auto planar_four_bar(const Link& link) {
+auto planar_four_bar(const Link& link, const Vector3d& gravity = Vector3d(0.0, -9.81, 0.0)) {
   namespace hana = boost::hana;
   using joints::ground;
   joints::GroundAnchor<double> far_pivot;
@@ -65,7 +73,7 @@ auto planar_four_bar(const Link& link) {
   return system::make_scene(hana::make_tuple(link, link, link),
                             hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Revolute<0, 1>{1, 0, {}},
                                              joints::Revolute<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
-                            hana::make_tuple(effects::Gravity{}));
+                            hana::make_tuple(effects::Gravity{gravity}));
 }
 }  // namespace
 
@@ -187,4 +195,90 @@ TEST_CASE("assembly: the spatial four-bar and the planar four-bar (dependent row
       CHECK(c_dot <= 1e-12);
     }
   }
+}
+
+TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are removed, every solver agrees") {
+  // Rigid links: the out-of-plane rows of the four revolute joints repeat each other, three of
+  // the 20 depend on the rest (rank 17 for 18 coordinates, one degree of freedom). Gravity has an
+  // out-of-plane part, so the out-of-plane reactions are statically indeterminate.
+  auto scene = planar_four_bar(scenes::make_link<0>({}), Vector3d(0.0, -9.81, -4.0));
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::State<SceneT> s = test::four_bar_square(scene, 0.5);
+  REQUIRE(system::assemble(scene, s).status == Status::ok);
+  system::SceneData<SceneT> data(scene);
+  solvers::CondensedStructured<SceneT> structured(scene);
+  system::evaluate(scene, data, s.q, s.v);
+  CHECK(structured.solve(scene, data) == Status::singular_matrix);  // as it stands
+
+  const system::DependentRows d = system::dependent_rows(scene, s);
+  CHECK(d.rows == 20);
+  CHECK(d.rank == 17);
+  REQUIRE(d.dependent.size() == 3);
+  for (const system::ConstraintRow& r : d.dependent) {
+    MESSAGE("dependent: joint " << r.joint << " row " << r.row);
+    CHECK(r.row >= 2);  // an out-of-plane row: z of the point (2) or a perpendicularity (3, 4)
+  }
+  REQUIRE(system::remove_dependent_rows(scene, d) == 3);
+
+  // Every solver: the same accelerations and the same multipliers, zero in the removed rows.
+  const auto solve_with = [&](auto solver) {
+    system::SceneData<SceneT> x(scene);
+    system::evaluate(scene, x, s.q, s.v);
+    REQUIRE(solver.solve(scene, x) == Status::ok);
+    return std::make_pair(VectorX<double>(x.v_dot), VectorN<double, SceneT::nc>(x.lambda));
+  };
+  const auto [a_s, l_s] = solve_with(solvers::CondensedStructured<SceneT>(scene));
+  for (const auto& [a, l] : {solve_with(solvers::CondensedDense<SceneT>(scene)), solve_with(solvers::Conventional<SceneT>(scene)),
+                             solve_with(solvers::ConventionalSparse<SceneT>(scene))}) {
+    // Round-off against the scale gravity sets (10 m/s^2; the net accelerations are smaller).
+    CHECK((a - a_s).norm() <= 1e-10 * (a_s.norm() + 10.0));
+    CHECK((l - l_s).norm() <= 1e-10 * l_s.norm());
+  }
+  for (const system::ConstraintRow& r : d.dependent) CHECK(l_s[SceneT::row_offset(r.joint) + r.row] == 0.0);
+
+  // The minimum-norm reactions: the same constraint forces, orthogonal to the null space of
+  // Phi_q^T (an independent LU kernel), smaller than the solver's.
+  const VectorX<double> l_min = system::minimum_norm_multipliers(scene, s, l_s);
+  const SceneT every = [&] {
+    SceneT c = scene;
+    system::remove_dependent_rows(c, system::DependentRows{});
+    return c;
+  }();
+  system::SceneData<SceneT> all(every);
+  system::evaluate_kinematics(every, all, s.q, s.v);
+  const MatrixX<double> J = system::constraint_jacobian(all);
+  CHECK((J.transpose() * (l_min - l_s)).norm() <= 1e-10 * (J.transpose() * l_s).norm());
+  const MatrixX<double> N = Eigen::FullPivLU<MatrixX<double>>(J.transpose()).kernel();
+  REQUIRE(N.cols() == 3);
+  CHECK((N.transpose() * l_min).norm() <= 1e-10 * l_min.norm());
+  CHECK(l_min.norm() < l_s.norm());
+  MESSAGE("reactions: solver |lambda| " << l_s.norm() << ", minimum norm " << l_min.norm());
+
+  // Stepping: RK4 with each solver follows the same motion; energy is kept (rigid, no damping).
+  const auto run = [&](auto tag) {
+    using Solver = typename decltype(tag)::type;
+    integrators::RK4<SceneT, Solver> rk4(scene);
+    system::SceneData<SceneT> x(scene);
+    system::State<SceneT> y = s;
+    for (int i = 0; i < 2000; ++i) REQUIRE(rk4.step(scene, x, y, 2.5e-4).status == Status::ok);
+    return y;
+  };
+  const system::State<SceneT> ys = run(std::type_identity<solvers::CondensedStructured<SceneT>>{});
+  const system::State<SceneT> yc = run(std::type_identity<solvers::Conventional<SceneT>>{});
+  CHECK((ys.q - yc.q).norm() <= 1e-9);
+  CHECK((ys.q - s.q).norm() > 0.1);  // it moved
+  system::SceneData<SceneT> e0(scene), e1(scene);
+  system::evaluate(scene, e0, s.q, s.v);
+  system::evaluate(scene, e1, ys.q, ys.v);
+  const double E0 = system::energy(scene, e0, s.q, s.v).total(), E1 = system::energy(scene, e1, ys.q, ys.v).total();
+  CHECK(std::abs(E1 - E0) <= 1e-6 * std::abs(system::energy(scene, e0, s.q, s.v).kinetic + 1.0));
+
+  // Flexible links: the modal columns make every row independent, nothing to remove.
+  const auto flexible = planar_four_bar(scenes::make_link<4>({}));
+  using FlexT = std::decay_t<decltype(flexible)>;
+  system::State<FlexT> f = test::four_bar_square(flexible, 0.5);
+  REQUIRE(system::assemble(flexible, f).status == Status::ok);
+  const system::DependentRows fd = system::dependent_rows(flexible, f);
+  CHECK(fd.rank == 20);
+  CHECK(fd.dependent.empty());
 }

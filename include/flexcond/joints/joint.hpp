@@ -9,6 +9,7 @@
 // body indices, node indices, a ground anchor and an evaluate(side_i, side_j, blocks) member
 // that fills value, the Jacobian blocks, their factors Ca and gamma, e.g. from the primitives
 // here) runs through every solver; see tests/joints/test_user_joint.cpp.
+#include <cstdint>
 #include <cmath>
 #include <concepts>
 
@@ -42,6 +43,10 @@ struct Joint {
   Matrix3<S> frame_i = Matrix3<S>::Identity(), frame_j = Matrix3<S>::Identity();
   /// Joint point of each side: its node moved by this offset, in the node frame.
   Vector3<S> offset_i = Vector3<S>::Zero(), offset_j = Vector3<S>::Zero();
+  /// Bit r set: row r is removed, a row that depends on the scene's others (a planar loop in 3D;
+  /// system::remove_dependent_rows sets it). A removed row's value, Jacobian and gamma are zero
+  /// and its multiplier is zero in every solver.
+  std::uint8_t removed_rows = 0;
 
   template <class SideI, class SideJ, class B>
   void evaluate(const SideI& si, const SideJ& sj, B& out) const noexcept;

@@ -35,6 +35,12 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       });
     });
     if (status != Status::ok) return status;
+    for_each_removed_row(scene, [&](int, auto jc, int r) {
+      constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
+      Eigen::Matrix<typename SceneT::Scalar, R, R> unit = Eigen::Matrix<typename SceneT::Scalar, R, R>::Zero();
+      unit(r, r) = 1;
+      schur_.template add<j, j>(unit);
+    });
     if (!schur_.factor()) return Status::singular_matrix;
     return Status::ok;
   }

@@ -58,9 +58,10 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
       : matrix_(MatrixX<Scalar>::Zero(n, n)), rhs_(VectorX<Scalar>::Zero(n)), solution_(VectorX<Scalar>::Zero(n)),
         lu_(n) {}
 
-  Status factor(const SceneT&, const system::SceneData<SceneT>& data,
+  Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr) noexcept {
     assemble_augmented(data, shift, matrix_);
+    for_each_removed_row(scene, [&](int g, auto, int) { matrix_(nv + g, nv + g) = Scalar(-1); });
     lu_.compute(matrix_);
     return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;
   }

@@ -40,14 +40,17 @@ class ConventionalSparse : public SolverBase<SceneT, ConventionalSparse<SceneT>>
         block(o, g, 6 + NM, R);
       });
     });
+    // The multiplier diagonal: zero, or -1 for a removed row (for_each_removed_row).
+    for (int g = nv; g < n; ++g) t.emplace_back(g, g, Scalar(1));
     matrix_.setFromTriplets(t.begin(), t.end());
     matrix_.makeCompressed();
     lu_.analyzePattern(matrix_);
   }
 
-  Status factor(const SceneT&, const system::SceneData<SceneT>& data,
+  Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr) noexcept {
     matrix_.coeffs().setZero();
+    for_each_removed_row(scene, [&](int g, auto, int) { matrix_.coeffRef(nv + g, nv + g) = Scalar(-1); });
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b);
       const auto& d = system::hana::at_c<b>(data.bodies);

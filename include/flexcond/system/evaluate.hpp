@@ -13,6 +13,23 @@
 namespace flexcond::system {
 
 namespace detail {
+/// Zeroes the rows of a joint's blocks that its mask removes (joints::Joint::removed_rows).
+template <class Blocks>
+void remove_rows(Blocks& jb, std::uint8_t mask) noexcept {
+  for (int r = 0; r < static_cast<int>(jb.value.size()); ++r)
+    if (mask & (1u << r)) {
+      jb.value[r] = 0;
+      jb.gamma[r] = 0;
+      jb.c_t[r] = 0;
+      jb.Jy_i.row(r).setZero();
+      jb.Jy_j.row(r).setZero();
+      jb.Ja_i.row(r).setZero();
+      jb.Ja_j.row(r).setZero();
+      jb.Ca_i.row(r).setZero();
+      jb.Ca_j.row(r).setZero();
+    }
+}
+
 template <class SceneT>
 void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
   static_for<SceneT::num_joints>([&](auto jc) {
@@ -31,6 +48,8 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
     };
     joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
                            side(std::integral_constant<int, bj>{}, joint.node_j), jb, data.time);
+    if constexpr (requires { joint.removed_rows; })
+      if (joint.removed_rows) remove_rows(jb, joint.removed_rows);
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
     data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
     if constexpr (joints::is_rheonomic<std::decay_t<decltype(joint)>>())
