@@ -22,15 +22,16 @@ for doc in sys.argv[2:]:
             files = m.group(1).split()
             i += 1
             continue
-        fence = re.match(r"```(\w*)\s*$", lines[i])
+        fence = re.match(r"\s*(```|~~~)\s*([\w+-]*)", lines[i])
         if not fence:
             if lines[i].strip():
                 files = None if not lines[i].startswith("<!--") else files
             i += 1
             continue
-        lang, start = fence.group(1), i + 1
+        lang, start = fence.group(2).lower(), i + 1
+        lang = {"c++": "cpp", "cxx": "cpp", "bash": "sh", "shell": "sh"}.get(lang, lang)
         end = start
-        while end < len(lines) and not lines[end].startswith("```"):
+        while end < len(lines) and not re.match(r"\s*(```|~~~)\s*$", lines[end]):
             end += 1
         block = [l.strip() for l in lines[start:end] if l.strip()]
         if lang in ("cpp", "cmake") or (lang == "sh" and files):

@@ -17,6 +17,7 @@
 // interface. --visual writes the mesh with the mode shapes at every node (output/visual_file.hpp).
 // Exit status 0 when everything asked for was written; 2 with a message for a bad argument or a
 // failed import, reduction or write.
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -94,9 +95,13 @@ FEBody reduce_fe(const std::string& calculix, const std::string& market, const s
   if (points.empty()) usage_error("an FE body needs at least one --point (its reference)");
   std::vector<fem::InterfacePoint> ip;
   std::vector<reduction::AttachmentSpec> attach;
-  auto index_of = [&](const std::string& set) {
+  const auto upper = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return t;
+  };
+  auto index_of = [&](const std::string& set) {  // set names are case-insensitive, as in the decks
     for (std::size_t i = 0; i < points.size(); ++i)
-      if (points[i].set == set) return static_cast<int>(i);
+      if (upper(points[i].set) == upper(set)) return static_cast<int>(i);
     usage_error("'" + set + "' is not one of the --point sets");
   };
   for (const PointArg& p : points) {
@@ -139,21 +144,22 @@ int main(int argc, char** argv) {
   std::string name = "link", ns = "flexcond_bodies", header, file, visual, calculix, market, reference;
   std::map<std::string, std::vector<int>> sets;
   std::vector<PointArg> points;
-  std::vector<std::string> boundary;
+  std::vector<std::string> boundary, beam_options;
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
     if (i + 1 >= argc) usage_error(key + " needs a value");
     const char* value = argv[++i];
     if (key == "--modes") modes = integer(key, value);
-    else if (key == "--length") spec.length = number(key, value);
-    else if (key == "--elements") spec.elements = integer(key, value);
-    else if (key == "--sensor") spec.sensors.push_back(number(key, value));
+    else if (key == "--length") spec.length = number(key, value), beam_options.push_back(key);
+    else if (key == "--elements") spec.elements = integer(key, value), beam_options.push_back(key);
+    else if (key == "--sensor") spec.sensors.push_back(number(key, value)), beam_options.push_back(key);
     else if (key == "--fixed-interface-modes") spec.fixed_interface_modes = integer(key, value);
     else if (key == "--damping") spec.damping_ratio = number(key, value);
-    else if (key == "--E") E = number(key, value);
-    else if (key == "--nu") nu = number(key, value);
-    else if (key == "--rho") rho = number(key, value);
+    else if (key == "--E") E = number(key, value), beam_options.push_back(key);
+    else if (key == "--nu") nu = number(key, value), beam_options.push_back(key);
+    else if (key == "--rho") rho = number(key, value), beam_options.push_back(key);
     else if (key == "--section") {
+      beam_options.push_back(key);
       if (std::sscanf(value, "%lfx%lf", &b, &h) != 2) usage_error("--section takes BxH in metres, got '" + std::string(value) + "'");
     } else if (key == "--method") {
       const std::string m = value;
@@ -192,6 +198,10 @@ int main(int argc, char** argv) {
   if (!calculix.empty() && !market.empty()) usage_error("give --calculix or --matrix-market, not both");
   if (!fe_input && (!points.empty() || !boundary.empty() || !reference.empty() || !sets.empty()))
     usage_error("--point, --reference, --boundary and --set need an FE body (--calculix or --matrix-market)");
+  if (fe_input && !beam_options.empty())
+    usage_error(beam_options.front() + " describes a beam link; an FE body takes its geometry and material from its matrices");
+  if (!calculix.empty() && !sets.empty())
+    usage_error("--set is for Matrix Market input; a CalculiX deck names its node sets itself (*NSET)");
   try {
     body::ReducedBody body;
     output::VisualMesh mesh;

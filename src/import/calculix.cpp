@@ -43,6 +43,18 @@ Keyword parse_keyword(const std::string& line) {
   return k;
 }
 
+/// Nodes of the element types drawn (vtk_cell), 0 for the others.
+std::size_t element_nodes(const std::string& type) {
+  static const std::pair<const char*, std::size_t> sizes[] = {
+      {"C3D4", 4},   {"C3D4H", 4},  {"C3D10", 10}, {"C3D10M", 10}, {"C3D10H", 10}, {"C3D8", 8},  {"C3D8R", 8},
+      {"C3D8I", 8},  {"C3D8H", 8},  {"C3D20", 20}, {"C3D20R", 20}, {"C3D20H", 20}, {"C3D20RH", 20},
+      {"S3", 3},     {"S3R", 3},    {"S4", 4},     {"S4R", 4},     {"S6", 6},      {"S8", 8},   {"S8R", 8},
+      {"B31", 2},    {"B31R", 2},   {"T3D2", 2},   {"B32", 3},     {"B32R", 3},    {"T3D3", 3}};
+  for (const auto& [name, n] : sizes)
+    if (type == name) return n;
+  return 0;
+}
+
 void read_deck(const std::string& path, InpMesh& mesh, int depth) {
   if (depth > 16) throw std::invalid_argument("flexcond: " + path + ": *INCLUDE nested deeper than 16 files");
   LineReader r(path);
@@ -119,7 +131,14 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
         }
         for (std::size_t i = first; i < f.size(); ++i)
           mesh.elements.back().nodes.push_back(detail::to_int(r, f[i], "node label"));
-        continued = line.find_last_not_of(" \t") != std::string::npos && line[line.find_last_not_of(" \t")] == ',';
+        // An element goes on over the next line after a trailing comma, or while a type of known
+        // size has fewer nodes than it needs.
+        const std::size_t need = element_nodes(type), have = mesh.elements.back().nodes.size();
+        if (need && have > need)
+          r.fail("element " + std::to_string(mesh.elements.back().label) + " of type " + type + " has " +
+                 std::to_string(have) + " nodes, " + std::to_string(need) + " expected");
+        continued = (line.find_last_not_of(" \t") != std::string::npos && line[line.find_last_not_of(" \t")] == ',') ||
+                    (need && have < need);
         break;
       }
       case Block::none:

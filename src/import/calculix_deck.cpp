@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <sys/wait.h>
 #include <tuple>
 #include <vector>
 
@@ -74,12 +75,27 @@ void write_matrix_run(const std::string& path, const std::string& mesh) {
   if (!f) throw std::invalid_argument("flexcond: writing '" + path + "' failed");
 }
 
+namespace {
+/// s as one single-quoted shell word.
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
 void run_calculix(const std::string& ccx, const std::string& dir, const std::string& job) {
-  const std::string cmd = "cd '" + dir + "' && '" + ccx + "' -i '" + job + "' > '" + job + ".log' 2>&1";
+  const std::string cmd =
+      "cd " + quoted(dir) + " && " + quoted(ccx) + " -i " + quoted(job) + " > " + quoted(job + ".log") + " 2>&1";
   const int rc = std::system(cmd.c_str());
-  if (rc != 0)
-    throw std::runtime_error("flexcond: '" + ccx + " -i " + job + "' failed in " + dir + " (exit " + std::to_string(rc) +
-                             "); see " + dir + "/" + job + ".log");
+  if (rc != 0) {
+    const std::string how = rc == -1 ? "could not be started"
+                            : WIFEXITED(rc) ? "exit " + std::to_string(WEXITSTATUS(rc)) +
+                                                  (WEXITSTATUS(rc) == 127 ? ": not found (Debian: calculix-ccx)" : "")
+                                            : "killed by a signal";
+    throw std::runtime_error("flexcond: '" + ccx + " -i " + job + "' failed in " + dir + " (" + how + "); see " + dir +
+                             "/" + job + ".log");
+  }
 }
 
 }  // namespace flexcond::import

@@ -26,13 +26,17 @@ std::vector<int> FEPart::nodes_of(const std::string& name) const {
     throw std::invalid_argument("flexcond: " + source + ": no node set '" + name + "' (sets: " +
                                 (known.empty() ? "none" : known) + ")");
   }
+  // A deck may list a node twice in a set (NSET= on *NODE and *NSET, overlapping GENERATE): once.
   std::vector<int> out;
+  std::vector<char> seen(labels.size(), 0);
   for (int label : it->second) {
     const auto l = std::lower_bound(labels.begin(), labels.end(), label);
     if (l == labels.end() || *l != label)
       throw std::invalid_argument("flexcond: " + source + ": node " + std::to_string(label) + " of set '" + name +
                                   "' has no DOFs in the matrices");
-    out.push_back(static_cast<int>(l - labels.begin()));
+    const auto k = static_cast<std::size_t>(l - labels.begin());
+    if (!seen[k]) out.push_back(static_cast<int>(k));
+    seen[k] = 1;
   }
   return out;
 }

@@ -97,6 +97,12 @@ TEST_CASE("a CalculiX matrix run imports as a solid body: 3 DOFs a node, node se
   for (int k : part.nodes_of("tip")) CHECK(part.fe.nodes[k].x() == doctest::Approx(1.0).epsilon(1e-15));
   CHECK_THROWS_WITH_AS(part.nodes_of("FLANGE"), doctest::Contains("no node set 'FLANGE' (sets: MID, ROOT, TIP)"),
                        std::invalid_argument);
+  // A set may name a node twice (NSET= on *NODE and *NSET, overlapping GENERATE): it counts once.
+  import::FEPart twice = part;
+  twice.node_sets["TWICE"] = {1, 2, 1};
+  CHECK(twice.nodes_of("twice").size() == 2);
+  CHECK(part.undrawn_elements == 0);
+  CHECK(part.cell_types.size() == 80);
 }
 
 TEST_CASE("mass, first moment and inertia of the imported body are the box's exactly") {
@@ -219,6 +225,22 @@ TEST_CASE("input decks: *NODE with NSET, *NSET lists, GENERATE and set names, *I
   CHECK(mesh.node_sets.at("ALL") == std::vector<int>{1, 2, 3, 10});
   CHECK(mesh.node_sets.at("GEN") == std::vector<int>{1, 2, 3});
   CHECK(mesh.node_sets.at("BOTH") == std::vector<int>{1, 2, 3, 10});
+  {
+    // A C3D20 over two lines with no trailing comma: one element, by its node count.
+    std::ofstream f(dir + "/element.inp");
+    f << "*ELEMENT, TYPE=C3D20, ELSET=E\n1, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15\n16, 17, 18, 19, 20\n"
+      << "2, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,\n16, 17, 18, 19, 20\n";
+  }
+  const import::InpMesh elements = import::read_inp_mesh(dir + "/element.inp");
+  REQUIRE(elements.elements.size() == 2);
+  CHECK(elements.elements[0].nodes.size() == 20);
+  CHECK(elements.elements[1].nodes.size() == 20);
+  {
+    std::ofstream f(dir + "/element_long.inp");
+    f << "*ELEMENT, TYPE=C3D8\n1, 1, 2, 3, 4, 5, 6, 7, 8, 9\n";
+  }
+  CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/element_long.inp"),
+                       doctest::Contains("element 1 of type C3D8 has 9 nodes, 8 expected"), std::invalid_argument);
   {
     std::ofstream f(dir + "/broken.inp");
     f << "*NODE\n1, 0, 0, 0\n2, 0, zero, 0\n";

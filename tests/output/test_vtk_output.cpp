@@ -95,6 +95,13 @@ TEST_CASE("the visual part: every FE node and cell of the deck, shipped as a fil
   CHECK_FALSE(bad.ok);
   CHECK(std::string(bad.message).find("checksum mismatch") != std::string::npos);
   CHECK(back.modes == s.visual.modes);
+  // A damaged size is refused before anything is allocated.
+  std::string huge = text;
+  huge.replace(huge.find("nodes "), huge.find('\n', huge.find("nodes ")) - huge.find("nodes "), "nodes 99999999");
+  std::ofstream(path + ".huge") << huge;
+  const body::BodyFileStatus too_big = output::load_visual_file((path + ".huge").c_str(), back);
+  CHECK(std::string(too_big.message).find("sizes larger than the file can hold") != std::string::npos);
+  CHECK(back.modes == s.visual.modes);
   const body::BodyFileStatus missing = output::load_visual_file((path + ".none").c_str(), back);
   CHECK(std::string(missing.message).find("cannot open visual file") != std::string::npos);
 }

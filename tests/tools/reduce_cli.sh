@@ -11,4 +11,6 @@ test -s arm_link.hpp && test -s arm_link.fcbody
 # A bad option is refused with status 2 and a message.
 if flexcond-reduce --modes 8 --file x.fcbody --point ROOT 2> err.txt; then exit 1; fi
 grep -q "need an FE body" err.txt
+if flexcond-reduce --modes 8 --file x.fcbody --calculix none --point ROOT --length 2 2> err.txt; then exit 1; fi
+grep -q "describes a beam link" err.txt
 echo "reduce_cli: ok"

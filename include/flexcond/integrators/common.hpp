@@ -95,7 +95,8 @@ class LastState {
 };
 
 /// The assembly check of a state met for the first time (BasicAssemblyCheck): one kinematic
-/// evaluation at (t, q, v). violation: max |c| found, or max |c_dot| when the positions pass.
+/// evaluation at (t, q, v). violation: max |c| found (m, rad), or max |c_dot| (m/s, rad/s) when
+/// the positions pass; the integrators report it only with not_assembled.
 template <class SceneT>
 Status check_assembled(const SceneT& scene, system::SceneData<SceneT>& data, const system::State<SceneT>& state,
                        const BasicAssemblyCheck<typename SceneT::Scalar>& check,

@@ -290,10 +290,11 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
   if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
   const bool continues = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
   int checked = 0;
+  Scalar violation = Scalar(0);
   if (!continues &&
-      (rep.status = check_assembled(scene, data, state, opt_.assembly, c_dot_, rep.constraint_violation, checked)) !=
-          Status::ok) {
+      (rep.status = check_assembled(scene, data, state, opt_.assembly, c_dot_, violation, checked)) != Status::ok) {
     rep.kinematic_evaluations = checked;
+    rep.constraint_violation = violation;
     return rep;
   }
   rep = attempt(scene, data, state, h);

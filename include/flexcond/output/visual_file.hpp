@@ -68,8 +68,15 @@ inline body::BodyFileStatus load_visual_file(const char* path, VisualMesh& out) 
   if (version != visual_format_version) return fail("this flexcond reads visual files of version " + std::to_string(visual_format_version));
   if (!header("nodes", nodes) || !header("modes", modes) || !header("cells", cells) || !header("cell_nodes", cell_nodes))
     return fail("expected 'nodes <n> modes <n> cells <n> cell_nodes <n>'");
-  if (nodes > 100000000 || modes > 10000 || cells > 100000000 || cell_nodes > 2000000000)
-    return fail("sizes out of range");
+  // Every value takes at least two characters of the file: sizes beyond that are damage, refused
+  // before anything is allocated.
+  const long here = std::ftell(f);  // the reader reads through f itself: no buffer to lose
+  long file_size = 0;
+  if (here >= 0 && std::fseek(f, 0, SEEK_END) == 0) file_size = std::ftell(f);
+  if (here < 0 || std::fseek(f, here, SEEK_SET) != 0) return fail("cannot seek in the file");
+  const double values = 3.0 * static_cast<double>(nodes) * (1.0 + static_cast<double>(modes)) +
+                        static_cast<double>(cells) + static_cast<double>(cell_nodes);
+  if (values > static_cast<double>(file_size) / 2.0) return fail("sizes larger than the file can hold");
   std::uint64_t checksum = 0;
   if (!in.next() || std::strcmp(in.token(), "checksum") != 0 || !in.next() ||
       !body::detail::parse_checksum(in.token(), checksum))
@@ -105,7 +112,11 @@ inline body::BodyFileStatus load_visual_file(const char* path, VisualMesh& out) 
   if (!key("end")) return fail("expected 'end'");
   if (in.next()) return fail("nothing may follow 'end'");
   const std::string bad = m.check();
-  if (!bad.empty()) return fail(bad);
+  if (!bad.empty()) {
+    std::snprintf(st.message, sizeof st.message, "flexcond: visual file %s: %s", path, bad.c_str());
+    std::fclose(f);
+    return st;
+  }
   if (visual_checksum(m) != checksum) {
     std::snprintf(st.message, sizeof st.message,
                   "flexcond: visual file %s: checksum mismatch: the values are not those written (file changed or damaged)", path);

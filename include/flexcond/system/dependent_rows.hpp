@@ -83,13 +83,14 @@ DependentRows dependent_rows(const SceneT& scene, const State<SceneT>& state, do
 /// Removes exactly the rows in `rows.dependent` (earlier removals are undone first); returns how
 /// many. Throws std::invalid_argument when a row belongs to a joint type without removed_rows.
 template <class SceneT>
-int remove_dependent_rows(SceneT& scene, const DependentRows& rows) {
-  scene = detail::with_every_row(scene);
+int remove_dependent_rows(SceneT& out, const DependentRows& rows) {
+  SceneT scene = detail::with_every_row(out);  // `out` changes only when every row was removable
   int removed = 0;
   for (const ConstraintRow& r : rows.dependent) {
     bool done = false;
     static_for<SceneT::num_joints>([&](auto jc) {
       constexpr int j = decltype(jc)::value;
+      static_assert(SceneT::rows[j] <= 8, "flexcond: removed_rows is a mask of 8 rows");
       if (j != r.joint) return;
       auto& joint = hana::at_c<j>(scene.joints);
       if constexpr (requires { joint.removed_rows; }) {
@@ -104,6 +105,7 @@ int remove_dependent_rows(SceneT& scene, const DependentRows& rows) {
                                   " cannot be removed (no such row, or a joint type without removed_rows)");
     ++removed;
   }
+  out = scene;
   return removed;
 }
 

@@ -56,6 +56,12 @@ struct SceneData<Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>>>
     static_assert(e >= 0, "flexcond: input_of<Effect>: the scene has several effects of this type; use input<index>()");
     return input<e>();
   }
+  template <class Effect>
+  auto input_of() const noexcept {
+    constexpr int e = SceneT::template effect_index<Effect>();
+    static_assert(e >= 0, "flexcond: input_of<Effect>: the scene needs exactly one effect of this type");
+    return input<e>();
+  }
 
   explicit SceneData(const SceneT&) {}
 };
