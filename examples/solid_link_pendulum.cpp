@@ -82,9 +82,10 @@ int main(int argc, char** argv) {
     }
   }
   const body::FlexibleBodyModel<8, double> beam = flexcond_bodies::default_link_8();
-  std::printf("solid link: %s, mass %.6f kg, first clamped frequency %.3f rad/s, %zu nodes%s\n", body_path.c_str(),
-              solid.mass, std::sqrt(solid.omega2[0]), solid.nodes.size(),
-              visual_path.empty() ? "" : (", " + std::to_string(visual.num_nodes()) + " mesh nodes").c_str());
+  std::printf("solid link: %s, mass %.6f kg, first clamped frequency %.3f rad/s, %zu nodes", body_path.c_str(),
+              solid.mass, std::sqrt(solid.omega2[0]), solid.nodes.size());
+  if (!visual_path.empty()) std::printf(", %d mesh nodes", visual.num_nodes());
+  std::printf("\n");
   std::printf("beam link:  default link, mass %.6f kg, first clamped frequency %.3f rad/s\n", beam.mass,
               std::sqrt(beam.omega2[0]));
 

@@ -127,7 +127,11 @@ FEBody reduce_fe(const std::string& calculix, const std::string& market, const s
   out.body = reduction::reduced_body(part.fe, basis, attach, modes, {damping});
   out.visual = reduction::visual_mesh(part.fe, basis, modes, part.cell_types, part.cell_nodes);
   std::string names;
-  for (const PointArg& p : points) names += (names.empty() ? "" : ", ") + p.set + (p.coupling == fem::Coupling::rigid ? " (rigid)" : " (distributing)");
+  for (const PointArg& p : points) {
+    if (!names.empty()) names += ", ";
+    names += p.set;
+    names += p.coupling == fem::Coupling::rigid ? " (rigid)" : " (distributing)";
+  }
   char text[512];
   std::snprintf(text, sizeof text, "%s: %d nodes, %d DOFs; interface points %s; %d %s modes, damping ratio %g",
                 part.source.c_str(), part.fe.num_nodes(), part.fe.num_dofs(), names.c_str(), modes,

@@ -22,7 +22,10 @@ std::vector<int> FEPart::nodes_of(const std::string& name) const {
   const auto it = node_sets.find(detail::upper(name));
   if (it == node_sets.end()) {
     std::string known;
-    for (const auto& [n, s] : node_sets) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& [n, s] : node_sets) {
+      if (!known.empty()) known += ", ";
+      known += n;
+    }
     throw std::invalid_argument("flexcond: " + source + ": no node set '" + name + "' (sets: " +
                                 (known.empty() ? "none" : known) + ")");
   }
@@ -74,7 +77,10 @@ FEPart make_part(const fem::SparseMatrix& M, const fem::SparseMatrix& K,
     const bool ok = (count == 3 || count == 6) && *set.begin() == 1 && *set.rbegin() == count;
     if (!ok) {
       std::string list;
-      for (int d : set) list += (list.empty() ? "" : ",") + std::to_string(d);
+      for (int d : set) {
+        if (!list.empty()) list += ',';
+        list += std::to_string(d);
+      }
       fail("node " + std::to_string(label) + " has DOFs " + list +
            "; a node needs 1-3 (solid) or 1-6 (beam, shell), all free: export the free body's matrices");
     }
