@@ -206,9 +206,9 @@ void add_cells(FEPart& part, const std::vector<InpElement>& elements) {
     std::vector<int> idx;
     for (std::size_t i = 0; drawable && i < order.size(); ++i) {
       const int label = e.nodes[static_cast<std::size_t>(order[i])];
-      const auto it = std::lower_bound(part.labels.begin(), part.labels.end(), label);
-      drawable = it != part.labels.end() && *it == label;
-      if (drawable) idx.push_back(static_cast<int>(it - part.labels.begin()));
+      const int k = part.find(label);
+      drawable = k >= 0;
+      if (drawable) idx.push_back(k);
     }
     if (!drawable) {
       ++part.undrawn_elements;

@@ -10,12 +10,17 @@
 
 namespace flexcond::import {
 
+int FEPart::find(int label) const noexcept {
+  const auto it = std::lower_bound(labels.begin(), labels.end(), label);  // labels ascend (make_part)
+  return it != labels.end() && *it == label ? static_cast<int>(it - labels.begin()) : -1;
+}
+
 int FEPart::node(int label) const {
-  const auto it = std::lower_bound(labels.begin(), labels.end(), label);
-  if (it == labels.end() || *it != label)
+  const int k = find(label);
+  if (k < 0)
     throw std::invalid_argument("flexcond: " + source + ": node " + std::to_string(label) +
                                 " has no DOFs in the matrices (not a node of the meshed body)");
-  return static_cast<int>(it - labels.begin());
+  return k;
 }
 
 std::vector<int> FEPart::nodes_of(const std::string& name) const {
@@ -33,13 +38,12 @@ std::vector<int> FEPart::nodes_of(const std::string& name) const {
   std::vector<int> out;
   std::vector<char> seen(labels.size(), 0);
   for (int label : it->second) {
-    const auto l = std::lower_bound(labels.begin(), labels.end(), label);
-    if (l == labels.end() || *l != label)
+    const int k = find(label);
+    if (k < 0)
       throw std::invalid_argument("flexcond: " + source + ": node " + std::to_string(label) + " of set '" + name +
                                   "' has no DOFs in the matrices");
-    const auto k = static_cast<std::size_t>(l - labels.begin());
-    if (!seen[k]) out.push_back(static_cast<int>(k));
-    seen[k] = 1;
+    if (!seen[static_cast<std::size_t>(k)]) out.push_back(k);
+    seen[static_cast<std::size_t>(k)] = 1;
   }
   return out;
 }

@@ -26,6 +26,8 @@ struct FEPart {
   std::vector<int> cell_nodes;
   int undrawn_elements = 0;
 
+  /// The index of the node numbered `label`, or -1 when it has no DOFs.
+  int find(int label) const noexcept;
   /// The index of the node numbered `label`; throws std::invalid_argument when it has no DOFs.
   int node(int label) const;
   /// The node indices of set `name` (any case); throws naming the set and the known ones, or a
