@@ -94,10 +94,25 @@ if(FLEXCOND_TOP_LEVEL)
   target_link_libraries(flexcond-reduce PRIVATE flexcond_warnings)
 endif()
 include(cmake/flexcond_body.cmake)  # flexcond_add_body(): a body reduced at build time, shipped as a header
-# The default link (8 ECB modes) as flexcond-reduce ships it: the run-time-only example (hil_loop)
-# and the tests of the shipped body take it from here.
-if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES)
-  flexcond_add_body(flexcond_default_link_8 NAME default_link_8 ARGS --modes 8)
+# The examples' default link as flexcond-reduce ships it, at each mode count of
+# scenes::default_link<NM>(): flexcond::default_links compiles the generated headers in as data
+# (run-time wing, no set-up code), and the run-time-only example (hil_loop) and the tests of the
+# shipped body include the 8-mode header (target flexcond_default_link_8) themselves.
+set(FLEXCOND_DEFAULT_LINK_MODES 0 1 2 4 8 16 32 64)
+add_library(flexcond_default_links STATIC src/default_links/default_link.cpp)
+add_library(flexcond::default_links ALIAS flexcond_default_links)
+set_target_properties(flexcond_default_links PROPERTIES EXPORT_NAME default_links POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(flexcond_default_links PUBLIC flexcond::flexcond)
+foreach(nm IN LISTS FLEXCOND_DEFAULT_LINK_MODES)
+  flexcond_add_body(flexcond_default_link_${nm} NAME default_link_${nm} ARGS --modes ${nm})
+  # The headers are build-time inputs only: include path and build order, no link dependency (an
+  # installed flexcond::default_links carries the data in its archive).
+  add_dependencies(flexcond_default_links flexcond_default_link_${nm}_reduce)
+  target_include_directories(flexcond_default_links PRIVATE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/flexcond_bodies/flexcond_default_link_${nm}>)
+endforeach()
+if(FLEXCOND_TOP_LEVEL)
+  target_link_libraries(flexcond_default_links PRIVATE $<BUILD_INTERFACE:flexcond_warnings>)
 endif()
 
 # The spin-up beam's runs at 4, 8, 16 and 32 modes, shared by its example and its test.
@@ -131,7 +146,7 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS flexcond flexcond_setup flexcond_kernels EXPORT flexcondTargets FILE_SET HEADERS
+install(TARGETS flexcond flexcond_setup flexcond_kernels flexcond_default_links EXPORT flexcondTargets FILE_SET HEADERS
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS flexcond-reduce EXPORT flexcondTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT flexcondTargets NAMESPACE flexcond:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexcond)

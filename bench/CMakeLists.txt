@@ -4,10 +4,10 @@ add_executable(bench_step bench_main.cpp bench_solve_0_4.cpp bench_solve_8.cpp b
                bench_solve_64.cpp bench_integrators.cpp bench_growth.cpp bench_growth_large.cpp bench_effects.cpp
                bench_scalar.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(bench_step PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings benchmark::benchmark Threads::Threads)
+target_link_libraries(bench_step PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings benchmark::benchmark Threads::Threads)
 
 # The accuracy-versus-time study (no Google Benchmark: whole runs timed with steady_clock).
 add_executable(accuracy_vs_time accuracy_vs_time.cpp ${PROJECT_SOURCE_DIR}/support/study_ten_link.cpp
                ${PROJECT_SOURCE_DIR}/support/study_ten_link_many.cpp
                $<TARGET_OBJECTS:flexcond_study_single>)
-target_link_libraries(accuracy_vs_time PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings Threads::Threads)
+target_link_libraries(accuracy_vs_time PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings Threads::Threads)

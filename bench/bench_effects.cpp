@@ -7,6 +7,7 @@
 #include "flexcond/effects/geometric_stiffening.hpp"
 #include "flexcond/effects/inertia_coupling.hpp"
 #include "flexcond/effects/loads.hpp"
+#include "flexcond/scenes/link_derived.hpp"
 
 using namespace flexcond;
 using body::InertiaCoupling;
@@ -96,7 +97,7 @@ static void BM_evaluate_effect_tip_load(benchmark::State& bs) {
   evaluate_scene(bs, effect_chain(effects::make_time_load<9>(1, TipDrag{})));
 }
 static void BM_evaluate_effect_geometric_stiffening(benchmark::State& bs) {
-  evaluate_scene(bs, stiffening_chain(scenes::default_link_geometric_stiffness<8>(), std::make_index_sequence<10>{}));
+  evaluate_scene(bs, stiffening_chain(scenes::make_link_geometric_stiffness<8>({}), std::make_index_sequence<10>{}));
 }
 BENCHMARK(BM_evaluate_effect_none);
 BENCHMARK(BM_evaluate_effect_damping);
@@ -115,7 +116,7 @@ static void BM_genalpha_effect_tip_load(benchmark::State& bs) {
   bench::genalpha_step_scene(bs, effect_chain(effects::make_time_load<9>(1, TipDrag{})));
 }
 static void BM_genalpha_effect_geometric_stiffening(benchmark::State& bs) {
-  bench::genalpha_step_scene(bs, stiffening_chain(scenes::default_link_geometric_stiffness<8>(), std::make_index_sequence<10>{}));
+  bench::genalpha_step_scene(bs, stiffening_chain(scenes::make_link_geometric_stiffness<8>({}), std::make_index_sequence<10>{}));
 }
 template <InertiaCoupling L, bool QV>
 static void BM_genalpha_effect_inertia(benchmark::State& bs) {

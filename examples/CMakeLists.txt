@@ -14,7 +14,8 @@ endfunction()
 
 # README.md's program, shown whole (the suite checks the copy: test_doc_excerpts).
 add_executable(quick_start quick_start.cpp)
-target_link_libraries(quick_start PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_link_libraries(quick_start PRIVATE flexcond::default_links flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_compile_definitions(quick_start PRIVATE FLEXCOND_RUNTIME_ONLY)
 if(FLEXCOND_BUILD_TESTS)
   flexcond_example_test(example_quick_start MATCH "t = 1.000 s: tip of link 10 at" COMMAND quick_start)
 endif()
@@ -22,8 +23,10 @@ endif()
 add_executable(reduction_accuracy reduction_accuracy.cpp)
 target_link_libraries(reduction_accuracy PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
 
+# The main job: run-time headers only, the links shipped in flexcond::default_links.
 add_executable(ten_body_pendulum ten_body_pendulum.cpp)
-target_link_libraries(ten_body_pendulum PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_link_libraries(ten_body_pendulum PRIVATE flexcond::default_links flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_compile_definitions(ten_body_pendulum PRIVATE FLEXCOND_RUNTIME_ONLY)
 
 add_executable(single_pendulum single_pendulum.cpp)
 target_link_libraries(single_pendulum PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
@@ -46,7 +49,7 @@ target_link_libraries(spin_up_beam PRIVATE flexcond::setup flexcond::kernels fle
 
 # The inertia coupling levels against the full model on the ten-link pendulum (run-time only).
 add_executable(inertia_coupling inertia_coupling.cpp)
-target_link_libraries(inertia_coupling PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_link_libraries(inertia_coupling PRIVATE flexcond::default_links flexcond::kernels flexcond::flexcond flexcond_warnings)
 target_compile_definitions(inertia_coupling PRIVATE FLEXCOND_RUNTIME_ONLY)
 if(FLEXCOND_BUILD_TESTS)
   # The example runs end to end and writes its CSV (the physics is checked in tests/effects/test_spin_up.cpp).

@@ -12,8 +12,8 @@
 // --step (1e-3 is its design point) with projection, --rho the spectral radius rho_inf.
 // --angle: release angle in degrees from the horizontal (0, the seed's; -30: 30 deg below it).
 //
-// The link models come from the set-up library (flexcond::setup, scenes::default_link); this file compiles
-// only the run-time wing, as an embedded target would.
+// The link models are the bodies flexcond-reduce shipped at build time (flexcond::default_links,
+// scenes::default_link); this file compiles only the run-time wing, as an embedded target would.
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -60,7 +60,7 @@ function(flexcond_test_group group)
   endif()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${deps})
   add_executable(${group} ${unit} $<TARGET_OBJECTS:flexcond_doctest_main> ${shared_objects} ${FG_OBJECTS})
-  target_link_libraries(${group} PRIVATE doctest::doctest flexcond::setup flexcond::kernels flexcond::flexcond
+  target_link_libraries(${group} PRIVATE doctest::doctest flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond
                         flexcond_warnings)
   target_include_directories(${group} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(FG_DEFINITIONS)
@@ -73,7 +73,7 @@ endfunction()
 function(flexcond_test name source)
   cmake_parse_arguments(FT "" "" "LABELS" ${ARGN})
   add_executable(${name} ${source} $<TARGET_OBJECTS:flexcond_doctest_main>)
-  target_link_libraries(${name} PRIVATE doctest::doctest flexcond::setup flexcond::kernels flexcond::flexcond
+  target_link_libraries(${name} PRIVATE doctest::doctest flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond
                         flexcond_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
@@ -210,7 +210,7 @@ endforeach()
 # The run-time wing alone, as an embedded target builds it: no set-up header (FLEXCOND_RUNTIME_ONLY
 # turns each into an #error), no exceptions, no RTTI.
 add_executable(test_runtime_wing runtime/runtime_wing_step.cpp)
-target_link_libraries(test_runtime_wing PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+target_link_libraries(test_runtime_wing PRIVATE flexcond::default_links flexcond::kernels flexcond::flexcond flexcond_warnings)
 target_compile_definitions(test_runtime_wing PRIVATE FLEXCOND_RUNTIME_ONLY)
 target_compile_options(test_runtime_wing PRIVATE -fno-exceptions -fno-rtti)
 add_test(NAME test_runtime_wing

@@ -1,15 +1,14 @@
-// The flexible link of the examples (declared in flexcond/scenes/link_spec.hpp, flexible_link.hpp,
-// link_derived.hpp and default_link.hpp).
-#include <cmath>
+// The flexible link of the examples (declared in flexcond/scenes/link_spec.hpp, flexible_link.hpp
+// and link_derived.hpp).
 #include "flexcond/scenes/flexible_link.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "flexcond/reduction/geometric_stiffening.hpp"
 #include "flexcond/reduction/section_loads.hpp"
-#include "flexcond/scenes/default_link.hpp"
 #include "flexcond/scenes/link_derived.hpp"
 
 namespace flexcond::scenes {
@@ -64,24 +63,5 @@ body::ReducedSectionLoads reduce_link_section_loads(const LinkSpec& spec, int nm
   return reduction::reduced_section_loads(detail::link_mesh(spec), spec.material, spec.section, spec.beam,
                                           detail::link_basis(spec, fe, nm), detail::link_nodes(spec), nm);
 }
-
-template <int NM>
-body::FlexibleBodyModel<NM, double> default_link() {
-  return make_link<NM>({});
-}
-template body::FlexibleBodyModel<0, double> default_link<0>();
-template body::FlexibleBodyModel<1, double> default_link<1>();
-template body::FlexibleBodyModel<2, double> default_link<2>();
-template body::FlexibleBodyModel<4, double> default_link<4>();
-template body::FlexibleBodyModel<8, double> default_link<8>();
-template body::FlexibleBodyModel<16, double> default_link<16>();
-template body::FlexibleBodyModel<32, double> default_link<32>();
-template body::FlexibleBodyModel<64, double> default_link<64>();
-
-template <int NM>
-body::ModalGeometricStiffness<NM, double> default_link_geometric_stiffness() {
-  return make_link_geometric_stiffness<NM>({});
-}
-template body::ModalGeometricStiffness<8, double> default_link_geometric_stiffness<8>();
 
 }  // namespace flexcond::scenes

@@ -14,6 +14,7 @@
 #include "flexcond/body/body_file.hpp"
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/reduction/body_export.hpp"
+#include "flexcond/scenes/default_link.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
 #include "default_link_8.hpp"
@@ -183,4 +184,22 @@ TEST_CASE("the generated header (flexcond-reduce at build time) is the default l
   // Bit-identical models and the same code: the same state, bit for bit.
   const auto a = run(in_process), b = run(shipped);
   CHECK(test::untouched(a, b));
+}
+
+TEST_CASE("scenes::default_link<NM>() is the shipped body (flexcond::default_links), bit for bit the in-process link") {
+  // The run-time wing's default link comes from the generated headers compiled into
+  // flexcond::default_links; the set-up wing's make_link reduces the same spec in process.
+  const auto check = [](auto nm) {
+    constexpr int NM = decltype(nm)::value;
+    CAPTURE(NM);
+    CHECK(test::same_body_values(scenes::default_link<NM>(), scenes::make_link<NM>({})));
+  };
+  check(std::integral_constant<int, 0>{});
+  check(std::integral_constant<int, 1>{});
+  check(std::integral_constant<int, 2>{});
+  check(std::integral_constant<int, 4>{});
+  check(std::integral_constant<int, 8>{});
+  check(std::integral_constant<int, 16>{});
+  check(std::integral_constant<int, 32>{});
+  check(std::integral_constant<int, 64>{});
 }

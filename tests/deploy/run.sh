@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the build tree <build> into <work>/prefix, builds tests/deploy against that install and
-# runs both programs: they must print the same tip, bit for bit.
+# runs the programs: the run-time-only ones must print the tips of the set-up one, bit for bit.
 set -euo pipefail
 build=$1
 work=$2
@@ -17,4 +17,9 @@ b=$("$work/build/deploy_setup")
 echo "$a"
 echo "$b"
 [ "${a#runtime }" = "${b#setup }" ] || { echo "the two programs differ" >&2; exit 1; }
+c=$("$work/build/deploy_default")
+d=$("$work/build/deploy_setup" default)
+echo "$c"
+echo "$d"
+[ "${c#default }" = "${d#setup }" ] || { echo "the default link differs from its in-process reduction" >&2; exit 1; }
 echo "deploy: ok"

@@ -4,4 +4,4 @@
 #include "deploy_link.hpp"
 #include "scene.hpp"
 
-int main() { return run_deploy("runtime", flexcond_bodies::deploy_link()); }
+int main() { return run_deploy("runtime", flexcond_bodies::deploy_link(), 0.8); }

@@ -1,7 +1,8 @@
 #pragma once
 // The suite's closed loop: a spatial RSSR four-bar of three flexible links. Link 0 turns on a
 // ground revolute at the origin, links 0-1 and 1-2 are joined by spherical joints, and link 2's
-// tip turns on a ground revolute at (pivot_x, 0, 0); that closure joint is eliminated last.
+// tip turns on a ground revolute at (pivot_x, 0, 0); that closure joint is eliminated last. Also
+// its planar variant, every joint a revolute.
 #include <cmath>
 
 #include "flexcond/effects/gravity.hpp"
@@ -26,6 +27,21 @@ auto rssr_four_bar(const Link0& link0, const Link1& link1, const Link2& link2, d
 template <class Link>
 auto rssr_four_bar(const Link& link, double pivot_x = 1.0) {
   return rssr_four_bar(link, link, link, pivot_x);
+}
+
+/// The RSSR four-bar with its two spherical joints replaced by revolutes, gravity as given: planar,
+/// so in 3D three of its 20 rows depend on the others (rank 17 for 18 rigid coordinates, one
+/// degree of freedom).
+template <class Link>
+auto planar_four_bar(const Link& link, const Vector3d& gravity = Vector3d(0.0, -9.81, 0.0)) {
+  namespace hana = boost::hana;
+  using joints::ground;
+  joints::GroundAnchor<double> far_pivot;
+  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
+  return system::make_scene(hana::make_tuple(link, link, link),
+                            hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Revolute<0, 1>{1, 0, {}},
+                                             joints::Revolute<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
+                            hana::make_tuple(effects::Gravity{gravity}));
 }
 
 /// The unit four-bar (links of 1 m, pivot at 1 m) assembled as a square, links up, across and

@@ -19,6 +19,7 @@
 #include "flexcond/system/dependent_rows.hpp"
 #include "flexcond/system/energy.hpp"
 #include "flexcond/system/evaluate.hpp"
+#include "flexcond/system/minimum_norm_reactions.hpp"
 #include "support/check_untouched.hpp"
 #include "support/four_bar.hpp"
 
@@ -62,19 +63,6 @@ MatrixX<double> mass_matrix(const SceneT& scene, const system::State<SceneT>& s)
   return m.topLeftCorner(SceneT::nv, SceneT::nv);
 }
 
-/// The RSSR four-bar with its two spherical joints replaced by revolutes: planar, so in 3D three
-/// of its 20 rows depend on the others (rank 17 for 18 rigid coordinates, one degree of freedom).
-template <class Link>
-auto planar_four_bar(const Link& link, const Vector3d& gravity = Vector3d(0.0, -9.81, 0.0)) {
-  namespace hana = boost::hana;
-  using joints::ground;
-  joints::GroundAnchor<double> far_pivot;
-  far_pivot.point = Vector3d(1.0, 0.0, 0.0);
-  return system::make_scene(hana::make_tuple(link, link, link),
-                            hana::make_tuple(joints::Revolute<ground, 0>{0, 0, {}}, joints::Revolute<0, 1>{1, 0, {}},
-                                             joints::Revolute<1, 2>{1, 0, {}}, joints::Revolute<2, ground>{1, 0, far_pivot}),
-                            hana::make_tuple(effects::Gravity{gravity}));
-}
 }  // namespace
 
 TEST_CASE("assembly: the ten-link chain 5 cm and 0.05 rad off in every body reaches its joints") {
@@ -166,7 +154,7 @@ TEST_CASE("assembly: the spatial four-bar and the planar four-bar (dependent row
     CHECK(c_dot <= 1e-12);
   }
   {
-    const auto scene = planar_four_bar(link);
+    const auto scene = test::planar_four_bar(link);
     using SceneT = std::decay_t<decltype(scene)>;
     static_assert(SceneT::nc == 20);
     const system::State<SceneT> rough = roughen(test::four_bar_square(scene), 4, 0.05, 0.05);
@@ -201,7 +189,7 @@ TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are re
   // Rigid links: the out-of-plane rows of the four revolute joints repeat each other, three of
   // the 20 depend on the rest (rank 17 for 18 coordinates, one degree of freedom). Gravity has an
   // out-of-plane part, so the out-of-plane reactions are statically indeterminate.
-  auto scene = planar_four_bar(scenes::make_link<0>({}), Vector3d(0.0, -9.81, -4.0));
+  auto scene = test::planar_four_bar(scenes::make_link<0>({}), Vector3d(0.0, -9.81, -4.0));
   using SceneT = std::decay_t<decltype(scene)>;
   system::State<SceneT> s = test::four_bar_square(scene, 0.5);
   REQUIRE(system::assemble(scene, s).status == Status::ok);
@@ -253,6 +241,48 @@ TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are re
   CHECK((N.transpose() * l_min).norm() <= 1e-10 * l_min.norm());
   CHECK(l_min.norm() < l_s.norm());
   MESSAGE("reactions: solver |lambda| " << l_s.norm() << ", minimum norm " << l_min.norm());
+  // Against a complete orthogonal decomposition of Phi_q^T (another factorisation).
+  const VectorX<double> l_cod = Eigen::CompleteOrthogonalDecomposition<MatrixX<double>>(J.transpose()).solve(J.transpose() * l_s);
+  CHECK((l_cod - l_min).norm() <= 1e-10 * l_min.norm());
+
+  // The same whichever rows are removed: out-of-plane rows of the two moving joints instead (joint
+  // 1: z of the point and a perpendicularity, joint 2: a perpendicularity) leave rows of rank 17
+  // too; the solver's multipliers split the load differently, the least-norm ones do not.
+  SceneT other = every;
+  const system::DependentRows alternative{17, 20, {{1, 2}, {1, 4}, {2, 4}}};
+  {
+    MatrixX<double> kept(17, SceneT::nv);
+    for (int g = 0, k = 0; g < SceneT::nc; ++g)
+      if (g != SceneT::row_offset(1) + 2 && g != SceneT::row_offset(1) + 4 && g != SceneT::row_offset(2) + 4) kept.row(k++) = J.row(g);
+    REQUIRE(Eigen::FullPivLU<MatrixX<double>>(kept).rank() == 17);
+  }
+  REQUIRE(system::remove_dependent_rows(other, alternative) == 3);
+  system::SceneData<SceneT> xo(other);
+  system::evaluate(other, xo, s.q, s.v);
+  solvers::CondensedStructured<SceneT> structured_other(other);
+  REQUIRE(structured_other.solve(other, xo) == Status::ok);
+  const VectorN<double, SceneT::nc> l_o = xo.lambda;
+  CHECK((l_o - l_s).norm() > 1e-3 * l_s.norm());  // another split
+  system::MinimumNormReactions<SceneT> per_frame(scene), per_frame_other(other);
+  REQUIRE(per_frame.update(s, l_s) == Status::ok);
+  REQUIRE(per_frame_other.update(s, l_o) == Status::ok);
+  CHECK(per_frame.rank() == 17);
+  CHECK((per_frame.multipliers() - l_min).norm() <= 1e-12 * l_min.norm());
+  CHECK((per_frame_other.multipliers() - l_min).norm() <= 1e-10 * l_min.norm());
+  // The ground pivots carry the whole out-of-plane weight (the motion is planar: no acceleration
+  // along z), from either set of multipliers. reaction<0>: the wrench on link 0 (side j);
+  // reaction<3>: the wrench on the ground (side j is the ground).
+  const double weight_z = 3 * boost::hana::at_c<0>(scene.bodies).mass * -4.0;
+  for (const auto* r : {&per_frame, &per_frame_other}) {
+    const system::Wrench<double> w0 = r->reaction<0>(), w3 = r->reaction<3>();
+    CHECK((w0.force - w3.force).z() == doctest::Approx(-weight_z).epsilon(1e-9));
+    // Joint by joint the least-norm split is the same for both.
+    CHECK((w0.force - per_frame.reaction<0>().force).norm() <= 1e-9 * std::abs(weight_z));
+    CHECK((w3.torque - per_frame.reaction<3>().torque).norm() <= 1e-9 * std::abs(weight_z));
+  }
+  MESSAGE("out-of-plane pivot forces, least norm: " << per_frame.reaction<0>().force.z() << " and "
+                                                    << per_frame.reaction<3>().force.z() << " N; solver's: "
+                                                    << system::joint_reaction<0>(scene, data, l_s).force.z());
 
   // Stepping: RK4 with each solver follows the same motion; energy is kept (rigid, no damping).
   const auto run = [&](auto tag) {
@@ -274,7 +304,7 @@ TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are re
   CHECK(std::abs(E1 - E0) <= 1e-6 * std::abs(system::energy(scene, e0, s.q, s.v).kinetic + 1.0));
 
   // Flexible links: the modal columns make every row independent, nothing to remove.
-  const auto flexible = planar_four_bar(scenes::make_link<4>({}));
+  const auto flexible = test::planar_four_bar(scenes::make_link<4>({}));
   using FlexT = std::decay_t<decltype(flexible)>;
   system::State<FlexT> f = test::four_bar_square(flexible, 0.5);
   REQUIRE(system::assemble(flexible, f).status == Status::ok);

@@ -7,6 +7,9 @@
 
 #include "flexcond/effects/damping.hpp"
 #include "flexcond/effects/loads.hpp"
+#include "flexcond/system/dependent_rows.hpp"
+#include "flexcond/system/minimum_norm_reactions.hpp"
+#include "support/four_bar.hpp"
 
 using namespace flexcond;
 
@@ -65,4 +68,32 @@ TEST_CASE("no allocation, malloc level, NDEBUG: every effect and a driven joint,
   using DrivenT = std::decay_t<decltype(driven)>;
   static_assert(DrivenT::rheonomic);
   check_all_integrators<solvers::CondensedStructured<DrivenT>>(driven, moving_chain(driven), 1e-4);
+}
+
+TEST_CASE("no allocation, malloc level, NDEBUG: least-norm reactions of the redundant planar four-bar, per frame") {
+  auto scene = test::planar_four_bar(scenes::make_link<0>({}), Vector3d(0.0, -9.81, -4.0));
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::State<SceneT> s = test::four_bar_square(scene, 0.5);
+  REQUIRE(system::assemble(scene, s).status == Status::ok);
+  REQUIRE(system::remove_dependent_rows(scene, system::dependent_rows(scene, s)) == 3);
+  integrators::RK4<SceneT, solvers::CondensedStructured<SceneT>> rk4(scene);
+  system::SceneData<SceneT> data(scene);
+  system::MinimumNormReactions<SceneT> reactions(scene);
+  REQUIRE(rk4.step(scene, data, s, 2.5e-4).status == Status::ok);  // warm-up, outside the window
+  REQUIRE(reactions.update(s, data.lambda) == Status::ok);
+  Status status = Status::ok;
+  double z = 0.0;
+  const Window steps;
+  for (int i = 0; i < 10 && status == Status::ok; ++i) status = rk4.step(scene, data, s, 2.5e-4).status;
+  const long in_steps = steps.total();
+  const Window updates;
+  for (int i = 0; i < 10 && status == Status::ok; ++i) {
+    status = reactions.update(s, data.lambda);
+    z += reactions.reaction<0>().force.z();
+  }
+  const long in_updates = updates.total();
+  escape(&z);
+  CHECK(status == Status::ok);
+  CHECK(in_steps == 0);    // the step with removed rows (unit pivots in the structured solver)
+  CHECK(in_updates == 0);  // the per-frame reactions
 }

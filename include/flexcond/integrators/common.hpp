@@ -118,6 +118,20 @@ Status check_assembled(const SceneT& scene, system::SceneData<SceneT>& data, con
   }
 }
 
+/// The explicit integrators' start of a step: a state they did not leave themselves is checked
+/// (check_assembled); on failure the report gets the status and the violation.
+template <class SceneT, class ReportT>
+bool passes_assembly_check(const SceneT& scene, system::SceneData<SceneT>& data, const system::State<SceneT>& state,
+                           const LastState<SceneT>& last, const BasicAssemblyCheck<typename SceneT::Scalar>& check,
+                           Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot_scratch, ReportT& rep) noexcept {
+  if (last.holds(state)) return true;
+  typename SceneT::Scalar violation = 0;
+  rep.status = check_assembled(scene, data, state, check, c_dot_scratch, violation, rep.kinematic_evaluations);
+  if (rep.status == Status::ok) return true;
+  rep.constraint_violation = violation;
+  return false;
+}
+
 /// The checks every fixed step starts with: a positive finite h and a finite state.
 template <class StateT>
 Status check_step_input(const StateT& state, typename StateT::Scalar h) noexcept {

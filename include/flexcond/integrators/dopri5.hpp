@@ -123,14 +123,7 @@ auto DormandPrince45<SceneT, Solver>::step(const SceneT& scene, system::SceneDat
     rep.status = Status::non_finite;
     return rep;
   }
-  if (!last_.holds(state)) {
-    Scalar violation = Scalar(0);
-    if ((rep.status = check_assembled(scene, data, state, opt_.assembly, c_dot_, violation, rep.kinematic_evaluations)) !=
-        Status::ok) {
-      rep.constraint_violation = violation;
-      return rep;
-    }
-  }
+  if (!passes_assembly_check(scene, data, state, last_, opt_.assembly, c_dot_, rep)) return rep;
   h = std::min(h, opt_.h_max);
   for (;;) {
     if (!(h >= opt_.h_min) || !std::isfinite(h)) {

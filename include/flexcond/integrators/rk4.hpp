@@ -74,14 +74,7 @@ auto RK4<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& d
     rep.status = Status::step_unstable;
     return rep;
   }
-  if (!last_.holds(state)) {
-    Scalar violation = Scalar(0);
-    if ((rep.status = check_assembled(scene, data, state, opt_.assembly, c_dot_, violation, rep.kinematic_evaluations)) !=
-        Status::ok) {
-      rep.constraint_violation = violation;
-      return rep;
-    }
-  }
+  if (!passes_assembly_check(scene, data, state, last_, opt_.assembly, c_dot_, rep)) return rep;
   const Scalar c[4] = {Scalar(0), Scalar(0.5), Scalar(0.5), Scalar(1)};
   for (int s = 0; s < 4; ++s) {
     q_stage_ = state.q;

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "flexcond/solvers/conventional.hpp"
 #include "flexcond/system/evaluate.hpp"
+#include "flexcond/system/minimum_norm_reactions.hpp"
 #include "flexcond/system/state.hpp"
 
 namespace flexcond::system {
@@ -29,9 +29,9 @@ struct DependentRows {
 /// Phi_q (nc x nv) at the state evaluated last in data.
 template <class SceneT>
 MatrixX<double> constraint_jacobian(const SceneData<SceneT>& data) {
-  MatrixX<double> m(SceneT::nv + SceneT::nc, SceneT::nv + SceneT::nc);
-  solvers::assemble_augmented(data, nullptr, m);
-  return m.bottomLeftCorner(SceneT::nc, SceneT::nv);
+  MatrixX<double> m(SceneT::nc, SceneT::nv);
+  put_constraint_jacobian(data, m);
+  return m;
 }
 
 namespace detail {
@@ -53,15 +53,6 @@ ConstraintRow row_of(int g) {
   return r;
 }
 
-/// The scene with no row removed.
-template <class SceneT>
-SceneT with_every_row(SceneT scene) {
-  static_for<SceneT::num_joints>([&](auto jc) {
-    auto& joint = hana::at_c<decltype(jc)::value>(scene.joints);
-    if constexpr (requires { joint.removed_rows; }) joint.removed_rows = 0;
-  });
-  return scene;
-}
 }  // namespace detail
 
 /// The rows of Phi_q at `state` (every row, also those removed already) that depend on the others:
@@ -69,7 +60,7 @@ SceneT with_every_row(SceneT scene) {
 /// rows it orders last are reported.
 template <class SceneT>
 DependentRows dependent_rows(const SceneT& scene, const State<SceneT>& state, double tolerance = 1e-9) {
-  const MatrixX<double> J = detail::jacobian_at(detail::with_every_row(scene), state);
+  const MatrixX<double> J = detail::jacobian_at(with_every_row(scene), state);
   Eigen::ColPivHouseholderQR<MatrixX<double>> qr(J.transpose());
   qr.setThreshold(tolerance);
   DependentRows out;
@@ -84,7 +75,7 @@ DependentRows dependent_rows(const SceneT& scene, const State<SceneT>& state, do
 /// many. Throws std::invalid_argument when a row belongs to a joint type without removed_rows.
 template <class SceneT>
 int remove_dependent_rows(SceneT& out, const DependentRows& rows) {
-  SceneT scene = detail::with_every_row(out);  // `out` changes only when every row was removable
+  SceneT scene = with_every_row(out);  // `out` changes only when every row was removable
   int removed = 0;
   for (const ConstraintRow& r : rows.dependent) {
     bool done = false;
@@ -111,13 +102,15 @@ int remove_dependent_rows(SceneT& out, const DependentRows& rows) {
 
 /// The multipliers of least norm over every row (removed ones too) that give the same constraint
 /// forces Phi_q^T lambda as `lambda` at `state`: a solver's multipliers with rows removed differ
-/// from them by a null vector of Phi_q^T, these are the same whichever rows were removed.
+/// from them by a null vector of Phi_q^T, these are the same whichever rows were removed. Once;
+/// a run that reads them every frame keeps a MinimumNormReactions instead.
 template <class SceneT>
 VectorX<double> minimum_norm_multipliers(const SceneT& scene, const State<SceneT>& state,
                                          const VectorN<double, SceneT::nc>& lambda) {
-  const MatrixX<double> J = detail::jacobian_at(detail::with_every_row(scene), state);
-  const VectorX<double> forces = J.transpose() * lambda;
-  return Eigen::CompleteOrthogonalDecomposition<MatrixX<double>>(J.transpose()).solve(forces);
+  MinimumNormReactions<SceneT> reactions(scene);
+  if (reactions.update(state, lambda) != Status::ok)
+    throw std::invalid_argument("flexcond: minimum-norm multipliers: the state is not finite");
+  return reactions.multipliers();
 }
 
 }  // namespace flexcond::system
