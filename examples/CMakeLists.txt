@@ -97,3 +97,8 @@ if(FLEXCOND_BUILD_TESTS)
                         COMMAND spatial_arm --t-end 1 --vtk --every 100 --work ${CMAKE_BINARY_DIR}/results/spatial_arm_smoke
                                 --ccx ${FLEXCOND_CCX})
 endif()
+
+# A sampled PD loop on a flexible arm against an RK4 reference under the same held inputs: the
+# closed-loop hard case of docs/stability.md.
+add_executable(closed_loop_arm closed_loop_arm.cpp)
+target_link_libraries(closed_loop_arm PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)

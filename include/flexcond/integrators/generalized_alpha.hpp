@@ -80,6 +80,15 @@ class GeneralizedAlpha {
     /// error drops from O(h x_dddot) to O(h^2 x_ddddot), saving about one iteration), or false:
     /// x_dd_n (constant acceleration). The first step after a (re)start always uses x_dd_n.
     bool extrapolate = true;
+    /// The step holds the inputs (SceneData::inputs) over [t_n, t_n + h], so when they changed
+    /// since the last step the force jumps at t_n. true: the carried accelerations are moved to
+    /// the new inputs first (x_dd_n from a solve at t_n with them, and a_n, x_dd_{n-1} shifted by
+    /// the same jump), one more evaluation and factorisation in such a step. false: the recurrence
+    /// averages the old inputs' x_dd_n into a_{n+1} with weight alpha_f, an input delay of about
+    /// alpha_f h that destabilises a stiff sampled loop (docs/stability.md, closed-loop arm:
+    /// kp 2000 at 1 ms runs at 2.1 iterations with it, and without it needs substeps in 839 of
+    /// 2000 frames and ends 0.12 m off).
+    bool follow_input_jumps = true;
     bool project = true;  ///< position and velocity projection after the step
     /// held (default): the projection weights its corrections with the masses of the last Newton
     /// evaluation and evaluates only the kinematics (two kinematic evaluations and two
@@ -144,6 +153,20 @@ class GeneralizedAlpha {
       lambda_last_ = data.lambda;
       x_dd_prev_ = x_dd_;
       lambda_prev_ = lambda_last_;
+    } else if constexpr (SceneT::num_inputs > 0) {
+      if (opt_.follow_input_jumps && data.inputs != inputs_last_) {  // the force jumps at t_n
+        ++rep.evaluations;
+        ++rep.factorizations;
+        if ((rep.status = accelerations(scene, data, solver_, state.t, state.q, state.v, opt_.baumgarte, c_dot_)) != Status::ok)
+          return rep;
+        dx_ = data.v_dot - x_dd_;
+        dlambda_ = data.lambda - lambda_last_;
+        x_dd_ += dx_;
+        acc_ += dx_;
+        x_dd_prev_ += dx_;
+        lambda_last_ += dlambda_;
+        lambda_prev_ += dlambda_;
+      }
     }
     // a_{n+1} = c_a x_dd_{n+1} + (alpha_f x_dd_n - alpha_m a_n) / (1 - alpha_m)
     const Scalar c_a = (Scalar(1) - alpha_f_) / (Scalar(1) - alpha_m_);
@@ -211,6 +234,7 @@ class GeneralizedAlpha {
     lambda_prev_ = lambda_last_;
     x_dd_ = x_k_;
     lambda_last_ = lambda_k_;
+    inputs_last_ = data.inputs;
     state.q = q_new_;
     state.v = v_new_;
     state.t += h;
@@ -276,6 +300,7 @@ class GeneralizedAlpha {
                  incr_ = VelocityVector::Zero(), v_base_ = VelocityVector::Zero(), stiff_ = VelocityVector::Zero(),
                  damp_ = VelocityVector::Zero(), k_e_ = VelocityVector::Zero(), r_v_ = VelocityVector::Zero(),
                  x_dd_prev_ = VelocityVector::Zero();
+  VectorN<Scalar, SceneT::num_inputs> inputs_last_ = VectorN<Scalar, SceneT::num_inputs>::Zero();  ///< the last step's
   ConstraintVector lambda_last_ = ConstraintVector::Zero(), lambda_k_ = ConstraintVector::Zero(),
                    dlambda_ = ConstraintVector::Zero(), r_c_ = ConstraintVector::Zero(),
                    c_dot_ = ConstraintVector::Zero(), lambda_prev_ = ConstraintVector::Zero();

@@ -1,0 +1,123 @@
+// A user's closed loop as a hard case (scenes/closed_loop_arm.hpp): a PD torque on a flexible arm's
+// shoulder, sampled every 1 ms frame and held over it, at three gains up to a loop near the arm's
+// first modes. Generalized-alpha at one step per frame must run without substeps, at a few Newton
+// iterations, within a stated distance of an RK4 reference at 50 us under the same held inputs
+// (each loop closed on its own state). Without Options::follow_input_jumps the same loop at the
+// highest gain needs substeps and leaves the reference: the carried accelerations of the old input
+// enter a_{n+1} with weight alpha_f, a delay of about alpha_f h on a loop that has no margin for it.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/integrators/rk4.hpp"
+#include "flexcond/scenes/closed_loop_arm.hpp"
+
+using namespace flexcond;
+using scenes::ClosedLoopArm;
+
+namespace {
+constexpr double kFrame = 1e-3;
+constexpr int kFrames = 2000;  // 2 s: the reference's lowest point and back
+
+scenes::ArmController controller(const ClosedLoopArm& scene, double kp, double kd) {
+  scenes::ArmController c;
+  c.kp = kp;
+  c.kd = kd;
+  c.frame = kFrame;
+  c.hold = scenes::arm_hold(scene);
+  return c;
+}
+
+scenes::ArmRun rk4_reference(const ClosedLoopArm& scene, const scenes::ArmController& c) {
+  integrators::RK4<ClosedLoopArm> rk4(scene);
+  return scenes::run_closed_loop_arm(scene, c, kFrames, [&](auto& data, auto& s, int& it, int& sub) {
+    for (int k = 0; k < 20; ++k)
+      if (const Status st = rk4.step(scene, data, s, kFrame / 20).status; st != Status::ok) return st;
+    it = sub = 0;
+    return Status::ok;
+  });
+}
+
+/// Generalized-alpha (rho_inf 0.8, the default) in `n` steps a frame.
+scenes::ArmRun genalpha(const ClosedLoopArm& scene, const scenes::ArmController& c, bool follow_input_jumps, int n = 1) {
+  integrators::GeneralizedAlpha<ClosedLoopArm>::Options o;
+  o.follow_input_jumps = follow_input_jumps;
+  integrators::GeneralizedAlpha<ClosedLoopArm> ga(scene, o);
+  return scenes::run_closed_loop_arm(scene, c, kFrames, [&](auto& data, auto& s, int& it, int& sub) {
+    it = sub = 0;
+    for (int k = 0; k < n; ++k) {
+      const integrators::StepReport rep = ga.step(scene, data, s, kFrame / n);
+      if (rep.status != Status::ok) return rep.status;
+      it += rep.iterations;
+      sub = std::max(sub, rep.substeps);
+    }
+    return Status::ok;
+  });
+}
+
+double mean(const std::vector<int>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+}  // namespace
+
+TEST_CASE("closed loop: a sampled PD loop on a flexible arm, generalized-alpha at 1 ms against RK4 at 50 us") {
+  const ClosedLoopArm scene = scenes::make_closed_loop_arm();
+  struct Gain {
+    double kp, kd, bound;  ///< bound: the payload's distance from the reference (m), see below
+  };
+  // The bounds: generalized-alpha's own error at 1 ms, measured 0.67, 0.63 and 1.62 mm for a
+  // payload that moves 0.47, 0.33 and 0.25 m, with about 50 % margin. The reference's own error is
+  // 1e-6 m (RK4 at 100 us against 50 us).
+  for (const Gain g : {Gain{200, 6, 1e-3}, Gain{500, 15, 1e-3}, Gain{2000, 60, 2.5e-3}}) {
+    CAPTURE(g.kp);
+    const scenes::ArmController c = controller(scene, g.kp, g.kd);
+    const scenes::ArmRun ref = rk4_reference(scene, c);
+    REQUIRE(ref.status == Status::ok);
+    const scenes::ArmRun run = genalpha(scene, c, true);
+    REQUIRE(run.status == Status::ok);
+    const double gap = scenes::worst_payload_gap(run, ref);
+    const int most = *std::max_element(run.iterations.begin(), run.iterations.end());
+    MESSAGE("kp " << g.kp << ": payload within " << gap << " m of the reference, Newton " << mean(run.iterations)
+                  << " iterations a frame (at most " << most << "), arm rate at most " << run.max_body_rate[0]
+                  << " rad/s (reference " << ref.max_body_rate[0] << ")");
+    CHECK(gap <= g.bound);
+    CHECK(std::all_of(run.substeps.begin(), run.substeps.end(), [](int n) { return n <= 1; }));
+    CHECK(mean(run.iterations) <= 3.0);
+    CHECK(most <= 10);
+    // No motion the reference does not have: the arm's rate stays of the reference's order.
+    CHECK(run.max_body_rate[0] <= 3.0 * ref.max_body_rate[0]);
+  }
+}
+
+TEST_CASE("closed loop: without following the input jumps the stiff loop needs substeps and leaves the reference") {
+  const ClosedLoopArm scene = scenes::make_closed_loop_arm();
+  const scenes::ArmController c = controller(scene, 2000, 60);
+  const scenes::ArmRun ref = rk4_reference(scene, c);
+  const scenes::ArmRun lagged = genalpha(scene, c, false);
+  const long with_substeps = std::count_if(lagged.substeps.begin(), lagged.substeps.end(), [](int n) { return n > 1; });
+  MESSAGE("without: " << with_substeps << " frames with substeps, payload " << scenes::worst_payload_gap(lagged, ref)
+                      << " m off, arm rate up to " << lagged.max_body_rate[0] << " rad/s");
+  // Measured: 839 of 2000 frames with substeps, 0.12 m off, arm rates of 165 rad/s against 1.9.
+  CHECK((lagged.status != Status::ok || with_substeps > 100));
+  CHECK((lagged.status != Status::ok || scenes::worst_payload_gap(lagged, ref) > 0.02));
+}
+
+TEST_CASE("closed loop: the gap to the reference is generalized-alpha's truncation error, amplified by the loop") {
+  // Open loop (the feed-forward alone) the gap falls with the step as a second-order method's
+  // (measured 1.7e-4, 1.0e-5 m at 1 and 0.5 ms); the kp 2000 loop, lightly damped, feeds the
+  // error back and the gap falls more slowly (1.62e-3, 2.9e-4 m at 1 and 0.25 ms: 5.6 times),
+  // reaching second order only below that (5.7e-5 m at 0.1 ms).
+  const ClosedLoopArm scene = scenes::make_closed_loop_arm();
+  const scenes::ArmController open = controller(scene, 0.0, 0.0);
+  const scenes::ArmRun open_ref = rk4_reference(scene, open);
+  const double open_1 = scenes::worst_payload_gap(genalpha(scene, open, true, 1), open_ref);
+  const double open_2 = scenes::worst_payload_gap(genalpha(scene, open, true, 2), open_ref);
+  const scenes::ArmController stiff = controller(scene, 2000, 60);
+  const scenes::ArmRun stiff_ref = rk4_reference(scene, stiff);
+  const double stiff_1 = scenes::worst_payload_gap(genalpha(scene, stiff, true, 1), stiff_ref);
+  const double stiff_4 = scenes::worst_payload_gap(genalpha(scene, stiff, true, 4), stiff_ref);
+  MESSAGE("open loop: " << open_1 << " m at 1 ms, " << open_2 << " m at 0.5 ms; kp 2000: " << stiff_1 << " m at 1 ms, "
+                        << stiff_4 << " m at 0.25 ms");
+  CHECK(open_1 / open_2 >= 3.0);    // at least second order
+  CHECK(stiff_1 / stiff_4 >= 4.0);  // at least first order, measured 5.6
+}
