@@ -11,3 +11,8 @@ add_executable(accuracy_vs_time accuracy_vs_time.cpp ${PROJECT_SOURCE_DIR}/suppo
                ${PROJECT_SOURCE_DIR}/support/study_ten_link_many.cpp
                $<TARGET_OBJECTS:flexcond_study_single>)
 target_link_libraries(accuracy_vs_time PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings Threads::Threads)
+
+# Per-step latency of generalized-alpha: median, p99, p99.9 and the worst of 1e5 steps, default and
+# real-time contract (no Google Benchmark: every step timed on its own).
+add_executable(step_latency step_latency.cpp)
+target_link_libraries(step_latency PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)

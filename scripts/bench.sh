@@ -5,21 +5,24 @@
 #      medians of 5 repetitions, JSON to results/bench_step.json;
 #   2. the accuracy-versus-time study (accuracy_vs_time: results/accuracy_*.csv) and, beside it on
 #      the other core, the compile-time benchmark (scripts/compile_bench.sh: results/compile_times.csv);
+#   3. the per-step latency of generalized-alpha (step_latency: median, p99, p99.9, worst of 1e5
+#      steps, default and real-time contract; results/step_latency.txt);
 #   4. the ten-link pendulum, conventional against condensed (the seed's Fig. 1);
 # and makes the tables (results/results_tables.md) and the PNGs in results/. Benchmarks are pinned
 # to one core when taskset is there. Extra arguments go to bench_step, e.g.
 #   scripts/bench.sh --benchmark_filter='genalpha'
-# FLEXCOND_BENCH_PARTS="step study compile fig1" chooses the parts (default: all).
+# FLEXCOND_BENCH_PARTS="step study compile latency fig1" chooses the parts (default: all).
 source "$(dirname "$0")/common.sh"
 flexcond_install_deps python3 time
 cd "$FLEXCOND_ROOT"
-parts="${FLEXCOND_BENCH_PARTS:-step study compile fig1}"
+parts="${FLEXCOND_BENCH_PARTS:-step study compile latency fig1}"
 t0=$(date +%s)
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXCOND_BUILD_TESTS=OFF -DFLEXCOND_BUILD_BENCH=ON \
   -DFLEXCOND_NATIVE=ON $(flexcond_cmake_args build/release) >/dev/null
 targets=()
 [[ $parts == *step* ]] && targets+=(bench_step)
 [[ $parts == *study* ]] && targets+=(accuracy_vs_time)
+[[ $parts == *latency* ]] && targets+=(step_latency)
 [[ $parts == *fig1* ]] && targets+=(ten_body_pendulum)
 [ ${#targets[@]} -gt 0 ] && cmake --build build/release -j "$FLEXCOND_JOBS" --target "${targets[@]}"
 echo "flexcond: bench build $(( $(date +%s) - t0 )) s"
@@ -52,6 +55,11 @@ fi
 if [[ $parts == *study* ]]; then
   wait "$study_pid"
   gnuplot scripts/plot_accuracy.gp
+fi
+if [[ $parts == *latency* ]]; then
+  t=$(date +%s)
+  "${pin[@]}" ./build/release/bench/step_latency > results/step_latency.txt
+  echo "flexcond: step latency $(( $(date +%s) - t )) s (results/step_latency.txt)"
 fi
 if [[ $parts == *fig1* ]]; then
   ./build/release/examples/ten_body_pendulum > results/ten_body_pendulum.txt

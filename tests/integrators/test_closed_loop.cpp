@@ -121,3 +121,66 @@ TEST_CASE("closed loop: the gap to the reference is generalized-alpha's truncati
   CHECK(open_1 / open_2 >= 3.0);    // at least second order
   CHECK(stiff_1 / stiff_4 >= 4.0);  // at least first order, measured 5.6
 }
+
+TEST_CASE("closed loop: the real-time contract caps a step's work and keeps the state consistent") {
+  // The kp 2000 loop with the cap at 2 Newton iterations (it needs 2.1 on average, up to 7), no
+  // substeps. Every frame must end ok or iteration_limit, the state advanced, finite and on its
+  // joints (the projection runs after a capped step as after any other), the work of every step
+  // within the stated bound, and the payload still near the reference.
+  const ClosedLoopArm scene = scenes::make_closed_loop_arm();
+  const scenes::ArmController c = controller(scene, 2000, 60);
+  integrators::GeneralizedAlpha<ClosedLoopArm>::Options o;
+  o.accept_iteration_limit = true;
+  o.max_iterations = 2;
+  o.max_halvings = 0;
+  integrators::GeneralizedAlpha<ClosedLoopArm> ga(scene, o);
+  int capped = 0, worst_evaluations = 0, worst_factorizations = 0;
+  double worst_violation = 0.0, t_before = 0.0;
+  bool advanced = true;
+  const scenes::ArmRun run = scenes::run_closed_loop_arm(scene, c, kFrames, [&](auto& data, auto& s, int& it, int& sub) {
+    t_before = s.t;
+    const integrators::StepReport rep = ga.step(scene, data, s, kFrame);
+    it = rep.iterations;
+    sub = rep.substeps;
+    worst_evaluations = std::max(worst_evaluations, rep.evaluations);
+    worst_factorizations = std::max(worst_factorizations, rep.factorizations);
+    if (rep.status == Status::iteration_limit) {
+      ++capped;
+      worst_violation = std::max(worst_violation, rep.constraint_violation);
+      advanced = advanced && s.t > t_before && s.q.allFinite() && s.v.allFinite();
+      return Status::ok;
+    }
+    return rep.status;
+  });
+  const double gap = scenes::worst_payload_gap(run, rk4_reference(scene, c));
+  MESSAGE("capped at 2 iterations: " << capped << " of " << run.iterations.size() << " frames at the cap, at most "
+                                     << worst_evaluations << " evaluations and " << worst_factorizations
+                                     << " factorisations a step, constraint violation after a capped step up to "
+                                     << worst_violation << " m; payload within " << gap << " m of the reference");
+  REQUIRE(run.status == Status::ok);
+  CHECK(run.iterations.size() == static_cast<std::size_t>(kFrames));
+  CHECK(capped > 0);
+  CHECK(advanced);
+  CHECK(worst_violation <= 1e-8);  // the projection's max_violation
+  CHECK(std::all_of(run.iterations.begin(), run.iterations.end(), [](int n) { return n <= 2; }));
+  CHECK(std::all_of(run.substeps.begin(), run.substeps.end(), [](int n) { return n <= 1; }));
+  CHECK(worst_evaluations <= 2 + 1);  // max_iterations + 1 (a start or an input jump)
+  CHECK(gap <= 2.5e-3);               // the uncapped run's bound
+  // per_step Newton matrix: one factorisation in Newton, one for a start, the projection's (held
+  // masses: one per position correction and one for the velocities, at most 4 + 1).
+  CHECK(worst_factorizations <= 2 + 5);
+
+  // A loop that converges anyway is not changed by the option, bit for bit.
+  const scenes::ArmRun plain = genalpha(scene, c, true);
+  integrators::GeneralizedAlpha<ClosedLoopArm>::Options capped_options;
+  capped_options.accept_iteration_limit = true;
+  integrators::GeneralizedAlpha<ClosedLoopArm> ga2(scene, capped_options);
+  const scenes::ArmRun with_option = scenes::run_closed_loop_arm(scene, c, kFrames, [&](auto& data, auto& s, int& it, int& sub) {
+    const integrators::StepReport rep = ga2.step(scene, data, s, kFrame);
+    it = rep.iterations;
+    sub = rep.substeps;
+    return rep.status;
+  });
+  REQUIRE(with_option.status == Status::ok);
+  CHECK(scenes::worst_payload_gap(plain, with_option) == 0.0);
+}

@@ -1,6 +1,6 @@
 #pragma once
 // Status values of the run-time path. The step never throws; it returns one of these and leaves
-// the caller's state either advanced or untouched.
+// the caller's state either advanced (ok, iteration_limit) or untouched (every other value).
 #include <string_view>
 
 namespace flexcond {
@@ -14,6 +14,9 @@ enum class Status {
   step_unstable,    ///< an explicit method's step exceeds its stability limit h omega_max
   not_assembled,    ///< the state given violates its constraints beyond the integrator's assembly check
                     ///< (system::assemble makes it consistent)
+  iteration_limit,  ///< the step was finished at its iteration cap without meeting the Newton tolerance
+                    ///< (generalized-alpha, Options::accept_iteration_limit): the state is advanced and
+                    ///< meets its constraints, its accelerations those of the last iterate
 };
 
 constexpr std::string_view to_string(Status s) noexcept {
@@ -25,6 +28,7 @@ constexpr std::string_view to_string(Status s) noexcept {
     case Status::step_too_small: return "step_too_small";
     case Status::step_unstable: return "step_unstable";
     case Status::not_assembled: return "not_assembled";
+    case Status::iteration_limit: return "iteration_limit";
   }
   return "unknown";
 }

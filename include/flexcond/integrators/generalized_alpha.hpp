@@ -75,6 +75,13 @@ class GeneralizedAlpha {
     /// matrix, which leaves out the rigid-body and gyroscopic terms, stops contracting. Worst case
     /// per step: 1 + 2 + ... + 2^k attempts; StepReport::substeps says how many were used.
     int max_halvings = 4;
+    /// The real-time contract: true finishes a step whose Newton iteration reaches max_iterations
+    /// without meeting the tolerance with its last iterate (projected as every step) and returns
+    /// Status::iteration_limit, the state advanced and consistent, instead of not_converged and
+    /// substeps. With max_halvings = 0 a step's work is then bounded: at most max_iterations + 1
+    /// full evaluations and 2 factorisations (newton_matrix = per_step; the one extra for a start
+    /// or an input jump), plus the projection's (docs/stability.md).
+    bool accept_iteration_limit = false;
     NewtonMatrix newton_matrix = NewtonMatrix::per_step;
     /// Newton's starting guess for x_dd_{n+1}: linear extrapolation 2 x_dd_n - x_dd_{n-1} (the
     /// error drops from O(h x_dddot) to O(h^2 x_ddddot), saving about one iteration), or false:
@@ -215,7 +222,7 @@ class GeneralizedAlpha {
                   (theta < Scalar(0.5) && theta / (Scalar(1) - theta) * rep.correction <= Scalar(1));
       previous = rep.correction;
     }
-    if (!converged) {
+    if (!converged && !(opt_.accept_iteration_limit && x_k_.allFinite())) {
       rep.status = x_k_.allFinite() ? Status::not_converged : Status::non_finite;
       return rep;
     }
@@ -242,6 +249,7 @@ class GeneralizedAlpha {
     v_last_ = state.v;
     t_last_ = state.t;
     started_ = true;
+    if (!converged) rep.status = Status::iteration_limit;
     return rep;
   }
 
@@ -333,9 +341,14 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
     const int n = 1 << k;
     trial_ = state;
     Status st = Status::ok;
+    bool capped = false;  // a substep finished at its iteration cap (accept_iteration_limit)
     for (int i = 0; i < n && st == Status::ok; ++i) {
       const Report sub = attempt(scene, data, trial_, h / Scalar(n));
       st = sub.status;
+      if (st == Status::iteration_limit) {
+        capped = true;
+        st = Status::ok;
+      }
       rep.iterations += sub.iterations;
       rep.evaluations += sub.evaluations;
       rep.factorizations += sub.factorizations;
@@ -345,7 +358,7 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
     }
     if (st == Status::ok) {
       state = trial_;
-      rep.status = Status::ok;
+      rep.status = capped ? Status::iteration_limit : Status::ok;
       rep.substeps = n;
       return rep;
     }

@@ -1,0 +1,133 @@
+// Per-step latency of generalized-alpha at 1 ms, as a real-time loop sees it: every step timed on
+// its own (steady_clock), then the median, p99, p99.9 and the worst. Scenes: the ten-link pendulum
+// (8 modes) released 30 degrees below the horizontal, and horizontally, whose whip from t = 4.35 s
+// makes Newton slow and then diverge; the closed-loop arm (scenes/closed_loop_arm.hpp, kp 2000).
+// Two configurations: the default (substeps when Newton does not converge) and the real-time
+// contract (accept_iteration_limit, max_halvings = 0, max_iterations = --cap), whose work per step
+// is bounded by construction. A run stops at a failed step (printed).
+//
+//   step_latency [--steps 100000] [--default-steps 10000] [--cap 8]
+//
+// --default-steps: the default configuration on the pendulum is slow past the whip (substeps in
+// most steps), so it runs fewer steps. Pin it to one core (taskset -c 1) on a quiet machine.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/scenes/closed_loop_arm.hpp"
+#include "flexcond/scenes/default_link.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+
+using namespace flexcond;
+
+namespace {
+struct Stats {
+  std::vector<double> us;
+  long capped = 0, with_substeps = 0, iterations = 0;
+  int most_iterations = 0, most_evaluations = 0;  ///< in one step (substeps included)
+  Status status = Status::ok;
+};
+
+double quantile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+void print(const char* scene, const char* config, const Stats& s) {
+  std::printf("%-24s %-10s %7zu steps  median %7.1f  p99 %7.1f  p99.9 %7.1f  worst %8.1f us  iterations %.2f "
+              "(most %d, evaluations most %d)  capped %ld  substeps %ld%s%s\n",
+              scene, config, s.us.size(), quantile(s.us, 0.5), quantile(s.us, 0.99), quantile(s.us, 0.999),
+              quantile(s.us, 1.0), s.us.empty() ? 0.0 : double(s.iterations) / static_cast<double>(s.us.size()),
+              s.most_iterations, s.most_evaluations, s.capped, s.with_substeps, s.status == Status::ok ? "" : "  stopped: ",
+              s.status == Status::ok ? "" : std::string(to_string(s.status)).c_str());
+}
+
+template <class SceneT>
+typename integrators::GeneralizedAlpha<SceneT>::Options options(bool real_time, int cap) {
+  typename integrators::GeneralizedAlpha<SceneT>::Options o;
+  if (real_time) {
+    o.accept_iteration_limit = true;
+    o.max_halvings = 0;
+    o.max_iterations = cap;
+  }
+  return o;
+}
+
+/// One timed step: the report's counters go into s; false when the loop must stop.
+template <class Integrator, class SceneT, class StateT>
+bool timed_step(Integrator& ga, const SceneT& scene, system::SceneData<SceneT>& data, StateT& state, Stats& s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const integrators::StepReport rep = ga.step(scene, data, state, 1e-3);
+  const auto t1 = std::chrono::steady_clock::now();
+  if (rep.status != Status::ok && rep.status != Status::iteration_limit) {
+    s.status = rep.status;
+    std::fprintf(stderr, "step at t = %.3f s: %s after %d iterations (correction %.3g, constraint violation %.3g)\n",
+                 static_cast<double>(state.t), std::string(to_string(rep.status)).c_str(), rep.iterations,
+                 static_cast<double>(rep.correction), static_cast<double>(rep.constraint_violation));
+    return false;
+  }
+  s.us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  s.capped += rep.status == Status::iteration_limit;
+  s.with_substeps += rep.substeps > 1;
+  s.iterations += rep.iterations;
+  s.most_iterations = std::max(s.most_iterations, rep.iterations);
+  s.most_evaluations = std::max(s.most_evaluations, rep.evaluations);
+  return true;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  long steps = 100000, default_steps = 10000;
+  int cap = 8;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    if (key == "--steps") steps = std::atol(argv[i + 1]);
+    else if (key == "--default-steps") default_steps = std::atol(argv[i + 1]);
+    else if (key == "--cap") cap = std::atoi(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  std::printf("generalized-alpha at 1 ms, rho_inf 0.8, one thread; times per step in microseconds; real-time: cap %d "
+              "iterations, no substeps\n",
+              cap);
+
+  const auto chain = scenes::make_pendulum_chain<10, 8>(scenes::default_link<8>());
+  using Chain = std::decay_t<decltype(chain)>;
+  // Released 30 degrees below the horizontal (no whip: --steps steps), and horizontally (the whip
+  // from t = 4.35 s: --default-steps steps).
+  for (const double angle : {-std::numbers::pi / 6, 0.0}) {
+    for (const bool real_time : {false, true}) {
+      integrators::GeneralizedAlpha<Chain> ga(chain, options<Chain>(real_time, cap));
+      system::SceneData<Chain> data(chain);
+      system::State<Chain> s = scenes::chain_initial_state(chain, 1.0, angle);
+      Stats st;
+      st.us.reserve(static_cast<std::size_t>(steps));
+      const long n = angle < 0 ? steps : std::min(steps, default_steps);
+      for (long k = 0; k < n && timed_step(ga, chain, data, s, st); ++k) {
+      }
+      print(angle < 0 ? "pendulum -30 deg" : "pendulum horizontal", real_time ? "real-time" : "default", st);
+    }
+  }
+
+  const scenes::ClosedLoopArm arm = scenes::make_closed_loop_arm();
+  scenes::ArmController c;
+  c.hold = scenes::arm_hold(arm);
+  for (const bool real_time : {false, true}) {
+    integrators::GeneralizedAlpha<scenes::ClosedLoopArm> ga(arm, options<scenes::ClosedLoopArm>(real_time, cap));
+    Stats st;
+    st.us.reserve(static_cast<std::size_t>(steps));
+    scenes::run_closed_loop_arm(arm, c, static_cast<int>(steps), [&](auto& data, auto& s, int&, int&) {
+      return timed_step(ga, arm, data, s, st) ? Status::ok : st.status;
+    });
+    print("closed-loop arm kp 2000", real_time ? "real-time" : "default", st);
+  }
+  return 0;
+}
