@@ -117,7 +117,8 @@ flexcond_test_group(tests_system TESTS
   test_conservation system/test_conservation.cpp
   test_limits system/test_limits.cpp
   test_redesign_guards system/test_redesign_guards.cpp
-  test_assembly system/test_assembly.cpp)                    # a consistent state from a rough pose
+  test_assembly system/test_assembly.cpp                     # a consistent state from a rough pose
+  test_bad_input system/test_bad_input.cpp)                  # bad input named (docs/errors.md)
 
 # The integrators and the hard cases.
 flexcond_test_group(tests_integrators TESTS

@@ -39,8 +39,15 @@ reduction::ModalBasis link_basis(const LinkSpec& spec, const fem::FEModel& fe, i
   rs.reference_node = 0;
   rs.boundary_nodes = {spec.elements};
   // CB/ECB deliver k + 6 modes: keep k >= nm - 6, and at least nm / 2 + 2 so the truncated
-  // orthonormal basis is still accurate in its highest kept mode.
-  const int k = spec.fixed_interface_modes >= 0 ? spec.fixed_interface_modes : std::max(nm / 2 + 2, nm - 6);
+  // orthonormal basis is still accurate in its highest kept mode, but no more than the link's
+  // interior DOFs (6 per node between the clamped root and the tip).
+  const int interior = 6 * (spec.elements - 1);
+  const int most = interior + 6;  // CB/ECB: k + 6; normal modes: the interior and tip DOFs
+  if (nm > most)
+    throw std::invalid_argument("flexcond: a link of " + std::to_string(spec.elements) + " element(s) has at most " +
+                                std::to_string(most) + " modes; " + std::to_string(nm) +
+                                " asked (make_link<NM>: NM, or more elements)");
+  const int k = spec.fixed_interface_modes >= 0 ? spec.fixed_interface_modes : std::min(std::max(nm / 2 + 2, nm - 6), interior);
   rs.kept_modes = spec.method == reduction::Method::normal_modes ? nm : k;
   return reduction::reduce(fe, rs);
 }

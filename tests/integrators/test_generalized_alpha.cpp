@@ -288,7 +288,7 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
   CHECK(rep_h.iterations > 1);
   test::check_untouched(before, s);
   integrators::GeneralizedAlpha<SceneT> ga(scene);
-  CHECK(ga.step(scene, data, s, 0.0).status == Status::step_too_small);
+  CHECK(ga.step(scene, data, s, 0.0).status == Status::invalid_step);
   test::check_untouched(before, s);
   s.v[3] = std::nan("");
   const system::State poisoned = s;

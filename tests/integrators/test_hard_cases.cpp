@@ -162,7 +162,7 @@ TEST_CASE("hard case 8: non-finite input state or a negative step returns a stat
     CHECK(rk4.step(scene, data, s, 1e-4).status == Status::non_finite);
     CHECK(dp.step(scene, data, s, 1e-4).status == Status::non_finite);
     test::check_untouched(before, s);  // bitwise: the NaN / inf entries too
-    CHECK(rk4.step(scene, data, s, -1.0).status == Status::step_too_small);  // a bad step is refused first
+    CHECK(rk4.step(scene, data, s, -1.0).status == Status::invalid_step);  // a bad step is refused first
     test::check_untouched(before, s);
   }
 }

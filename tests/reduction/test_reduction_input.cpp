@@ -129,4 +129,13 @@ TEST_CASE("a beam link: sensor points become attachment nodes; a length that is 
   negative.length = -0.8;
   CHECK_THROWS_WITH_AS(scenes::reduce_link(negative, 4), doctest::Contains("length must be positive"),
                        std::invalid_argument);
+  // One element: the mode count asked for is what the message names, not an internal count.
+  scenes::LinkSpec one;
+  one.elements = 1;
+  const body::ReducedBody four = scenes::reduce_link(one, 4);  // the tip's 6 static modes, 4 kept
+  CHECK(four.nm == 4);
+  CHECK(four.omega2.allFinite());
+  CHECK_THROWS_WITH_AS(scenes::reduce_link(one, 8),
+                       "flexcond: a link of 1 element(s) has at most 6 modes; 8 asked (make_link<NM>: NM, or more elements)",
+                       std::invalid_argument);
 }

@@ -3,6 +3,7 @@
 // count is known only at set-up but bounded, so the structure never touches the heap and copies
 // without allocating (a body model's attachment nodes).
 #include <array>
+#include <cassert>
 #include <cstddef>
 
 namespace flexcond {
@@ -22,8 +23,14 @@ class FixedVector {
   }
   std::size_t size() const noexcept { return size_; }
   bool empty() const noexcept { return size_ == 0; }
-  T& operator[](std::size_t i) noexcept { return items_[i]; }
-  const T& operator[](std::size_t i) const noexcept { return items_[i]; }
+  T& operator[](std::size_t i) noexcept {
+    assert(i < size_ && "flexcond: FixedVector index out of range");
+    return items_[i];
+  }
+  const T& operator[](std::size_t i) const noexcept {
+    assert(i < size_ && "flexcond: FixedVector index out of range");
+    return items_[i];
+  }
   T* begin() noexcept { return items_.data(); }
   T* end() noexcept { return items_.data() + size_; }
   const T* begin() const noexcept { return items_.data(); }

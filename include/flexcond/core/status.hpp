@@ -10,10 +10,12 @@ enum class Status {
   singular_matrix,  ///< a factorisation met a zero or negative pivot (dependent constraints, bad mass)
   not_converged,    ///< an iterative step (Newton) did not meet its tolerance
   non_finite,       ///< NaN or Inf in the input state or produced by the step
-  step_too_small,   ///< the step size is not positive and finite, or adaptive control went below h_min
+  step_too_small,   ///< adaptive step control went below h_min
   step_unstable,    ///< an explicit method's step exceeds its stability limit h omega_max
   not_assembled,    ///< the state given violates its constraints beyond the integrator's assembly check
                     ///< (system::assemble makes it consistent)
+  invalid_step,     ///< the step size given is not positive and finite
+  not_unit_quaternion,  ///< a body's rotation in the state given is not a unit quaternion
   iteration_limit,  ///< the step was finished at its iteration cap without meeting the Newton tolerance
                     ///< (generalized-alpha, Options::accept_iteration_limit): the state is advanced and
                     ///< meets its constraints, its accelerations those of the last iterate
@@ -28,6 +30,8 @@ constexpr std::string_view to_string(Status s) noexcept {
     case Status::step_too_small: return "step_too_small";
     case Status::step_unstable: return "step_unstable";
     case Status::not_assembled: return "not_assembled";
+    case Status::invalid_step: return "invalid_step";
+    case Status::not_unit_quaternion: return "not_unit_quaternion";
     case Status::iteration_limit: return "iteration_limit";
   }
   return "unknown";

@@ -17,6 +17,11 @@ struct NodeLoad {
   static constexpr int input_size = 6;
   int node = 0;
 
+  template <class Check>
+  void check_nodes(Check&& check) const {
+    check(B, node);
+  }
+
   template <class T>
   void apply(T& t) const noexcept {
     if constexpr (T::body == B) {
@@ -39,6 +44,11 @@ template <int B, class F>
 struct TimeLoad {
   int node = 0;
   F wrench;
+
+  template <class Check>
+  void check_nodes(Check&& check) const {
+    check(B, node);
+  }
 
   template <class T>
   void apply(T& t) const noexcept {
@@ -123,6 +133,12 @@ struct SpringDamper {
   int node_i = 0, node_j = 0;
   double stiffness = 0.0, damping = 0.0, rest_length = 0.0;
   joints::GroundAnchor<double> anchor{};
+
+  template <class Check>
+  void check_nodes(Check&& check) const {
+    check(BI, node_i);
+    check(BJ, node_j);
+  }
 
   template <class SceneT, class DataT, class In>
   void apply_scene(const SceneT& scene, DataT& data, const In&) const noexcept {

@@ -94,14 +94,24 @@ class LastState {
   typename system::State<SceneT>::VelocityVector v_;
 };
 
-/// The assembly check of a state met for the first time (BasicAssemblyCheck): one kinematic
-/// evaluation at (t, q, v). violation: max |c| found (m, rad), or max |c_dot| (m/s, rad/s) when
+/// The checks of a state met for the first time: every rotation a unit quaternion (to 1e-9, 100
+/// float epsilons in float; Status::not_unit_quaternion), then the assembly check
+/// (BasicAssemblyCheck): one kinematic evaluation at (t, q, v). violation: max |c| found (m, rad), or max |c_dot| (m/s, rad/s) when
 /// the positions pass; the integrators report it only with not_assembled.
 template <class SceneT>
 Status check_assembled(const SceneT& scene, system::SceneData<SceneT>& data, const system::State<SceneT>& state,
                        const BasicAssemblyCheck<typename SceneT::Scalar>& check,
                        Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot_scratch, typename SceneT::Scalar& violation,
                        int& kinematic_evaluations) noexcept {
+  using S = typename SceneT::Scalar;
+  // Unit rotations first: a scaled quaternion scales every rotation matrix built from it.
+  for (int b = 0; b < SceneT::num_bodies; ++b) {
+    const S n = state.q.template segment<4>(SceneT::q_offset(b) + 3).norm();
+    if (!(std::abs(n - S(1)) <= tolerance_for<S>(1e-9, 100.0))) {
+      violation = std::abs(n - S(1));
+      return Status::not_unit_quaternion;
+    }
+  }
   if constexpr (SceneT::nc == 0) {
     return Status::ok;
   } else {
@@ -135,7 +145,7 @@ bool passes_assembly_check(const SceneT& scene, system::SceneData<SceneT>& data,
 /// The checks every fixed step starts with: a positive finite h and a finite state.
 template <class StateT>
 Status check_step_input(const StateT& state, typename StateT::Scalar h) noexcept {
-  if (!(h > 0) || !std::isfinite(h)) return Status::step_too_small;
+  if (!(h > 0) || !std::isfinite(h)) return Status::invalid_step;
   if (!state.q.allFinite() || !state.v.allFinite()) return Status::non_finite;
   return Status::ok;
 }

@@ -67,7 +67,7 @@ auto RK4<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& d
     -> Report {
   Report rep;
   if (!(h > 0) || !std::isfinite(h)) {
-    rep.status = Status::step_too_small;
+    rep.status = Status::invalid_step;
     return rep;
   }
   if (opt_.check_stability && h > h_limit_) {

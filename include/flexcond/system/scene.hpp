@@ -141,19 +141,32 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
     static_for<num_joints>([&](auto jc) {
       constexpr int jj = decltype(jc)::value;
       const auto& joint = hana::at_c<jj>(joints);
-      check_node(jj, joint.node_i, side_i[jj], counts);
-      check_node(jj, joint.node_j, side_j[jj], counts);
+      check_node("joint", jj, joint.node_i, side_i[jj], counts);
+      check_node("joint", jj, joint.node_j, side_j[jj], counts);
+    });
+    // Effects that act at nodes name them through check_nodes(check), check(body, node).
+    static_for<num_effects>([&](auto ec) {
+      constexpr int e = decltype(ec)::value;
+      const auto& effect = hana::at_c<e>(effects);
+      const auto check = [&](int b, int node) { check_node("effect", e, node, b, counts); };
+      if constexpr (requires { effect.check_nodes(check); }) effect.check_nodes(check);
     });
   }
 
  private:
-  static void check_node(int joint, int node, int b, const std::array<int, num_bodies>& counts) {
+  static void check_node(const char* what, int index, int node, int b, const std::array<int, num_bodies>& counts) {
     if (b < 0) return;
+    if (b >= num_bodies) {
+      char message[160];
+      std::snprintf(message, sizeof message, "flexcond: %s %d acts on body %d, but the scene has %d bodies", what, index, b,
+                    num_bodies);
+      setup_error(message);
+    }
     const int count = counts[static_cast<std::size_t>(b)];
     if (node < 0 || node >= count) {
       char message[160];
-      std::snprintf(message, sizeof message, "flexcond: joint %d uses attachment node %d of body %d, which has %d nodes",
-                    joint, node, b, count);
+      std::snprintf(message, sizeof message, "flexcond: %s %d uses attachment node %d of body %d, which has %d nodes",
+                    what, index, node, b, count);
       setup_error(message);
     }
   }

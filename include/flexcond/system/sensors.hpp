@@ -37,7 +37,18 @@ joints::NodeVector<SceneT::nm[B], typename SceneT::Scalar> node_reading(const Sc
                                                                          int node,
                                                                          NodeReading<typename SceneT::Scalar>& out) noexcept {
   using S = typename SceneT::Scalar;
-  const auto& n = hana::at_c<B>(scene.bodies).nodes[static_cast<std::size_t>(node)];
+  const auto& nodes = hana::at_c<B>(scene.bodies).nodes;
+  if (node < 0 || static_cast<std::size_t>(node) >= nodes.size()) {  // no such node: every reading NaN
+    constexpr S nan = std::numeric_limits<S>::quiet_NaN();
+    out.position.setConstant(nan);
+    out.velocity.setConstant(nan);
+    out.acceleration.setConstant(nan);
+    out.angular_velocity.setConstant(nan);
+    joints::NodeVector<SceneT::nm[B], S> p;
+    p.bias.setConstant(nan);
+    return p;
+  }
+  const auto& n = nodes[static_cast<std::size_t>(node)];
   const body::FlexibleBodyData<SceneT::nm[B], S> d = body_kinematics_at<B>(state);
   joints::NodeVector<SceneT::nm[B], S> p = joints::node_point(n, d);
   out.position = p.value;
