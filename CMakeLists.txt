@@ -120,6 +120,11 @@ if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES)
   add_library(flexcond_spin_up_runs OBJECT support/spin_up_runs.cpp)
   target_link_libraries(flexcond_spin_up_runs PUBLIC flexcond::setup flexcond::kernels flexcond::flexcond PRIVATE flexcond_warnings)
 endif()
+# The closed-loop arm's integrators, shared by its example, its test and the latency bench.
+if(FLEXCOND_BUILD_TESTS OR FLEXCOND_BUILD_EXAMPLES OR FLEXCOND_BUILD_BENCH)
+  add_library(flexcond_closed_loop_arm OBJECT support/closed_loop_arm_steps.cpp)
+  target_link_libraries(flexcond_closed_loop_arm PUBLIC flexcond::setup flexcond::kernels flexcond::flexcond PRIVATE flexcond_warnings)
+endif()
 # The accuracy study's single-pendulum runs (flexcond/study/), shared by the study program
 # (bench/accuracy_vs_time.cpp) and the test groups (the advisor's runs and the single pendulum's
 # integrator steps, tests/support/shared_scenes.hpp).

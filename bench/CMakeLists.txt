@@ -14,5 +14,6 @@ target_link_libraries(accuracy_vs_time PRIVATE flexcond::default_links flexcond:
 
 # Per-step latency of generalized-alpha: median, p99, p99.9 and the worst of 1e5 steps, default and
 # real-time contract (no Google Benchmark: every step timed on its own).
-add_executable(step_latency step_latency.cpp)
+add_executable(step_latency step_latency.cpp $<TARGET_OBJECTS:flexcond_closed_loop_arm>)
+target_compile_definitions(step_latency PRIVATE FLEXCOND_CLOSED_LOOP_ARM_PRECOMPILED)
 target_link_libraries(step_latency PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)

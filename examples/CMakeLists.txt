@@ -100,5 +100,6 @@ endif()
 
 # A sampled PD loop on a flexible arm against an RK4 reference under the same held inputs: the
 # closed-loop hard case of docs/stability.md.
-add_executable(closed_loop_arm closed_loop_arm.cpp)
+add_executable(closed_loop_arm closed_loop_arm.cpp $<TARGET_OBJECTS:flexcond_closed_loop_arm>)
+target_compile_definitions(closed_loop_arm PRIVATE FLEXCOND_CLOSED_LOOP_ARM_PRECOMPILED)
 target_link_libraries(closed_loop_arm PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)

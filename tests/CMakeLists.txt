@@ -131,7 +131,8 @@ set_tests_properties(test_hard_cases PROPERTIES COST 1000)
 flexcond_test_group(tests_integrators_long LABELS long TESTS
   test_hard_cases_implicit integrators/test_hard_cases_implicit.cpp)
 # A sampled PD loop on a flexible arm (scenes/closed_loop_arm.hpp) against an RK4 reference.
-flexcond_test_group(tests_closed_loop TESTS test_closed_loop integrators/test_closed_loop.cpp)
+flexcond_test_group(tests_closed_loop DEFINITIONS FLEXCOND_CLOSED_LOOP_ARM_PRECOMPILED
+  OBJECTS $<TARGET_OBJECTS:flexcond_closed_loop_arm> TESTS test_closed_loop integrators/test_closed_loop.cpp)
 
 # Joints: Jacobians against finite differences, a user joint type, driven joints.
 flexcond_test_group(tests_joints LABELS unit quick TESTS

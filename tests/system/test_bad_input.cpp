@@ -61,7 +61,8 @@ TEST_CASE("bad input: a sensor on a node the body does not have reads NaN") {
 }
 
 TEST_CASE("bad input: a scaled quaternion and a bad step size have their own statuses, the state untouched") {
-  const auto scene = scenes::make_pendulum_chain<3, 2>(scenes::make_link<2>({}));
+  // The suite's shared ten-link chain (its integrators are compiled once, support/shared_scenes.hpp).
+  const auto scene = scenes::make_pendulum_chain<10, 4>(scenes::make_link<4>({}));
   using SceneT = std::decay_t<decltype(scene)>;
   const system::State<SceneT> good = scenes::chain_initial_state(scene);
   system::State<SceneT> scaled = good;

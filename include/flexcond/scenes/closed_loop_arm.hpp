@@ -20,6 +20,7 @@
 #include "flexcond/effects/damping.hpp"
 #include "flexcond/effects/gravity.hpp"
 #include "flexcond/effects/loads.hpp"
+#include "flexcond/integrators/instantiate.hpp"
 #include "flexcond/scenes/flexible_link.hpp"
 #include "flexcond/system/assembly.hpp"
 #include "flexcond/system/scene.hpp"
@@ -157,3 +158,10 @@ inline double worst_payload_gap(const ArmRun& a, const ArmRun& b) {
 }
 
 }  // namespace flexcond::scenes
+
+// Targets that link support/closed_loop_arm_steps.cpp (the example, the test, the latency bench)
+// define FLEXCOND_CLOSED_LOOP_ARM_PRECOMPILED and take the arm's integrators from there; everyone
+// else instantiates them where used, so the header stays self-contained.
+#ifdef FLEXCOND_CLOSED_LOOP_ARM_PRECOMPILED
+FLEXCOND_EXTERN_INTEGRATORS(flexcond::scenes::ClosedLoopArm)
+#endif
