@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/output/quantile.hpp"
 #include "flexcond/scenes/closed_loop_arm.hpp"
 #include "flexcond/scenes/default_link.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
@@ -33,17 +34,11 @@ struct Stats {
   Status status = Status::ok;
 };
 
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
-}
-
 void print(const char* scene, const char* config, const Stats& s) {
   std::printf("%-24s %-10s %7zu steps  median %7.1f  p99 %7.1f  p99.9 %7.1f  worst %8.1f us  iterations %.2f "
               "(most %d, evaluations most %d)  capped %ld  substeps %ld%s%s\n",
-              scene, config, s.us.size(), quantile(s.us, 0.5), quantile(s.us, 0.99), quantile(s.us, 0.999),
-              quantile(s.us, 1.0), s.us.empty() ? 0.0 : double(s.iterations) / static_cast<double>(s.us.size()),
+              scene, config, s.us.size(), output::quantile(s.us, 0.5), output::quantile(s.us, 0.99),
+              output::quantile(s.us, 0.999), output::quantile(s.us, 1.0), s.us.empty() ? 0.0 : double(s.iterations) / static_cast<double>(s.us.size()),
               s.most_iterations, s.most_evaluations, s.capped, s.with_substeps, s.status == Status::ok ? "" : "  stopped: ",
               s.status == Status::ok ? "" : std::string(to_string(s.status)).c_str());
 }

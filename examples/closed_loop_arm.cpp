@@ -20,18 +20,11 @@
 
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
+#include "flexcond/output/quantile.hpp"
 #include "flexcond/scenes/closed_loop_arm.hpp"
 
 using namespace flexcond;
 using scenes::ClosedLoopArm;
-
-namespace {
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::floor(p * static_cast<double>(v.size() - 1) + 0.5))];
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   double kp = 2000, kd = 60, filter = 0.02, frame = 1e-3, t_end = 2.0, step = 0.0, rho = 0.8, h_ref = 5e-5;
@@ -131,8 +124,8 @@ int main(int argc, char** argv) {
   std::printf("\n  frames %zu, iterations mean %.2f max %d, frames with substeps %ld\n", run.iterations.size(),
               run.iterations.empty() ? 0.0 : double(it_total) / static_cast<double>(run.iterations.size()), it_max,
               frames_with_substeps);
-  std::printf("  frame time median %.1f us, p99 %.1f us, worst %.1f us\n", quantile(run.frame_us, 0.5),
-              quantile(run.frame_us, 0.99), quantile(run.frame_us, 1.0));
+  std::printf("  frame time median %.1f us, p99 %.1f us, worst %.1f us\n", output::quantile(run.frame_us, 0.5),
+              output::quantile(run.frame_us, 0.99), output::quantile(run.frame_us, 1.0));
   std::printf("  payload against RK4 %g s: worst %.3e m over %zu frames (the payload moves up to %.3f m)\n", h_ref,
               scenes::worst_payload_gap(run, ref), std::min(run.payload.size(), ref.payload.size()), amplitude);
   std::printf("  largest body rates %.3g %.3g %.3g rad/s, modal rate %.3g (reference %.3g %.3g %.3g, %.3g)\n",
