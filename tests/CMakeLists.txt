@@ -129,7 +129,8 @@ flexcond_test_group(tests_integrators TESTS
 # started first (ctest -j), it ends the run; started in turn, it ran on after everything else.
 set_tests_properties(test_hard_cases PROPERTIES COST 1000)
 flexcond_test_group(tests_integrators_long LABELS long TESTS
-  test_hard_cases_implicit integrators/test_hard_cases_implicit.cpp)
+  test_hard_cases_implicit integrators/test_hard_cases_implicit.cpp
+  test_stability_limit integrators/test_stability_limit.cpp)  # RK4's limit on damped pinned and free links
 # A sampled PD loop on a flexible arm (scenes/closed_loop_arm.hpp) against an RK4 reference.
 flexcond_test_group(tests_closed_loop DEFINITIONS FLEXCOND_CLOSED_LOOP_ARM_PRECOMPILED
   OBJECTS $<TARGET_OBJECTS:flexcond_closed_loop_arm> TESTS test_closed_loop integrators/test_closed_loop.cpp)
@@ -154,15 +155,24 @@ flexcond_test_group(tests_effects
 # Bounded by the study data (the picks and the cheaper points near each budget): 9 s measured.
 set_tests_properties(test_advisor PROPERTIES TIMEOUT 300)
 
+# scripts/sanitize.sh builds the suite under AddressSanitizer: the allocation counts (they replace
+# malloc, as ASan does) and the install test (its consumer is built with the system compiler) are
+# left to the plain build there.
+option(FLEXCOND_SANITIZE "The suite is built with sanitizers (scripts/sanitize.sh)" OFF)
+
 # Allocation counts: each replaces operator new and interposes malloc for its whole program, with
 # NDEBUG (as a Release build), so Eigen's own malloc assertion is off and only the counters decide.
-flexcond_test(test_no_allocation_ndebug system/test_no_allocation_ndebug.cpp)
-target_compile_definitions(test_no_allocation_ndebug PRIVATE NDEBUG)
-target_compile_options(test_no_allocation_ndebug PRIVATE -Wno-mismatched-new-delete)  # counting new/delete pair malloc/free
-# The same check on the float scene and the Gram-form condensation.
-flexcond_test(test_no_allocation_variants system/test_no_allocation_variants.cpp)
-target_compile_definitions(test_no_allocation_variants PRIVATE NDEBUG)
-target_compile_options(test_no_allocation_variants PRIVATE -Wno-mismatched-new-delete)
+if(NOT FLEXCOND_SANITIZE)
+  flexcond_test(test_no_allocation_ndebug system/test_no_allocation_ndebug.cpp)
+  # The same check on the float scene and the Gram-form condensation.
+  flexcond_test(test_no_allocation_variants system/test_no_allocation_variants.cpp)
+  foreach(t test_no_allocation_ndebug test_no_allocation_variants)
+    target_compile_definitions(${t} PRIVATE NDEBUG)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # counting new/delete pair malloc/free
+      target_compile_options(${t} PRIVATE -Wno-mismatched-new-delete)
+    endif()
+  endforeach()
+endif()
 
 # The shared steps stay shared: the groups that step the shared scenes compile none of those steps
 # again (nm on the objects; a step made inline again, or an alias that no longer names the tests'
@@ -200,7 +210,8 @@ foreach(case_and_message
         "joint_scalar_mismatch|every joint must use the scalar of the scene's bodies"
         "joint_too_many_rows|joint blocks are at most 6 rows"
         "two_inertia_models|a scene names at most one effects::InertiaModel"
-        "bad_effect|an effect must provide apply\\(body_terms\\) or apply_scene")
+        "bad_effect|an effect must provide apply\\(body_terms\\) or apply_scene"
+        "stiffening_without_quadratic_velocity|GeometricStiffening needs the full inertia model with its quadratic velocity terms")
   string(REPLACE "|" ";" case_and_message "${case_and_message}")
   list(GET case_and_message 0 failtest_case)
   list(GET case_and_message 1 failtest_message)
@@ -263,6 +274,11 @@ set_tests_properties(test_doc_excerpts test_reduce_cli PROPERTIES LABELS "unit;q
 
 # An install into a temporary prefix and a consumer built against it (tests/deploy/): config file,
 # exported targets, flexcond-reduce at the consumer's build time, no study headers installed.
-add_test(NAME test_deploy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/run.sh ${CMAKE_BINARY_DIR}
-                                  ${CMAKE_CURRENT_BINARY_DIR}/deploy_work)
-set_tests_properties(test_deploy PROPERTIES LABELS unit COST 500 TIMEOUT 900)
+if(NOT FLEXCOND_SANITIZE)
+  add_test(NAME test_deploy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/run.sh ${CMAKE_BINARY_DIR}
+                                    ${CMAKE_CURRENT_BINARY_DIR}/deploy_work)
+  set_tests_properties(test_deploy PROPERTIES LABELS unit COST 500 TIMEOUT 900)
+endif()
+
+# Fuzz targets of the readers (libFuzzer with FLEXCOND_FUZZ=ON, else one run over the seeds).
+add_subdirectory(fuzz)

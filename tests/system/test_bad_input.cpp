@@ -1,7 +1,9 @@
 // Bad input named, not run (docs/errors.md): node indices of loads and springs checked when the
 // scene is built, with the effect, node, body and node count in the message; a sensor on a node the
 // body does not have reads NaN; a scaled quaternion and a non-positive or non-finite step get their
-// own statuses from every integrator, with the state untouched.
+// own statuses from every integrator, with the state untouched; a user joint that breaks the
+// Ja = Ca [Phi; Psi] contract is refused before any step; singular_matrix names the joint row or
+// the body (the solver's failure()).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -90,4 +92,81 @@ TEST_CASE("bad input: a scaled quaternion and a bad step size have their own sta
   rounded.q.segment<4>(SceneT::q_offset(1) + 3) *= 1.0 + 1e-12;
   integrators::GeneralizedAlpha<SceneT> ga(scene);
   CHECK(ga.step(scene, data, rounded, 1e-3).status == Status::ok);
+}
+
+namespace {
+/// A user joint that fills the modal Jacobians Ja but not their factors Ca (a spherical joint at
+/// two nodes, written without put_point): the Gram form would read Ca = 0.
+template <int BI, int BJ>
+struct SphericalWithoutFactors {
+  static constexpr int rows = 3, body_i = BI, body_j = BJ;
+  using Scalar = double;
+  int node_i = 0, node_j = 0;
+  joints::GroundAnchor<double> anchor{};
+  template <class SI, class SJ, class B>
+  void evaluate(const SI& si, const SJ& sj, B& out) const noexcept {
+    joints::put_point(out, 0, si.point(), sj.point());
+    out.Ca_i.setZero();
+    out.Ca_j.setZero();
+  }
+};
+}  // namespace
+
+TEST_CASE("bad input: a joint whose Ja is not Ca [Phi; Psi] is named before any step") {
+  namespace hana = boost::hana;
+  const body::FlexibleBodyModel<2, double> link = scenes::make_link<2>({});
+  const auto scene = system::make_scene(
+      hana::make_tuple(link, link),
+      hana::make_tuple(joints::Spherical<joints::ground, 0>{0, 0, {}}, SphericalWithoutFactors<0, 1>{1, 0, {}}),
+      hana::make_tuple());
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  system::State<SceneT> s = system::initial_state(scene);
+  s.position(1) = Vector3d(1.0, 0.0, 0.0);
+  REQUIRE(system::evaluate_kinematics(scene, data, s.q, s.v) == Status::ok);
+  CHECK(data.value.cwiseAbs().maxCoeff() < 1e-12);  // assembled: only the factors are wrong
+  CHECK(system::first_inconsistent_joint(scene, data) == 1);
+  double violation = 0.0;
+  int kinematic = 0;
+  Eigen::VectorXd c_dot(SceneT::nc);
+  CHECK(integrators::check_assembled(scene, data, s, integrators::BasicAssemblyCheck<double>{}, c_dot, violation, kinematic) ==
+        Status::inconsistent_joint);
+  // The built-in joints hold to it at a deformed, moving state too.
+  const auto chain = scenes::make_pendulum_chain<10, 4>(scenes::make_link<4>({}));
+  system::SceneData<std::decay_t<decltype(chain)>> chain_data(chain);
+  system::State<std::decay_t<decltype(chain)>> x = scenes::chain_initial_state(chain);
+  x.q.segment<4>(7).setConstant(1e-3);
+  x.v.setConstant(0.1);
+  REQUIRE(system::evaluate_kinematics(chain, chain_data, x.q, x.v) == Status::ok);
+  CHECK(system::first_inconsistent_joint(chain, chain_data) == -1);
+}
+
+TEST_CASE("bad input: singular_matrix names the joint row or the body that made it") {
+  namespace hana = boost::hana;
+  // The same revolute joint twice: the second's rows depend on the first's.
+  body::FlexibleBodyModel<0, double> rigid = scenes::make_link<0>({});
+  const auto twice = [](const body::FlexibleBodyModel<0, double>& body) {
+    return system::make_scene(hana::make_tuple(body),
+                              hana::make_tuple(joints::Revolute<joints::ground, 0>{0, 0, {}},
+                                               joints::Revolute<joints::ground, 0>{0, 0, {}}),
+                              hana::make_tuple(effects::Gravity{}));
+  };
+  const auto scene = twice(rigid);
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  integrators::RK4<SceneT> rk4(scene);
+  system::State<SceneT> s = system::initial_state(scene);
+  const system::State<SceneT> s0 = s;
+  CHECK(rk4.step(scene, data, s, 1e-3).status == Status::singular_matrix);
+  test::check_untouched(s0, s);
+  CHECK(rk4.solver().failure().joint == 1);
+  CHECK(rk4.solver().failure().row == 0);
+  CHECK(rk4.solver().failure().body == -1);
+  // A body whose mass matrix is not positive definite: the body is named.
+  rigid.mass = -1.0;
+  const auto negative = twice(rigid);
+  integrators::RK4<SceneT> rk4_negative(negative);
+  CHECK(rk4_negative.step(negative, data, s, 1e-3).status == Status::singular_matrix);
+  CHECK(rk4_negative.solver().failure().body == 0);
+  CHECK(rk4_negative.solver().failure().joint == -1);
 }

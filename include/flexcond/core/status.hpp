@@ -19,6 +19,8 @@ enum class Status {
   iteration_limit,  ///< the step was finished at its iteration cap without meeting the Newton tolerance
                     ///< (generalized-alpha, Options::accept_iteration_limit): the state is advanced and
                     ///< meets its constraints, its accelerations those of the last iterate
+  inconsistent_joint,  ///< a joint's modal Jacobian Ja is not Ca [Phi_k; Psi_k] (a user joint that fills
+                       ///< one without the other; system::first_inconsistent_joint names it)
 };
 
 constexpr std::string_view to_string(Status s) noexcept {
@@ -33,6 +35,7 @@ constexpr std::string_view to_string(Status s) noexcept {
     case Status::invalid_step: return "invalid_step";
     case Status::not_unit_quaternion: return "not_unit_quaternion";
     case Status::iteration_limit: return "iteration_limit";
+    case Status::inconsistent_joint: return "inconsistent_joint";
   }
   return "unknown";
 }

@@ -69,9 +69,11 @@ struct GeometricStiffening {
   template <class SceneT, class DataT, class In>
   void apply_scene(const SceneT& scene, DataT& data, const In&) const noexcept {
     // The centrifugal softening K_G balances comes from the quadratic inertia invariants (J2 in
-    // dT/da); the cheaper inertia models drop it, and K_G alone would make the body over-stiff.
-    static_assert(SceneT::inertia_coupling == body::InertiaCoupling::full,
-                  "flexcond: GeometricStiffening needs the full inertia model (effects/inertia_coupling.hpp)");
+    // dT/da) and the elastic quadratic velocity terms; the cheaper inertia models drop them, and
+    // K_G alone makes the body over-stiff.
+    static_assert(SceneT::inertia_coupling == body::InertiaCoupling::full && SceneT::quadratic_velocity,
+                  "flexcond: GeometricStiffening needs the full inertia model with its quadratic velocity terms "
+                  "(effects/inertia_coupling.hpp)");
     if constexpr (NM > 0) {
       const LoadVector l = load_factors(scene, data);
       auto& d = boost::hana::at_c<B>(data.bodies);

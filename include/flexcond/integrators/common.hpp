@@ -6,6 +6,7 @@
 #include "flexcond/solvers/condensed_structured.hpp"
 #include "flexcond/stabilization/baumgarte.hpp"
 #include "flexcond/stabilization/projection.hpp"
+#include "flexcond/system/joint_factors.hpp"
 
 namespace flexcond::integrators {
 
@@ -96,7 +97,8 @@ class LastState {
 
 /// The checks of a state met for the first time: every rotation a unit quaternion (to 1e-9, 100
 /// float epsilons in float; Status::not_unit_quaternion), then the assembly check
-/// (BasicAssemblyCheck): one kinematic evaluation at (t, q, v). violation: max |c| found (m, rad), or max |c_dot| (m/s, rad/s) when
+/// (BasicAssemblyCheck): one kinematic evaluation at (t, q, v), every joint's Ja = Ca [Phi; Psi]
+/// (system/joint_factors.hpp; Status::inconsistent_joint), then c and c_dot. violation: max |c| found (m, rad), or max |c_dot| (m/s, rad/s) when
 /// the positions pass; the integrators report it only with not_assembled.
 template <class SceneT>
 Status check_assembled(const SceneT& scene, system::SceneData<SceneT>& data, const system::State<SceneT>& state,
@@ -119,6 +121,7 @@ Status check_assembled(const SceneT& scene, system::SceneData<SceneT>& data, con
     data.time = state.t;
     ++kinematic_evaluations;
     if (const Status s = system::evaluate_kinematics(scene, data, state.q, state.v); s != Status::ok) return s;
+    if (system::first_inconsistent_joint(scene, data) >= 0) return Status::inconsistent_joint;
     violation = data.value.cwiseAbs().maxCoeff();
     if (!(violation <= check.position)) return Status::not_assembled;
     system::constraint_rate(data, state.v, c_dot_scratch);

@@ -1,8 +1,8 @@
 #pragma once
 // Classical fixed-step RK4 on (q, v) with the chosen acceleration solver, quaternion
 // normalisation, optional Baumgarte stabilisation and constraint projection after the step.
-// A step beyond the stability limit h omega_max <= 2.78 is refused with step_unstable before
-// anything is computed (stability_limit.hpp). Allocation-free and noexcept per step; on any
+// A step beyond the stability limit (stability_limit.hpp: the damped free-reference eigenvalues)
+// is refused with step_unstable before anything is computed. Allocation-free and noexcept per step; on any
 // failure the caller's state is left exactly as it was.
 #include "flexcond/integrators/common.hpp"
 #include "flexcond/integrators/stability_limit.hpp"

@@ -42,14 +42,19 @@ class BlockCholesky {
     }
   }
 
-  /// Right-looking block Cholesky. False: a pivot block is not positive definite.
+  /// Right-looking block Cholesky. False: a pivot block is not positive definite; failed_joint()
+  /// and failed_row() then name the joint (scene index) and its row where the pivot failed. In
+  /// elimination order that is the first row dependent on the rows before it, e.g. the second
+  /// of two joints that hold the same motion.
   bool factor() noexcept {
     bool ok = true;
+    failed_joint_ = failed_row_ = -1;
     static_for<NJ>([&](auto kc) {
       constexpr int k = decltype(kc)::value, Rk = rows_at(k);
       if (!ok) return;
       auto Lkk = block<k, k>();
-      if (!detail::cholesky_in_place<Rk>(Lkk)) {
+      if (!detail::cholesky_in_place<Rk>(Lkk, &failed_row_)) {
+        failed_joint_ = pattern.order[k];
         ok = false;
         return;
       }
@@ -91,6 +96,10 @@ class BlockCholesky {
     });
   }
 
+  /// Where the last factor() failed: the joint's scene index and its row (-1: it did not fail).
+  int failed_joint() const noexcept { return failed_joint_; }
+  int failed_row() const noexcept { return failed_row_; }
+
   static constexpr int num_blocks() noexcept { return pattern.num_blocks; }
   static constexpr int num_closure_joints() noexcept { return pattern.num_closures; }
   static constexpr std::array<int, M> elimination_order() noexcept { return pattern.order; }
@@ -105,6 +114,7 @@ class BlockCholesky {
   }
 
   std::array<Matrix6<Scalar>, (pattern.num_blocks > 0 ? pattern.num_blocks : 1)> blocks_{};
+  int failed_joint_ = -1, failed_row_ = -1;
 };
 
 }  // namespace flexcond::solvers

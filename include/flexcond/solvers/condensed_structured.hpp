@@ -20,12 +20,16 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
   Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr) noexcept {
     Status status = Status::ok;
+    failure_ = {};
     schur_.clear();
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body<b>(scene, data, c, shift)) != Status::ok) return;
+      if ((status = condense_body<b>(scene, data, c, shift)) != Status::ok) {
+        failure_.body = b;
+        return;
+      }
       for_each_attached<SceneT, b>([&](auto pc, auto lp, auto) {
         constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
         for_each_attached<SceneT, b>([&](auto qc, auto lq, auto) {
@@ -41,9 +45,17 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       unit(r, r) = 1;
       schur_.template add<j, j>(unit);
     });
-    if (!schur_.factor()) return Status::singular_matrix;
+    if (!schur_.factor()) {
+      failure_.joint = schur_.failed_joint();
+      failure_.row = schur_.failed_row();
+      return Status::singular_matrix;
+    }
     return Status::ok;
   }
+
+  /// Where the last factor() failed with singular_matrix: the body whose condensed mass is not
+  /// positive definite, or the joint and row that depends on the rows eliminated before it.
+  const FactorFailure& failure() const noexcept { return failure_; }
 
   Status substitute(const SceneT&, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_v,
                     const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_c, Eigen::Ref<VectorX<typename SceneT::Scalar>> x,
@@ -75,6 +87,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
  private:
   BodyCondensationTuple<SceneT, F> bodies_;
   BlockCholesky<SceneT> schur_;
+  FactorFailure failure_;
 };
 
 }  // namespace flexcond::solvers

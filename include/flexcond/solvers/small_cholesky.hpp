@@ -20,16 +20,20 @@ template <class S>
 inline constexpr S relative_pivot_tolerance = tolerance_for<S>(1e-14, 32.0);
 
 /// In-place lower Cholesky of a fixed R x R block. False when a pivot is not positive relative to
-/// the block's scale (near-dependent rows leave a tiny positive pivot: rejected as singular).
+/// the block's scale (near-dependent rows leave a tiny positive pivot: rejected as singular);
+/// then *failed_row, if given, is the row of that pivot.
 template <int R, class Blk>
-bool cholesky_in_place(Blk&& A) noexcept {
+bool cholesky_in_place(Blk&& A, int* failed_row = nullptr) noexcept {
   using S = ScalarOf<Blk>;
   S dmax = S(0);
   for (int j = 0; j < R; ++j) dmax = std::max(dmax, S(std::abs(A(j, j))));
   for (int j = 0; j < R; ++j) {
     S d = A(j, j);
     for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    if (!(d > relative_pivot_tolerance<S> * dmax)) return false;
+    if (!(d > relative_pivot_tolerance<S> * dmax)) {
+      if (failed_row) *failed_row = j;
+      return false;
+    }
     const S l = std::sqrt(d);
     A(j, j) = l;
     for (int i = j + 1; i < R; ++i) {

@@ -45,6 +45,15 @@ void for_each_removed_row(const SceneT& scene, F&& f) noexcept {
   });
 }
 
+/// Where a factorisation failed (singular_matrix): the body whose condensed mass is not positive
+/// definite, or the joint (scene index) and its row that depends on the rows before it; -1 where
+/// not known. The structured solver (the default) fills it; the others leave it unknown.
+struct FactorFailure {
+  int body = -1;
+  int joint = -1;
+  int row = -1;
+};
+
 /// CRTP base: solve() = factor() + substitute() with the evaluated forces.
 template <class SceneT, class Derived>
 class SolverBase {
@@ -56,8 +65,11 @@ class SolverBase {
     gather_forces(data, forces_);
     return self.substitute(scene, forces_, data.gamma, data.v_dot, data.lambda);
   }
+  /// Where the last factorisation failed; a solver that can tell hides this with its own.
+  const FactorFailure& failure() const noexcept { return unknown_failure_; }
 
  protected:
+  static constexpr FactorFailure unknown_failure_{};
   ShiftVector<SceneT> forces_ = ShiftVector<SceneT>::Zero();
 };
 
