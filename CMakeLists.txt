@@ -36,6 +36,9 @@ list(FILTER FLEXCOND_HEADERS EXCLUDE REGEX "/flexcond/study/")
 target_sources(flexcond INTERFACE
   FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include FILES ${FLEXCOND_HEADERS})
 target_link_libraries(flexcond INTERFACE Eigen3::Eigen Boost::headers)
+# A scene's Schur pattern (solvers/schur_pattern.hpp) is computed at compile time in O(joints^2)
+# steps; clang's default budget of 1 048 576 constexpr steps ends below a 100-link chain.
+target_compile_options(flexcond INTERFACE $<$<CXX_COMPILER_ID:Clang,AppleClang>:-fconstexpr-steps=33554432>)
 
 # Flags for the project's own targets only; never put on the INTERFACE target.
 add_library(flexcond_warnings INTERFACE)

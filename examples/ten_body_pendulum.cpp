@@ -71,10 +71,9 @@ Vector3d tip_position(const SceneT& scene, const QVector& q) {
   return q.template segment<3>(o) + A * (link.nodes[1].s + link.nodes[1].Phi * a);
 }
 
-/// One run of the chosen integrator with solver policy SolverT.
-template <template <class> class SolverT, class SceneT, int NM>
+/// One run of the chosen integrator with the solver policy Solver (a solver of SceneT).
+template <class Solver, class SceneT, int NM>
 Run simulate(const SceneT& scene, const Options& opt) {
-  using Solver = SolverT<SceneT>;
   Run run;
   const int steps = static_cast<int>(opt.t_end / opt.step + 0.5);
   system::SceneData<SceneT> data(scene);
@@ -131,9 +130,9 @@ int run(const Options& opt) {
   const auto scene = scenes::make_pendulum_chain<kBodies, NM>(scenes::default_link<NM>());
   using SceneT = std::decay_t<decltype(scene)>;
   const char* names[3] = {"conventional", "condensed_dense", "condensed_structured"};
-  Run runs[3] = {simulate<solvers::Conventional, SceneT, NM>(scene, opt),
-                 simulate<solvers::CondensedDense, SceneT, NM>(scene, opt),
-                 simulate<solvers::CondensedStructured, SceneT, NM>(scene, opt)};
+  Run runs[3] = {simulate<solvers::Conventional<SceneT>, SceneT, NM>(scene, opt),
+                 simulate<solvers::CondensedDense<SceneT>, SceneT, NM>(scene, opt),
+                 simulate<solvers::CondensedStructured<SceneT>, SceneT, NM>(scene, opt)};
   std::filesystem::create_directories("results");
   std::ofstream csv("results/ten_body_pendulum.csv");
   csv << "t,tip_x_conventional,tip_y_conventional,tip_z_conventional,tip_x_condensed_dense,tip_y_condensed_dense,"

@@ -109,13 +109,14 @@ body::ReducedBody reduced_body(const fem::FEModel& fe, const ModalBasis& basis, 
       const PointModes& p = basis.points[a.interface_point];
       node.s = p.position;
       node.Phi = p.rows.topLeftCorner(3, nm);
-      node.Psi = p.rows.bottomLeftCorner(3, nm);
+      node.Psi = nm > 0 ? MatrixXd(p.rows.bottomLeftCorner(3, nm)) : MatrixXd::Zero(3, 0);
     } else {
       const int i = fe.first_dof(a.fe_node);
       node.s = fe.nodes[a.fe_node];
-      node.Phi = Phi.middleRows(i, 3);
+      // No block of an n x 0 matrix: Eigen would offset its null data pointer (UBSan).
+      node.Phi = nm > 0 ? MatrixXd(Phi.middleRows(i, 3)) : MatrixXd::Zero(3, 0);
       // A translation-only node has no rotation of its own: its frame turns with the body frame.
-      node.Psi = fe.has_rotations(a.fe_node) ? MatrixXd(Phi.middleRows(i + 3, 3)) : MatrixXd::Zero(3, nm);
+      node.Psi = nm > 0 && fe.has_rotations(a.fe_node) ? MatrixXd(Phi.middleRows(i + 3, 3)) : MatrixXd::Zero(3, nm);
     }
     node.frame = a.frame;
     m.nodes.push_back(node);

@@ -16,11 +16,11 @@
 
 using namespace flexcond;
 
-template <template <class, class> class Integrator, template <class> class SolverT, class SceneT>
+template <template <class, class> class Integrator, class Solver, class SceneT>
 bool run(const SceneT& scene, const char* name, double h) {
   system::SceneData<SceneT> data(scene);
   system::State s = scenes::chain_initial_state(scene);
-  Integrator<SceneT, SolverT<SceneT>> integrator(scene);
+  Integrator<SceneT, Solver> integrator(scene);
   for (int i = 0; i < 200; ++i) {
     const integrators::StepReport r = integrator.step(scene, data, s, h);
     if (r.status != Status::ok) {
@@ -35,10 +35,11 @@ bool run(const SceneT& scene, const char* name, double h) {
 
 int main() {
   const auto scene = scenes::make_pendulum_chain<10, 8>(scenes::default_link<8>());
-  bool ok = run<integrators::GeneralizedAlpha, solvers::CondensedStructured>(scene, "genalpha structured", 1e-3);
-  ok = run<integrators::GeneralizedAlpha, solvers::CondensedDense>(scene, "genalpha dense", 1e-3) && ok;
-  ok = run<integrators::GeneralizedAlpha, solvers::Conventional>(scene, "genalpha conventional", 1e-3) && ok;
-  ok = run<integrators::RK4, solvers::CondensedStructured>(scene, "rk4 structured", 1e-4) && ok;
+  using Scene = std::decay_t<decltype(scene)>;
+  bool ok = run<integrators::GeneralizedAlpha, solvers::CondensedStructured<Scene>>(scene, "genalpha structured", 1e-3);
+  ok = run<integrators::GeneralizedAlpha, solvers::CondensedDense<Scene>>(scene, "genalpha dense", 1e-3) && ok;
+  ok = run<integrators::GeneralizedAlpha, solvers::Conventional<Scene>>(scene, "genalpha conventional", 1e-3) && ok;
+  ok = run<integrators::RK4, solvers::CondensedStructured<Scene>>(scene, "rk4 structured", 1e-4) && ok;
   std::printf("%s\n", ok ? "runtime wing: ok" : "runtime wing: FAILED");
   return ok ? 0 : 1;
 }

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <string>
 #include <type_traits>
 
@@ -155,4 +156,58 @@ TEST_CASE("float scene: adaptive Dormand-Prince with the float default tolerance
   // rtol = atol = 1.2e-5 make a coarser run than double's 1e-8 / 1e-10, and its error is of that
   // order. Bound 4x the measurement.
   CHECK(diff < 1e-4);
+}
+
+TEST_CASE("float scene: generalized-alpha runs the ten-link pendulum 10 s at 1 ms, within 2.5e-4 m of double") {
+  // Released 30 deg below the horizontal (no whip: double needs no substeps either). The cause
+  // of float's failures was Newton's tolerance below float's noise: corrections of 7e-5 to 3e-4
+  // of max |x_dd| oscillating in sign, so a step never met atol 1e-4 and failed after its
+  // substeps. Options::newton_noise (1000 float epsilons of max |x_dd|) widens the bound to that
+  // floor; with it 0 the same run still fails (measured at t = 0.298 s).
+  const body::FlexibleBodyModel<8> link = scenes::default_link<8>();
+  const DoubleChain sd = scenes::make_pendulum_chain<10, 8>(link);
+  const FloatChain sf = scenes::make_pendulum_chain<10, 8, float>(link);
+  const double angle = -std::numbers::pi / 6;
+  struct PairRun {
+    int failed = 0;          ///< the float step that failed (0: none)
+    double max_gap = 0.0;    ///< largest |tip(float) - tip(double)| over the run (m)
+    long iterations = 0;     ///< float Newton iterations in all
+    int substepped = 0;      ///< float steps that needed substeps
+  };
+  const auto run_pair = [&](const typename integrators::GeneralizedAlpha<FloatChain>::Options& opt) {
+    system::SceneData<DoubleChain> dd(sd);
+    system::SceneData<FloatChain> df(sf);
+    system::State<DoubleChain> xd = scenes::chain_initial_state(sd, 1.0, angle);
+    system::State<FloatChain> xf = scenes::chain_initial_state(sf, 1.0f, static_cast<float>(angle));
+    integrators::GeneralizedAlpha<DoubleChain> gd(sd);
+    integrators::GeneralizedAlpha<FloatChain> gf(sf, opt);
+    PairRun out;
+    for (int i = 0; i < 10000; ++i) {
+      REQUIRE(gd.step(sd, dd, xd, 1e-3).status == Status::ok);
+      const integrators::BasicStepReport<float> rep = gf.step(sf, df, xf, 1e-3f);
+      if (rep.status != Status::ok) {
+        out.failed = i + 1;
+        break;
+      }
+      out.substepped += rep.substeps > 1;
+      out.iterations += rep.iterations;
+      out.max_gap = std::max(out.max_gap, (test::tip_position(sf, xf) - test::tip_position(sd, xd)).norm());
+    }
+    return out;
+  };
+  const PairRun with_floor = run_pair({});
+  MESSAGE("float GA 10 s from -30 deg: failed at step " << with_floor.failed << " (0: none), max |tip(float) - tip(double)| "
+                                                       << with_floor.max_gap << " m, " << with_floor.iterations / 1e4
+                                                       << " iterations a step, steps with substeps " << with_floor.substepped);
+  CHECK(with_floor.failed == 0);
+  CHECK(with_floor.substepped == 0);
+  // Measured 4.9e-5 m over the 10 s at 2.37 iterations a step (four float ulps of 10 m are
+  // 3.8e-6 m: what grows is the trajectory's own sensitivity to the rounding, the swing's phase).
+  // Bound about 5x.
+  CHECK(with_floor.max_gap < 2.5e-4);
+  typename integrators::GeneralizedAlpha<FloatChain>::Options no_floor;
+  no_floor.newton_noise = 0.0f;
+  const PairRun without = run_pair(no_floor);
+  MESSAGE("the same with newton_noise = 0: failed at step " << without.failed);
+  CHECK(without.failed > 0);
 }

@@ -67,6 +67,14 @@ class GeneralizedAlpha {
     /// resolves the accelerations to a few epsilons times the condition, so 1e-6 would only
     /// count rounding noise as non-convergence. atol is unchanged (1e-4 is far above float noise).
     Scalar newton_rtol = tolerance_for<Scalar>(1e-6, 100.0), newton_atol = Scalar(1e-4);
+    /// The noise floor of the corrections, relative to the largest acceleration: each bound above
+    /// is widened by newton_noise max_i |x_dd_i|. A float evaluation and solve resolve the
+    /// accelerations only to some hundred epsilons of the largest (the residual sums inertia
+    /// forces of 1e5 N in the whip): measured on the ten-link pendulum, Newton stalls with
+    /// corrections of 7e-5 to 3e-4 of max |x_dd| oscillating in sign, and failed after 0.3 s from
+    /// the -30 deg release. 1000 float epsilons (1.2e-4) run it 10 s (tests/system/
+    /// test_float_scene.cpp). 0 in double, whose noise is eight orders below its tolerances.
+    Scalar newton_noise = sizeof(Scalar) < sizeof(double) ? Scalar(1000) * Eigen::NumTraits<Scalar>::epsilon() : Scalar(0);
     int max_iterations = 25;  ///< measured: 3 per step typical, more in the whip of the horizontal release
     /// When Newton does not converge in a step of h, the step is retried as 2, 4, ... 2^k
     /// substeps of h / 2^k, k <= max_halvings, from the same state (0: fail at once). The ten-link
@@ -111,8 +119,9 @@ class GeneralizedAlpha {
       : opt_(opt), solver_(scene) {
     if (!(opt.rho_inf >= Scalar(0) && opt.rho_inf <= Scalar(1)))
       setup_error("flexcond: generalized-alpha rho_inf must lie in [0, 1]");
-    if (!(opt.newton_rtol >= Scalar(0)) || !(opt.newton_atol > Scalar(0)) || opt.max_iterations < 1)
-      setup_error("flexcond: generalized-alpha needs newton_atol > 0, newton_rtol >= 0, max_iterations >= 1");
+    if (!(opt.newton_rtol >= Scalar(0)) || !(opt.newton_atol > Scalar(0)) || !(opt.newton_noise >= Scalar(0)) ||
+        opt.max_iterations < 1)
+      setup_error("flexcond: generalized-alpha needs newton_atol > 0, newton_rtol >= 0, newton_noise >= 0, max_iterations >= 1");
     if (opt.max_halvings < 0 || opt.max_halvings > 10)
       setup_error("flexcond: generalized-alpha max_halvings must lie in [0, 10]");
     const Scalar r = opt.rho_inf;
@@ -214,9 +223,10 @@ class GeneralizedAlpha {
       x_k_ += dx_;
       lambda_k_ += dlambda_;
       rep.correction = Scalar(0);
+      const Scalar floor = opt_.newton_noise * x_k_.cwiseAbs().maxCoeff();
       for (Eigen::Index i = 0; i < x_k_.size(); ++i)
-        rep.correction =
-            std::max(rep.correction, std::abs(dx_[i]) / (opt_.newton_atol + opt_.newton_rtol * std::abs(x_k_[i])));
+        rep.correction = std::max(rep.correction,
+                                  std::abs(dx_[i]) / (opt_.newton_atol + opt_.newton_rtol * std::abs(x_k_[i]) + floor));
       const Scalar theta = it > 1 ? rep.correction / previous : Scalar(1);
       converged = rep.correction <= Scalar(1) ||
                   (theta < Scalar(0.5) && theta / (Scalar(1) - theta) * rep.correction <= Scalar(1));
