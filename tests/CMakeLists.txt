@@ -208,13 +208,15 @@ set_tests_properties(failtest_joint_missing_body PROPERTIES LABELS failtest
 foreach(case_and_message
         "mixed_scalars|all bodies of a scene must share one scalar type"
         "joint_scalar_mismatch|every joint must use the scalar of the scene's bodies"
-        "joint_too_many_rows|joint blocks are at most 6 rows"
+        "joint_too_many_rows|joint blocks are at most 6 rows|rows 1\\.\\.6"  # clang stops at the JointType concept first
         "two_inertia_models|a scene names at most one effects::InertiaModel"
         "bad_effect|an effect must provide apply\\(body_terms\\) or apply_scene"
         "stiffening_without_quadratic_velocity|GeometricStiffening needs the full inertia model with its quadratic velocity terms")
-  string(REPLACE "|" ";" case_and_message "${case_and_message}")
-  list(GET case_and_message 0 failtest_case)
-  list(GET case_and_message 1 failtest_message)
+  # The case is up to the first "|"; the rest is the message regex (which may hold "|" itself).
+  string(FIND "${case_and_message}" "|" bar)
+  string(SUBSTRING "${case_and_message}" 0 ${bar} failtest_case)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${case_and_message}" ${bar} -1 failtest_message)
   add_test(NAME failtest_${failtest_case}
            COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only ${FLEXCOND_FAILTEST_INCLUDES}
                    ${CMAKE_CURRENT_SOURCE_DIR}/failtest/${failtest_case}.cpp)

@@ -1,6 +1,7 @@
 // Matrix Market import (declared in flexcond/import/matrix_market.hpp).
 #include "flexcond/import/matrix_market.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -36,7 +37,14 @@ fem::SparseMatrix read_market(const std::string& path) {
       nnz = detail::to_int(r, f[2], "entries");
       if (rows <= 0 || cols <= 0 || nnz < 0) r.fail("sizes must be positive");
       if (rows != cols) r.fail("the matrix is " + f[0] + "x" + f[1] + ", not square");
-      t.reserve(static_cast<std::size_t>(symmetric ? 2 * nnz : nnz));
+      // The size line is the file's word, not a fact: check it against the matrix before it
+      // sizes anything (a fuzzed "18 18 400000007" asked for 13 GB), and reserve what entries
+      // the file is likely to hold, growing from there.
+      const long long most = symmetric ? static_cast<long long>(rows) * (rows + 1) / 2 : static_cast<long long>(rows) * cols;
+      if (nnz > most)
+        r.fail(f[2] + " entries: a " + f[0] + "x" + f[1] + (symmetric ? " symmetric" : "") + " matrix holds at most " +
+               std::to_string(most));
+      t.reserve(static_cast<std::size_t>(std::min(symmetric ? 2 * static_cast<long long>(nnz) : nnz, 1LL << 20)));
       continue;
     }
     if (f.size() != 3) r.fail("an entry line is 'row col value'");

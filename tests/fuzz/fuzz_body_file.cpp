@@ -4,6 +4,7 @@
 // so the fuzzer also reaches the fields and the success path.
 #include <cinttypes>
 #include <cstring>
+#include <vector>
 
 #include "flexcond/body/body_file.hpp"
 #include "fuzz_input.hpp"
@@ -12,6 +13,15 @@ namespace {
 
 constexpr int NM = 2;
 using Model = flexcond::body::FlexibleBodyModel<NM, double>;
+
+/// Every value of a model, in file order (a model's padding and unused node slots are not
+/// values, so models are compared through these).
+std::vector<double> values_of(Model m) {
+  std::vector<double> v;
+  flexcond::body::for_each_body_field(m, [&](const char*, double* p, int n) { v.insert(v.end(), p, p + n); });
+  v.push_back(m.num_nodes());
+  return v;
+}
 
 /// Loads `path` into a model filled with a sentinel; on failure the sentinel must be intact.
 flexcond::body::BodyFileStatus load_checked(const std::string& path) {
@@ -29,7 +39,8 @@ flexcond::body::BodyFileStatus load_checked(const std::string& path) {
       std::fprintf(stderr, "flexcond fuzz: a seed does not load: %s\n", st.message);
       std::abort();
     }
-    if (std::memcmp(&out, &sentinel, sizeof(Model)) != 0) {
+    const std::vector<double> a = values_of(out), b = values_of(sentinel);
+    if (a.size() != b.size() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) != 0) {
       std::fprintf(stderr, "flexcond fuzz: a failed load changed the model: %s\n", st.message);
       std::abort();
     }

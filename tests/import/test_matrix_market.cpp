@@ -124,6 +124,12 @@ TEST_CASE("Matrix Market: storage, sizes and DOF maps it refuses, by file and li
   g.stiffness = write("count.mtx", "%%MatrixMarket matrix coordinate real symmetric\n18 18 3\n1 1 1.0\n");
   CHECK_THROWS_WITH_AS(import::read_matrix_market(g), doctest::Contains("1 entries, the size line gives 3"),
                        std::invalid_argument);
+  // The fuzzer's find: an entry count beyond what the matrix holds, refused before it sizes
+  // anything (it reserved 13 GB).
+  g.stiffness = write("huge_count.mtx", "%%MatrixMarket matrix coordinate real symmetric\n18 18 400000007\n1 1 1.0\n");
+  CHECK_THROWS_WITH_AS(import::read_matrix_market(g),
+                       doctest::Contains("huge_count.mtx:2: 400000007 entries: a 18x18 symmetric matrix holds at most 171"),
+                       std::invalid_argument);
   g.stiffness = write("twice.mtx", "%%MatrixMarket matrix coordinate real symmetric\n18 18 2\n2 1 1.0\n1 2 1.0\n");
   CHECK_THROWS_WITH_AS(import::read_matrix_market(g), doctest::Contains("an entry is given twice (symmetric storage"),
                        std::invalid_argument);
