@@ -145,10 +145,16 @@ bool passes_assembly_check(const SceneT& scene, system::SceneData<SceneT>& data,
   return false;
 }
 
+/// A step size an integrator can take: positive and finite (NaN fails both).
+template <class Scalar>
+constexpr bool valid_step_size(Scalar h) noexcept {
+  return h > Scalar(0) && h < std::numeric_limits<Scalar>::infinity();
+}
+
 /// The checks every fixed step starts with: a positive finite h and a finite state.
 template <class StateT>
 Status check_step_input(const StateT& state, typename StateT::Scalar h) noexcept {
-  if (!(h > 0) || !std::isfinite(h)) return Status::invalid_step;
+  if (!valid_step_size(h)) return Status::invalid_step;
   if (!state.q.allFinite() || !state.v.allFinite()) return Status::non_finite;
   return Status::ok;
 }

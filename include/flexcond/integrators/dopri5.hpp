@@ -123,14 +123,14 @@ auto DormandPrince45<SceneT, Solver>::step(const SceneT& scene, system::SceneDat
     rep.status = Status::non_finite;
     return rep;
   }
-  if (!(h > 0) || !std::isfinite(h)) {
+  if (!valid_step_size(h)) {
     rep.status = Status::invalid_step;
     return rep;
   }
   if (!passes_assembly_check(scene, data, state, last_, opt_.assembly, c_dot_, rep)) return rep;
   h = std::min(h, opt_.h_max);
   for (;;) {
-    if (!(h >= opt_.h_min) || !std::isfinite(h)) {
+    if (!(h >= opt_.h_min) || !valid_step_size(h)) {
       rep.status = Status::step_too_small;
       return rep;
     }

@@ -223,7 +223,8 @@ class GeneralizedAlpha {
       x_k_ += dx_;
       lambda_k_ += dlambda_;
       rep.correction = Scalar(0);
-      const Scalar floor = opt_.newton_noise * x_k_.cwiseAbs().maxCoeff();
+      // Only float pays for the floor: newton_noise is 0 in double (Options).
+      const Scalar floor = opt_.newton_noise > Scalar(0) ? opt_.newton_noise * x_k_.cwiseAbs().maxCoeff() : Scalar(0);
       for (Eigen::Index i = 0; i < x_k_.size(); ++i)
         rep.correction = std::max(rep.correction,
                                   std::abs(dx_[i]) / (opt_.newton_atol + opt_.newton_rtol * std::abs(x_k_[i]) + floor));

@@ -66,7 +66,7 @@ template <class SceneT, class Solver>
 auto RK4<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept
     -> Report {
   Report rep;
-  if (!(h > 0) || !std::isfinite(h)) {
+  if (!valid_step_size(h)) {
     rep.status = Status::invalid_step;
     return rep;
   }

@@ -80,9 +80,9 @@ template <class B, int NMI, int NMJ, class S>
 void put_point(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVector<NMJ, S>& pj) noexcept {
   out.value.template segment<3>(row) = pi.value - pj.value;
   out.Jy_i.template middleRows<3>(row) = pi.J_y;
-  out.Ja_i.template middleRows<3>(row) = pi.J_a;
+  if constexpr (NMI > 0) out.Ja_i.template middleRows<3>(row) = pi.J_a;  // no rows of an R x 0 block
   out.Jy_j.template middleRows<3>(row) = -pj.J_y;
-  out.Ja_j.template middleRows<3>(row) = -pj.J_a;
+  if constexpr (NMJ > 0) out.Ja_j.template middleRows<3>(row) = -pj.J_a;
   out.Ca_i.template middleRows<3>(row) = pi.C_a;
   out.Ca_j.template middleRows<3>(row) = -pj.C_a;
   out.gamma.template segment<3>(row) = pj.bias - pi.bias;
@@ -92,10 +92,10 @@ void put_perpendicular(B& out, int row, const NodeDirection<NMI, S>& hi, const N
   out.value[row] = hi.value.dot(fj.value);
   out.Jy_i.row(row).template head<3>().setZero();
   out.Jy_i.row(row).template tail<3>().noalias() = fj.value.transpose() * hi.J_w;
-  out.Ja_i.row(row) = hi.row_a(fj.value);
+  if constexpr (NMI > 0) out.Ja_i.row(row) = hi.row_a(fj.value);
   out.Jy_j.row(row).template head<3>().setZero();
   out.Jy_j.row(row).template tail<3>().noalias() = hi.value.transpose() * fj.J_w;
-  out.Ja_j.row(row) = fj.row_a(hi.value);
+  if constexpr (NMJ > 0) out.Ja_j.row(row) = fj.row_a(hi.value);
   out.Ca_i.row(row) = hi.row_factor(fj.value);
   out.Ca_j.row(row) = fj.row_factor(hi.value);
   out.gamma[row] = -(fj.value.dot(hi.bias) + hi.value.dot(fj.bias) + S(2) * hi.rate.dot(fj.rate));
@@ -107,10 +107,12 @@ void put_separation(B& out, int row, const NodeVector<NMI, S>& pi, const NodeVec
   out.value[row] = d.dot(hi.value);
   out.Jy_i.row(row).noalias() = -hi.value.transpose() * pi.J_y;
   out.Jy_i.row(row).template tail<3>().noalias() += d.transpose() * hi.J_w;
-  out.Ja_i.row(row) = hi.row_a(d);
-  out.Ja_i.row(row).noalias() -= hi.value.transpose() * pi.J_a;
+  if constexpr (NMI > 0) {
+    out.Ja_i.row(row) = hi.row_a(d);
+    out.Ja_i.row(row).noalias() -= hi.value.transpose() * pi.J_a;
+  }
   out.Jy_j.row(row).noalias() = hi.value.transpose() * pj.J_y;
-  out.Ja_j.row(row).noalias() = hi.value.transpose() * pj.J_a;
+  if constexpr (NMJ > 0) out.Ja_j.row(row).noalias() = hi.value.transpose() * pj.J_a;
   out.Ca_i.row(row) = hi.row_factor(d);
   out.Ca_i.row(row).noalias() -= hi.value.transpose() * pi.C_a;
   out.Ca_j.row(row).noalias() = hi.value.transpose() * pj.C_a;

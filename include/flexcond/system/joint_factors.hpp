@@ -13,12 +13,22 @@
 
 namespace flexcond::system {
 
+namespace detail {
+/// Whether one flexible side's Ja equals Ca [Phi; Psi] of its node to 1e-9 (100 epsilons in
+/// float) of the blocks' scale. Of the block shapes only, so the joints of a chain share it.
+template <int R, int NM, class S>
+bool side_factored(const Eigen::Matrix<S, R, NM>& Ja, const Eigen::Matrix<S, R, 6>& Ca,
+                   const Eigen::Matrix<S, 3, NM>& Phi, const Eigen::Matrix<S, 3, NM>& Psi) noexcept {
+  const Eigen::Matrix<S, R, NM> factored = Ca.template leftCols<3>() * Phi + Ca.template rightCols<3>() * Psi;
+  const S scale = Ja.cwiseAbs().maxCoeff() + Ca.cwiseAbs().maxCoeff() * std::max(Phi.cwiseAbs().maxCoeff(), Psi.cwiseAbs().maxCoeff());
+  return (Ja - factored).cwiseAbs().maxCoeff() <= tolerance_for<S>(1e-9, 100.0) * scale;
+}
+}  // namespace detail
+
 /// The first joint (scene index) whose Ja differs from Ca [Phi_k; Psi_k] on a flexible side at
-/// the last evaluation into data, by more than 1e-9 (100 epsilons in float) of the blocks' scale;
-/// -1 if every joint holds to it.
+/// the last evaluation into data (detail::side_factored); -1 if every joint holds to it.
 template <class SceneT>
 int first_inconsistent_joint(const SceneT& scene, const SceneData<SceneT>& data) noexcept {
-  using S = typename SceneT::Scalar;
   int found = -1;
   static_for<SceneT::num_joints>([&](auto jc) {
     constexpr int j = decltype(jc)::value;
@@ -31,10 +41,7 @@ int first_inconsistent_joint(const SceneT& scene, const SceneData<SceneT>& data)
       if constexpr (b >= 0 && SceneT::nm[b] > 0) {
         const auto& m = hana::at_c<b>(scene.bodies);
         if (node < 0 || node >= m.num_nodes()) return;  // make_scene names a bad node
-        const auto& n = m.nodes[node];
-        const auto factored = (Ca.template leftCols<3>() * n.Phi + Ca.template rightCols<3>() * n.Psi).eval();
-        const S scale = Ja.cwiseAbs().maxCoeff() + Ca.cwiseAbs().maxCoeff() * std::max(n.Phi.cwiseAbs().maxCoeff(), n.Psi.cwiseAbs().maxCoeff());
-        if (!((Ja - factored).cwiseAbs().maxCoeff() <= tolerance_for<S>(1e-9, 100.0) * scale)) found = j;
+        if (!detail::side_factored(Ja, Ca, m.nodes[node].Phi, m.nodes[node].Psi)) found = j;
       }
     };
     check_side(std::integral_constant<int, JointT::body_i>{}, joint.node_i, blocks.Ja_i, blocks.Ca_i);
