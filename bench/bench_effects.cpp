@@ -129,3 +129,41 @@ BENCHMARK(BM_genalpha_effect_tip_load);
 BENCHMARK(BM_genalpha_effect_geometric_stiffening);
 BENCHMARK(BM_genalpha_effect_inertia<InertiaCoupling::first_order, true>);
 BENCHMARK(BM_genalpha_effect_inertia<InertiaCoupling::constant, true>);
+
+// Dormand-Prince at rtol = atol = 1e-10 on the ten-link chain released horizontal, 0.2 s of
+// motion per iteration, with gravity alone and with geometric stiffening on every link. The
+// stiffening loads read from the solve are iterated to each stage's own solve
+// (integrators/common.hpp, LaggedLoadIteration), so the method keeps its order and the stiffened
+// run takes about the steps of the other (counters steps, rejected; docs/effects.md).
+template <class SceneT>
+void dopri_run_scene(benchmark::State& bs, const SceneT& scene) {
+  typename integrators::DormandPrince45<SceneT>::Options opt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-10;
+  const double t_end = 0.2;
+  long steps = 0, rejected = 0;
+  for (auto _ : bs) {
+    system::SceneData<SceneT> data(scene);
+    integrators::DormandPrince45<SceneT> dp(scene, opt);
+    system::State<SceneT> s = scenes::chain_initial_state(scene);
+    double h = 1e-5;
+    while (s.t < t_end - 1e-12) {
+      const auto r = dp.step(scene, data, s, std::min(h, t_end - s.t));
+      if (r.status != Status::ok) {
+        bs.SkipWithError("step failed");
+        return;
+      }
+      h = r.h_next;
+      ++steps;
+      rejected += r.rejected;
+    }
+  }
+  bs.counters["steps"] = double(steps) / double(bs.iterations());
+  bs.counters["rejected"] = double(rejected) / double(bs.iterations());
+}
+static void BM_dopri_effect_none(benchmark::State& bs) { dopri_run_scene(bs, effect_chain()); }
+static void BM_dopri_effect_geometric_stiffening(benchmark::State& bs) {
+  dopri_run_scene(bs, stiffening_chain(scenes::make_link_geometric_stiffness<8>({}), std::make_index_sequence<10>{}));
+}
+BENCHMARK(BM_dopri_effect_none)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_dopri_effect_geometric_stiffening)->Unit(benchmark::kMillisecond);

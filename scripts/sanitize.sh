@@ -10,11 +10,7 @@ source "$(dirname "$0")/common.sh"
 flexcond_install_deps clang-14 libfuzzer-14-dev calculix-ccx python3-meshio
 cd "$FLEXCOND_ROOT"
 start=$(date +%s)
-# pointer-overflow is left out for now: Eigen offsets the null data pointer of a zero-size block
-# (a row of the R x 0 Jacobian block of a ground or rigid side, the n x 0 mode matrix of a rigid
-# body), and the joint primitives and rigid-body paths take such blocks in many places; with it on,
-# 36 of 63 tests stop at the first such report (docs/errors.md).
-sanitizers="-fsanitize=address,undefined -fno-sanitize=pointer-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
+sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B build/sanitize -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" \
   -DCMAKE_CXX_FLAGS="$sanitizers" -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" \

@@ -392,3 +392,110 @@ TEST_CASE("geometric stiffening in time: RK4 and Dormand-Prince ring the flap mo
     check_run(t, z, "Dormand-Prince");
   }
 }
+
+namespace {
+/// The stiffening with its solve-read loads left lagged to the previous stage (it does not
+/// declare reads_last_solve, so the integrators do not iterate them): a stage reads the loads of
+/// another stage, which makes any Runge-Kutta method first order.
+template <class Effect>
+struct LaggedStiffening {
+  Effect inner;
+  template <class SceneT, class DataT, class In>
+  void apply_scene(const SceneT& scene, DataT& data, const In& in) const noexcept {
+    inner.apply_scene(scene, data, in);
+  }
+};
+
+/// The state at t_end after n fixed steps from start.
+template <class SceneT, class Step>
+void run_fixed(const SceneT& scene, int n, double t_end, const system::State<SceneT>& start, Step&& step,
+               system::State<SceneT>& end) {
+  system::SceneData<SceneT> data(scene);
+  end = start;
+  for (int i = 0; i < n; ++i) REQUIRE(step(scene, data, end, t_end / n) == Status::ok);
+}
+/// Errors of RK4 (fixed steps of t_end / (n0 2^k), k = 3..6) and of Dormand-Prince taken as a
+/// fixed-step 5th-order method (its error test switched off; k = 2..5; WithDP), as
+/// max |q - q_ref|, |v - v_ref| at t_end, from the chain released horizontal. The levels are
+/// past the pre-asymptotic range of the stiffest modes (h omega_max <= 0.2).
+template <bool WithDP, class SceneT>
+std::pair<std::vector<double>, std::vector<double>> stage_order_errors(const SceneT& scene, double t_end, int n0,
+                                                                       const Eigen::VectorXd& q_ref,
+                                                                       const Eigen::VectorXd& v_ref) {
+  const system::State<SceneT> start = scenes::chain_initial_state(scene, 1.0, 0.0);
+  const auto gap = [&](const system::State<SceneT>& s) {
+    return std::max((s.q - q_ref).cwiseAbs().maxCoeff(), (s.v - v_ref).cwiseAbs().maxCoeff());
+  };
+  integrators::RK4<SceneT> rk(scene);
+  auto rk_step = [&](const SceneT& sc, system::SceneData<SceneT>& d, system::State<SceneT>& st, double h) {
+    return rk.step(sc, d, st, h).status;
+  };
+  system::State<SceneT> end;
+  std::vector<double> e_rk, e_dp;
+  for (int k = 3; k <= 6; ++k) {
+    run_fixed(scene, n0 << k, t_end, start, rk_step, end);
+    e_rk.push_back(gap(end));
+  }
+  if constexpr (WithDP) {
+    typename integrators::DormandPrince45<SceneT>::Options dp_opt;
+    dp_opt.rtol = dp_opt.atol = 1e10;  // every trial step accepted: the 5th-order solution at h
+    integrators::DormandPrince45<SceneT> dp(scene, dp_opt);
+    auto dp_step = [&](const SceneT& sc, system::SceneData<SceneT>& d, system::State<SceneT>& st, double h) {
+      const auto rep = dp.step(sc, d, st, h);
+      return rep.status == Status::ok && rep.h_used != h ? Status::step_too_small : rep.status;
+    };
+    for (int k = 2; k <= 5; ++k) {
+      run_fixed(scene, n0 << k, t_end, start, dp_step, end);
+      e_dp.push_back(gap(end));
+    }
+  }
+  return {e_rk, e_dp};
+}
+}  // namespace
+
+TEST_CASE("geometric stiffening: loads consistent with every stage keep RK4 4th and Dormand-Prince 5th order") {
+  // The two-link chain released horizontal, link 1 stiffened by its frame acceleration, its
+  // angular acceleration and both joint forces (all read from the solve): the global error must
+  // fall by 2^4 = 16 (RK4) and 2^5 = 32 (Dormand-Prince) per halving of h. Measured, h from
+  // 1/16 to 1/128 of the RK4 limit: RK4 15.75, 15.90, 15.96 (bounds 13-19); Dormand-Prince, h
+  // from 1/8 to 1/64: 49.8, 45.1, 38.4, falling to 32 as its 6th-order term fades (bounds: each
+  // above 26, the last below 42). The same chain with the loads lagged one stage
+  // (LaggedStiffening, as before the iteration): RK4 13.4, 3.34, 1.76, first order once the
+  // lag's error passes RK4's own (bound: the last below 4).
+  constexpr int M = 4;
+  const scenes::LinkSpec spec{};
+  const auto link = scenes::make_link<M>(spec);
+  const auto kg = scenes::make_link_geometric_stiffness<M>(spec);
+  const double t_end = 0.05;
+  const auto scene = scenes::make_pendulum_chain<2, M>(link, hana::make_tuple(effects::Gravity{}, effects::make_geometric_stiffening<0>(kg)));
+  using SceneT = std::decay_t<decltype(scene)>;
+  // n0: steps of half the RK4 limit; the reference: RK4 at 512 n0 (its error ~1e-13).
+  const int n0 = static_cast<int>(std::ceil(t_end / (0.5 * integrators::RK4<SceneT>(scene).step_limit())));
+  system::State<SceneT> ref;
+  {
+    integrators::RK4<SceneT> rk(scene);
+    run_fixed(scene, 512 * n0, t_end, scenes::chain_initial_state(scene, 1.0, 0.0),
+              [&](const SceneT& sc, system::SceneData<SceneT>& d, system::State<SceneT>& st, double h) {
+                return rk.step(sc, d, st, h).status;
+              }, ref);
+  }
+  MESSAGE("n0 = " << n0 << " steps over " << t_end << " s");
+  const auto [e_rk, e_dp] = stage_order_errors<true>(scene, t_end, n0, ref.q, ref.v);
+  for (std::size_t k = 1; k < e_rk.size(); ++k) {
+    MESSAGE("RK4 error " << e_rk[k - 1] << " -> " << e_rk[k] << ", ratio " << e_rk[k - 1] / e_rk[k]);
+    CHECK(e_rk[k - 1] / e_rk[k] > 13.0);
+    CHECK(e_rk[k - 1] / e_rk[k] < 19.0);
+  }
+  for (std::size_t k = 1; k < e_dp.size(); ++k) {
+    MESSAGE("Dormand-Prince error " << e_dp[k - 1] << " -> " << e_dp[k] << ", ratio " << e_dp[k - 1] / e_dp[k]);
+    CHECK(e_dp[k - 1] / e_dp[k] > 26.0);
+  }
+  CHECK(e_dp[e_dp.size() - 2] / e_dp.back() < 42.0);
+  const auto lagged = scenes::make_pendulum_chain<2, M>(
+      link, hana::make_tuple(effects::Gravity{}, LaggedStiffening<decltype(effects::make_geometric_stiffening<0>(kg))>{
+                                                     effects::make_geometric_stiffening<0>(kg)}));
+  const std::vector<double> l_rk = stage_order_errors<false>(lagged, t_end, n0, ref.q, ref.v).first;
+  for (std::size_t k = 1; k < l_rk.size(); ++k)
+    MESSAGE("lagged loads: RK4 error " << l_rk[k - 1] << " -> " << l_rk[k] << ", ratio " << l_rk[k - 1] / l_rk[k]);
+  CHECK(l_rk[l_rk.size() - 2] / l_rk.back() < 4.0);
+}

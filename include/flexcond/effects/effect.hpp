@@ -12,6 +12,12 @@
 // the inputs of all its effects out in one fixed-size block (Scene::input_offset, SceneData::inputs)
 // that the caller writes between steps and the step only reads.
 // Optional: `potential(model, data)` (body) or `potential_scene(scene, data)` (scene) for energy().
+// Optional: an effect whose forces read the last solve's accelerations and multipliers
+// (SceneData::v_dot, lambda) declares `static constexpr bool reads_last_solve = true` and
+// `add_lagged_force_change(scene, data, dv_dot, dlambda, df)`, which adds to df (v layout) the
+// change of its force when they change by (dv_dot, dlambda), linear in them; the explicit
+// integrators then iterate each stage's solve until the force is that of the stage's own solution
+// (integrators/common.hpp). effects::GeometricStiffening is one.
 #include <type_traits>
 
 #include "flexcond/body/flexible_body_data.hpp"
@@ -36,6 +42,12 @@ struct BodyTerms {
   Scalar time;
   const Inputs& inputs;
 };
+
+template <class E>
+constexpr bool reads_last_solve() {
+  if constexpr (requires { E::reads_last_solve; }) return E::reads_last_solve;
+  else return false;
+}
 
 template <class E, class T>
 concept BodyEffect = requires(const E& e, T& terms) { e.apply(terms); };

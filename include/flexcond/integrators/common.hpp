@@ -30,16 +30,90 @@ using StepReport = BasicStepReport<double>;
 template <class SceneT>
 using DefaultSolver = solvers::CondensedStructured<SceneT>;
 
+/// Loads an effect takes from the last solve (effects/effect.hpp, reads_last_solve) made those
+/// of the solve they enter. The evaluation computes them from the previous (v_dot, lambda), x_0;
+/// the solve gives x_1. The force is linear in x, f = f_0 + F x, so x = A^-1 (b + F x) is
+/// reached by x_{k+1} = x_k + A^-1 F (x_k - x_{k-1}): one substitution with the solve's own
+/// factorisation per iteration, no evaluation, converging whenever the loads act on the
+/// accelerations more weakly than the inertia does (|A^-1 F| < 1; for stiffening loads on small
+/// deformations it is far below). An empty class for scenes without such effects.
+template <class SceneT, bool = SceneT::reads_last_solve>
+class LaggedLoadIteration {
+ public:
+  void remember(const system::SceneData<SceneT>&) noexcept {}
+  template <class Solver>
+  Status converge(const SceneT&, system::SceneData<SceneT>&, Solver&) noexcept {
+    return Status::ok;
+  }
+};
+
+template <class SceneT>
+class LaggedLoadIteration<SceneT, true> {
+ public:
+  using Scalar = typename SceneT::Scalar;
+  /// Iterations before a stage gives up with not_converged (the loads would not settle).
+  static constexpr int max_iterations = 30;
+  /// Relative change of v_dot and lambda (to their largest entry) at which the loads count as
+  /// the solution's: 1e-13 in double, 100 epsilons in float.
+  static constexpr Scalar tolerance = tolerance_for<Scalar>(1e-13, 100.0);
+
+  /// The (v_dot, lambda) the next evaluation's loads are taken from.
+  void remember(const system::SceneData<SceneT>& data) noexcept {
+    v_dot_ = data.v_dot;
+    lambda_ = data.lambda;
+  }
+  /// After the solve: iterate data.v_dot, data.lambda to the loads' fixed point.
+  template <class Solver>
+  Status converge(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver) noexcept {
+    dv_dot_ = data.v_dot - v_dot_;
+    dlambda_ = data.lambda - lambda_;
+    for (int k = 0; k < max_iterations; ++k) {
+      df_.setZero();
+      static_for<SceneT::num_effects>([&](auto ec) {
+        const auto& e = system::hana::at_c<decltype(ec)::value>(scene.effects);
+        if constexpr (effects::reads_last_solve<std::decay_t<decltype(e)>>())
+          e.add_lagged_force_change(scene, data, dv_dot_, dlambda_, df_);
+      });
+      if (df_.isZero(Scalar(0))) return Status::ok;  // nothing read from the solve (loads switched off)
+      if (const Status s = solver.substitute(scene, df_, zero_rows_, dv_dot_, dlambda_); s != Status::ok) return s;
+      data.v_dot += dv_dot_;
+      data.lambda += dlambda_;
+      if (!data.v_dot.allFinite() || !data.lambda.allFinite()) return Status::non_finite;
+      if (settled(dv_dot_, data.v_dot) && settled(dlambda_, data.lambda)) return Status::ok;
+    }
+    return Status::not_converged;
+  }
+
+ private:
+  template <class V>
+  static bool settled(const V& change, const V& value) noexcept {
+    if constexpr (V::SizeAtCompileTime == 0) {
+      return true;
+    } else {
+      return change.cwiseAbs().maxCoeff() <= tolerance * value.cwiseAbs().maxCoeff();
+    }
+  }
+
+  VectorN<Scalar, SceneT::nv> v_dot_ = VectorN<Scalar, SceneT::nv>::Zero(), dv_dot_ = VectorN<Scalar, SceneT::nv>::Zero(),
+                              df_ = VectorN<Scalar, SceneT::nv>::Zero();
+  VectorN<Scalar, SceneT::nc> lambda_ = VectorN<Scalar, SceneT::nc>::Zero(),
+                              dlambda_ = VectorN<Scalar, SceneT::nc>::Zero(),
+                              zero_rows_ = VectorN<Scalar, SceneT::nc>::Zero();
+};
+
 /// data.v_dot and data.lambda at (t, q, v); c_dot_scratch has nc entries (used by Baumgarte only).
+/// Loads read from the last solve are iterated to the solve's own (LaggedLoadIteration).
 template <class SceneT, class Solver>
 Status accelerations(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, typename SceneT::Scalar t,
                      const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
                      const stabilization::BasicBaumgarte<typename SceneT::Scalar>& baumgarte,
-                     Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot_scratch) noexcept {
+                     Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot_scratch, LaggedLoadIteration<SceneT>& lagged) noexcept {
   data.time = t;
+  lagged.remember(data);
   if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
   stabilization::apply_baumgarte(data, v, baumgarte, c_dot_scratch);
-  return solver.solve(scene, data);
+  if (const Status s = solver.solve(scene, data); s != Status::ok) return s;
+  return lagged.converge(scene, data, solver);
 }
 
 /// End of a fixed step: optional projection of (q_new, v_new), then the finite check. On ok the

@@ -78,7 +78,7 @@ class DormandPrince45 {
         v_new_ = v_stage_;
       }
       if (const Status st = accelerations(scene, data, solver_, state.t + Scalar(c_[s]) * h, q_stage_, v_stage_, opt_.baumgarte,
-                                          c_dot_);
+                                          c_dot_, lagged_);
           st != Status::ok)
         return st;
       system::position_rate<SceneT>(q_stage_, v_stage_, kq_[s]);
@@ -111,6 +111,7 @@ class DormandPrince45 {
   typename State::VelocityVector kv_[7], v_stage_, v_new_, ev_;
   VectorN<Scalar, SceneT::nc> c_dot_ = VectorN<Scalar, SceneT::nc>::Zero();
   LastState<SceneT> last_;
+  LaggedLoadIteration<SceneT> lagged_;
 };
 
 // Out of the class body, so not inline: a unit that declares the class extern

@@ -162,7 +162,7 @@ class GeneralizedAlpha {
       started_ = false;  // x_dd_, acc_ belong to no committed state until this step succeeds
       ++rep.evaluations;
       ++rep.factorizations;
-      if ((rep.status = accelerations(scene, data, solver_, state.t, state.q, state.v, opt_.baumgarte, c_dot_)) != Status::ok)
+      if ((rep.status = accelerations(scene, data, solver_, state.t, state.q, state.v, opt_.baumgarte, c_dot_, lagged_)) != Status::ok)
         return rep;
       x_dd_ = data.v_dot;
       acc_ = x_dd_;
@@ -173,7 +173,7 @@ class GeneralizedAlpha {
       if (opt_.follow_input_jumps && data.inputs != inputs_last_) {  // the force jumps at t_n
         ++rep.evaluations;
         ++rep.factorizations;
-        if ((rep.status = accelerations(scene, data, solver_, state.t, state.q, state.v, opt_.baumgarte, c_dot_)) != Status::ok)
+        if ((rep.status = accelerations(scene, data, solver_, state.t, state.q, state.v, opt_.baumgarte, c_dot_, lagged_)) != Status::ok)
           return rep;
         dx_ = data.v_dot - x_dd_;
         dlambda_ = data.lambda - lambda_last_;
@@ -323,6 +323,7 @@ class GeneralizedAlpha {
   ConstraintVector lambda_last_ = ConstraintVector::Zero(), lambda_k_ = ConstraintVector::Zero(),
                    dlambda_ = ConstraintVector::Zero(), r_c_ = ConstraintVector::Zero(),
                    c_dot_ = ConstraintVector::Zero(), lambda_prev_ = ConstraintVector::Zero();
+  LaggedLoadIteration<SceneT> lagged_;  ///< the starting accelerations' loads (Newton settles the step's)
 };
 
 // Out of the class body, so not inline: a unit that declares the class extern

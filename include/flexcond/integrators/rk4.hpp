@@ -43,7 +43,7 @@ class RK4 {
 
   Status rates(const SceneT& scene, system::SceneData<SceneT>& data, Scalar t, const PositionVector& q, const VelocityVector& v,
                PositionVector& q_dot, VelocityVector& v_dot) noexcept {
-    if (const Status s = accelerations(scene, data, solver_, t, q, v, opt_.baumgarte, c_dot_); s != Status::ok)
+    if (const Status s = accelerations(scene, data, solver_, t, q, v, opt_.baumgarte, c_dot_, lagged_); s != Status::ok)
       return s;
     system::position_rate<SceneT>(q, v, q_dot);
     v_dot = data.v_dot;
@@ -58,6 +58,7 @@ class RK4 {
   PositionVector kq_[4], q_stage_, q_new_;
   VelocityVector kv_[4], v_stage_, v_new_;
   VectorN<Scalar, SceneT::nc> c_dot_ = VectorN<Scalar, SceneT::nc>::Zero();
+  LaggedLoadIteration<SceneT> lagged_;
 };
 
 // Out of the class body, so not inline: a unit that declares the class extern

@@ -15,7 +15,8 @@
 // RK4's region reaches 2.83 on the imaginary axis, at least 2.83 up to a ratio of 0.3, 2.785 on
 // the negative real axis and at least 2.616 anywhere in the left half-plane (at a ratio of 0.54).
 // So h is stable below min(2.78 / omega_max, 2.61 / min(omega_max, mu / 0.6), 2.78 / mu).
-// Computed in double whatever the scene's scalar, once, when an integrator is made, with no
+// Computed in double whatever the scene's scalar, once, when an integrator is made (with
+// matrices sized at run time, modal_rate_bounds.hpp: it allocates then, never in a step), with no
 // eigen-solver: lambda_max(S^-1 X) for diagonal X >= 0 is bounded from above by a trace of a
 // power (max_generalized_eigenvalue); omega_max is also capped by the model's max_frequency.
 #include <algorithm>
@@ -34,8 +35,9 @@ namespace detail {
 
 /// What the rate bounds read of body model m, in double, with D its whole modal damping.
 template <class Model>
-ModalRateInput<Model::nm> modal_rate_input(const Model& m, const typename Model::ModalVector& damping) noexcept {
-  ModalRateInput<Model::nm> in;
+ModalRateInput<double> modal_rate_input(const Model& m, const typename Model::ModalVector& damping) {
+  ModalRateInput<double> in;
+  in.Mya.resize(6, Model::nm);
   in.Myy << static_cast<double>(m.mass) * Eigen::Matrix3d::Identity(), m.C0.template cast<double>(),
       m.C0.transpose().template cast<double>(), m.J0.template cast<double>();
   in.Mya << m.M_ua.template cast<double>(), m.H0.template cast<double>();
@@ -47,8 +49,8 @@ ModalRateInput<Model::nm> modal_rate_input(const Model& m, const typename Model:
 /// The bounds {omega_max^2, mu} lowered to those of the modal mass a joint holding body B to
 /// the ground leaves (none for a joint between bodies or a user joint).
 template <int B, class Model, class JointT>
-void tighten_by_ground_joint(const Model& m, const JointT& joint, const ModalRateInput<Model::nm>& in, double& w2,
-                             double& mu) noexcept {
+void tighten_by_ground_joint(const Model& m, const JointT& joint, const ModalRateInput<double>& in, double& w2,
+                             double& mu) {
   if constexpr (requires { JointT::kind; joint.offset_i; joint.offset_j; }) {
     constexpr bool on_i = JointT::body_i == B && JointT::body_j == joints::ground;
     constexpr bool on_j = JointT::body_j == B && JointT::body_i == joints::ground;
@@ -58,7 +60,7 @@ void tighten_by_ground_joint(const Model& m, const JointT& joint, const ModalRat
       const auto& node = m.nodes[k];
       // The joint point p = s + C d (d the offset in the node frame) moves with the node's small
       // rotation: Phi_p = Phi - [C d]x Psi (joints/joint.hpp, offset_point).
-      HoldPoint<Model::nm> at;
+      HoldPoint<double> at;
       const Eigen::Vector3d d =
           node.frame.template cast<double>() * (on_i ? joint.offset_i : joint.offset_j).template cast<double>();
       at.p = node.s.template cast<double>() + d;
@@ -67,7 +69,7 @@ void tighten_by_ground_joint(const Model& m, const JointT& joint, const ModalRat
       constexpr FrameHold hold = JointT::kind == joints::JointKind::fixed       ? FrameHold::whole
                                  : JointT::kind == joints::JointKind::prismatic ? FrameHold::rotation
                                                                                 : FrameHold::point;
-      const std::pair<double, double> held = held_rate_bounds<Model::nm>(in, hold, at);
+      const std::pair<double, double> held = held_rate_bounds<double>(in, hold, at);
       w2 = std::min(w2, held.first);
       mu = std::min(mu, held.second);
     }
@@ -80,14 +82,14 @@ void tighten_by_ground_joint(const Model& m, const JointT& joint, const ModalRat
 /// each joint that holds it to the ground, at a = 0, with D its whole modal damping (the model's
 /// and the scene's damping effects, effects/damping.hpp). {0, 0} for a rigid body.
 template <int B, class SceneT>
-std::pair<double, double> elastic_rate_bounds(const SceneT& scene) noexcept {
+std::pair<double, double> elastic_rate_bounds(const SceneT& scene) {
   const auto& body = system::hana::at_c<B>(scene.bodies);
   using Model = std::decay_t<decltype(body)>;
   if constexpr (Model::nm == 0) {
     return {0.0, 0.0};
   } else {
-    const ModalRateInput<Model::nm> in = detail::modal_rate_input(body, effects::total_modal_damping<B>(scene));
-    const std::pair<double, double> free_bounds = held_rate_bounds<Model::nm>(in, FrameHold::free, HoldPoint<Model::nm>());
+    const ModalRateInput<double> in = detail::modal_rate_input(body, effects::total_modal_damping<B>(scene));
+    const std::pair<double, double> free_bounds = held_rate_bounds<double>(in, FrameHold::free, HoldPoint<double>());
     double w2 = free_bounds.first, mu = free_bounds.second;
     static_for<SceneT::num_joints>([&](auto jc) {
       detail::tighten_by_ground_joint<B>(body, system::hana::at_c<decltype(jc)::value>(scene.joints), in, w2, mu);
@@ -98,7 +100,7 @@ std::pair<double, double> elastic_rate_bounds(const SceneT& scene) noexcept {
 
 /// Largest stable RK4 step for the scene (infinity for a rigid scene), from the bound above.
 template <class SceneT>
-double rk4_step_limit(const SceneT& scene) noexcept {
+double rk4_step_limit(const SceneT& scene) {
   double h = std::numeric_limits<double>::infinity();
   static_for<SceneT::num_bodies>([&](auto bc) {
     const std::pair<double, double> bounds = elastic_rate_bounds<decltype(bc)::value>(scene);

@@ -83,6 +83,9 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
       if constexpr (effects::BodyEffect<E, decltype(terms)>) effect.apply(terms);
     });
   });
+  // The joints first: an effect that couples bodies may read their blocks at this state
+  // (geometric stiffening's joint forces, effects/geometric_stiffening.hpp).
+  detail::evaluate_joints(scene, data);
   // Effects that couple bodies, once every body's own terms are in.
   static_for<SceneT::num_effects>([&](auto ec) {
     constexpr int e = decltype(ec)::value;
@@ -100,7 +103,6 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
                     "(effects/effect.hpp), or be an effects::InertiaModel");
     }
   });
-  detail::evaluate_joints(scene, data);
   return Status::ok;
 }
 

@@ -14,14 +14,23 @@
 namespace flexcond::system {
 
 namespace detail {
-/// Whether one flexible side's Ja equals Ca [Phi; Psi] of its node to 1e-9 (100 epsilons in
-/// float) of the blocks' scale. Of the block shapes only, so the joints of a chain share it.
-template <int R, int NM, class S>
-bool side_factored(const Eigen::Matrix<S, R, NM>& Ja, const Eigen::Matrix<S, R, 6>& Ca,
-                   const Eigen::Matrix<S, 3, NM>& Phi, const Eigen::Matrix<S, 3, NM>& Psi) noexcept {
-  const Eigen::Matrix<S, R, NM> factored = Ca.template leftCols<3>() * Phi + Ca.template rightCols<3>() * Psi;
-  const S scale = Ja.cwiseAbs().maxCoeff() + Ca.cwiseAbs().maxCoeff() * std::max(Phi.cwiseAbs().maxCoeff(), Psi.cwiseAbs().maxCoeff());
-  return (Ja - factored).cwiseAbs().maxCoeff() <= tolerance_for<S>(1e-9, 100.0) * scale;
+/// Whether one flexible side's Ja (R x n) equals Ca [Phi; Psi] (R x 6 times 3 x n twice) of its
+/// node to 1e-9 (100 epsilons in float) of the blocks' scale. Sized at run time and in plain
+/// loops (no temporaries): one instantiation per scalar serves every joint and mode count.
+template <class S>
+bool side_factored(const Eigen::Ref<const MatrixX<S>>& Ja, const Eigen::Ref<const MatrixX<S>>& Ca,
+                   const Eigen::Ref<const MatrixX<S>>& Phi, const Eigen::Ref<const MatrixX<S>>& Psi) noexcept {
+  S gap = S(0), modes = S(0);
+  for (Eigen::Index c = 0; c < Ja.cols(); ++c) {
+    for (int k = 0; k < 3; ++k) modes = std::max({modes, std::abs(Phi(k, c)), std::abs(Psi(k, c))});
+    for (Eigen::Index r = 0; r < Ja.rows(); ++r) {
+      S factored = S(0);
+      for (int k = 0; k < 3; ++k) factored += Ca(r, k) * Phi(k, c) + Ca(r, 3 + k) * Psi(k, c);
+      gap = std::max(gap, std::abs(Ja(r, c) - factored));
+    }
+  }
+  const S scale = Ja.cwiseAbs().maxCoeff() + Ca.cwiseAbs().maxCoeff() * modes;
+  return gap <= tolerance_for<S>(1e-9, 100.0) * scale;
 }
 }  // namespace detail
 
@@ -29,6 +38,7 @@ bool side_factored(const Eigen::Matrix<S, R, NM>& Ja, const Eigen::Matrix<S, R, 
 /// the last evaluation into data (detail::side_factored); -1 if every joint holds to it.
 template <class SceneT>
 int first_inconsistent_joint(const SceneT& scene, const SceneData<SceneT>& data) noexcept {
+  using S = typename SceneT::Scalar;
   int found = -1;
   static_for<SceneT::num_joints>([&](auto jc) {
     constexpr int j = decltype(jc)::value;
@@ -41,7 +51,7 @@ int first_inconsistent_joint(const SceneT& scene, const SceneData<SceneT>& data)
       if constexpr (b >= 0 && SceneT::nm[b] > 0) {
         const auto& m = hana::at_c<b>(scene.bodies);
         if (node < 0 || node >= m.num_nodes()) return;  // make_scene names a bad node
-        if (!detail::side_factored(Ja, Ca, m.nodes[node].Phi, m.nodes[node].Psi)) found = j;
+        if (!detail::side_factored<S>(Ja, Ca, m.nodes[node].Phi, m.nodes[node].Psi)) found = j;
       }
     };
     check_side(std::integral_constant<int, JointT::body_i>{}, joint.node_i, blocks.Ja_i, blocks.Ca_i);

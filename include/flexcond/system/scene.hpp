@@ -56,6 +56,9 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   static constexpr body::InertiaCoupling inertia_coupling = effects::inertia_coupling_of<E...>();
   static constexpr bool quadratic_velocity = effects::quadratic_velocity_of<E...>();
 
+  /// Whether any effect reads the last solve's v_dot and lambda (effects/effect.hpp).
+  static constexpr bool reads_last_solve = (effects::reads_last_solve<E>() || ...);
+
   /// Whether any joint depends on time (driven joints): then c_dot = Phi_q v + c_t.
   static constexpr bool rheonomic = (joints::is_rheonomic<J>() || ...);
 
