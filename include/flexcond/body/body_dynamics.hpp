@@ -109,8 +109,10 @@ void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S
   data.M_yy.template topRightCorner<3, 3>().noalias() = A * ib.M_uw;
   data.M_yy.template bottomLeftCorner<3, 3>() = data.M_yy.template topRightCorner<3, 3>().transpose();
   data.M_yy.template bottomRightCorner<3, 3>() = ib.M_ww;
-  data.M_ya.template topRows<3>().noalias() = A * model.M_ua;
-  data.M_ya.template bottomRows<3>() = ib.M_wa;
+  if constexpr (NM > 0) {  // no rows of a rigid body's 6 x 0 block (a null pointer offset)
+    data.M_ya.template topRows<3>().noalias() = A * model.M_ua;
+    data.M_ya.template bottomRows<3>() = ib.M_wa;
+  }
 
   const Matrix3<S> W = skew(w);
   if constexpr (!QuadraticVelocity) {

@@ -79,6 +79,7 @@ struct VisualMesh {
 
   /// Position of node k in the body frame for the modal coordinates a: s_k + Phi_k a.
   Vector3d deformed(int k, const Eigen::Ref<const Eigen::VectorXd>& a) const {
+    if (modes.cols() == 0) return nodes[static_cast<std::size_t>(k)];  // rigid: no rows of an empty matrix
     return nodes[static_cast<std::size_t>(k)] + modes.middleRows<3>(3 * k) * a;
   }
 };

@@ -5,6 +5,7 @@
 // evaluate_kinematics() is the cheap part alone (frames, modal coordinates, joints), for
 // projections that need c(q) and Phi_q but no masses or forces.
 #include <boost/hana/tuple.hpp>
+#include <type_traits>
 
 #include "flexcond/body/body_dynamics.hpp"
 #include "flexcond/core/status.hpp"
@@ -23,8 +24,9 @@ void remove_rows(Blocks& jb, std::uint8_t mask) noexcept {
       jb.c_t[r] = 0;
       jb.Jy_i.row(r).setZero();
       jb.Jy_j.row(r).setZero();
-      jb.Ja_i.row(r).setZero();
-      jb.Ja_j.row(r).setZero();
+      // No rows of the R x 0 block of a ground or rigid side (a null pointer offset).
+      if constexpr (std::decay_t<decltype(jb.Ja_i)>::ColsAtCompileTime > 0) jb.Ja_i.row(r).setZero();
+      if constexpr (std::decay_t<decltype(jb.Ja_j)>::ColsAtCompileTime > 0) jb.Ja_j.row(r).setZero();
       jb.Ca_i.row(r).setZero();
       jb.Ca_j.row(r).setZero();
     }
