@@ -142,10 +142,12 @@ void dopri_run_scene(benchmark::State& bs, const SceneT& scene) {
   opt.atol = 1e-10;
   const double t_end = 0.2;
   long steps = 0, rejected = 0;
+  // Made once: the set-up (scene data, the integrator's workspace) is not what is timed.
+  system::SceneData<SceneT> data(scene);
+  integrators::DormandPrince45<SceneT> dp(scene, opt);
+  const system::State<SceneT> start = scenes::chain_initial_state(scene);
   for (auto _ : bs) {
-    system::SceneData<SceneT> data(scene);
-    integrators::DormandPrince45<SceneT> dp(scene, opt);
-    system::State<SceneT> s = scenes::chain_initial_state(scene);
+    system::State<SceneT> s = start;
     double h = 1e-5;
     while (s.t < t_end - 1e-12) {
       const auto r = dp.step(scene, data, s, std::min(h, t_end - s.t));

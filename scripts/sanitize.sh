@@ -11,9 +11,10 @@ flexcond_install_deps clang-14 libfuzzer-14-dev calculix-ccx python3-meshio
 cd "$FLEXCOND_ROOT"
 start=$(date +%s)
 # pointer-overflow is left out for now: Eigen offsets the null data pointer of a zero-size
-# matrix, in a row of a rigid body's blocks (6 x 0, 3 x 0) and in every coefficient of a product
-# with a zero inner dimension (a rigid node's Psi a, 3 x 0 times 0 x 1), which the kernels form
-# for rigid bodies in many places (docs/errors.md). ASan and every other UBSan check stay on.
+# matrix in every coefficient of a product with a zero inner dimension (a rigid node's Psi a,
+# 3 x 0 times 0 x 1), which the kernels form for rigid bodies in many places (docs/errors.md;
+# the library's own blocks of zero-size matrices are skipped). ASan and every other UBSan check
+# stay on.
 sanitizers="-fsanitize=address,undefined -fno-sanitize=pointer-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S . -B build/sanitize -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" \

@@ -416,8 +416,9 @@ void run_fixed(const SceneT& scene, int n, double t_end, const system::State<Sce
 }
 /// Errors of RK4 (fixed steps of t_end / (n0 2^k), k = 3..6) and of Dormand-Prince taken as a
 /// fixed-step 5th-order method (its error test switched off; k = 2..5; WithDP), as
-/// max |q - q_ref|, |v - v_ref| at t_end, from the chain released horizontal. The levels are
-/// past the pre-asymptotic range of the stiffest modes (h omega_max <= 0.2).
+/// max |q - q_ref|, |v - v_ref| at t_end, from the chain released horizontal. n0 steps are of
+/// half the RK4 limit (h omega_max about 1.4), so the RK4 levels have h omega_max <= 0.17, the
+/// Dormand-Prince ones <= 0.35 (its first ratio is still above 32).
 template <bool WithDP, class SceneT>
 std::pair<std::vector<double>, std::vector<double>> stage_order_errors(const SceneT& scene, double t_end, int n0,
                                                                        const Eigen::VectorXd& q_ref,
@@ -458,7 +459,7 @@ TEST_CASE("geometric stiffening: loads consistent with every stage keep RK4 4th 
   // angular acceleration and both joint forces (all read from the solve): the global error must
   // fall by 2^4 = 16 (RK4) and 2^5 = 32 (Dormand-Prince) per halving of h. Measured, h from
   // 1/16 to 1/128 of the RK4 limit: RK4 15.75, 15.90, 15.96 (bounds 13-19); Dormand-Prince, h
-  // from 1/8 to 1/64: 49.8, 45.1, 38.4, falling to 32 as its 6th-order term fades (bounds: each
+  // from 1/8 to 1/64: 49.8, 45.1, 38.2, falling to 32 as its 6th-order term fades (bounds: each
   // above 26, the last below 42). The same chain with the loads lagged one stage
   // (LaggedStiffening, as before the iteration): RK4 13.4, 3.34, 1.76, first order once the
   // lag's error passes RK4's own (bound: the last below 4).
@@ -498,4 +499,32 @@ TEST_CASE("geometric stiffening: loads consistent with every stage keep RK4 4th 
   for (std::size_t k = 1; k < l_rk.size(); ++k)
     MESSAGE("lagged loads: RK4 error " << l_rk[k - 1] << " -> " << l_rk[k] << ", ratio " << l_rk[k - 1] / l_rk[k]);
   CHECK(l_rk[l_rk.size() - 2] / l_rk.back() < 4.0);
+}
+
+TEST_CASE("geometric stiffening: a stage whose solve-read loads do not settle returns not_converged, state untouched") {
+  // K_G scaled by 1e8 on a deformed link: the loads' pull on the accelerations outweighs the
+  // inertia (the iteration's rate is far above 1), so the stage iteration stops contracting and
+  // the step must fail with not_converged, leaving the state bit for bit. The same chain type as
+  // above; only the data differ.
+  constexpr int M = 4;
+  const scenes::LinkSpec spec{};
+  const auto link = scenes::make_link<M>(spec);
+  auto kg = scenes::make_link_geometric_stiffness<M>(spec);
+  for (std::size_t c = 0; c < kg.cases.size(); ++c) kg.cases[c].K *= 1e8;
+  const auto scene = scenes::make_pendulum_chain<2, M>(link, hana::make_tuple(effects::Gravity{}, effects::make_geometric_stiffening<0>(kg)));
+  using SceneT = std::decay_t<decltype(scene)>;
+  system::SceneData<SceneT> data(scene);
+  system::State<SceneT> s = scenes::chain_initial_state(scene, 1.0, 0.0);
+  s.modes<0>().setConstant(1e-3);  // K_G acts through a: a deformed link
+  typename integrators::RK4<SceneT>::Options opt;
+  opt.assembly.enabled = false;  // the deformed link is off its joint to link 2
+  opt.check_stability = false;   // the scaled K_G is not in the limit
+  integrators::RK4<SceneT> rk(scene, opt);
+  const system::State<SceneT> before = s;
+  const auto rep = rk.step(scene, data, s, 1e-4);
+  MESSAGE("status " << to_string(rep.status));
+  CHECK(rep.status == Status::not_converged);
+  CHECK(s.t == before.t);
+  CHECK(s.q == before.q);
+  CHECK(s.v == before.v);
 }

@@ -6,8 +6,8 @@
 //                 with BodyTerms (the body index as a constant, its model and data, the time and
 //                 the effect's own inputs); it adds to data.f_y, data.f_a.
 //   scene effect: `template <class SceneT, class DataT, class In> void apply_scene(const SceneT&,
-//                 DataT&, const In& inputs) const noexcept`, called once after every body is
-//                 evaluated, for forces that couple bodies (joint actuators, spring-dampers).
+//                 DataT&, const In& inputs) const noexcept`, called once after every body and
+//                 joint is evaluated, for forces that couple bodies (joint actuators, spring-dampers).
 // An effect that reads caller inputs declares `static constexpr int input_size`; the scene lays
 // the inputs of all its effects out in one fixed-size block (Scene::input_offset, SceneData::inputs)
 // that the caller writes between steps and the step only reads.

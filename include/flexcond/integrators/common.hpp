@@ -34,9 +34,11 @@ using DefaultSolver = solvers::CondensedStructured<SceneT>;
 /// of the solve they enter. The evaluation computes them from the previous (v_dot, lambda), x_0;
 /// the solve gives x_1. The force is linear in x, f = f_0 + F x, so x = A^-1 (b + F x) is
 /// reached by x_{k+1} = x_k + A^-1 F (x_k - x_{k-1}): one substitution with the solve's own
-/// factorisation per iteration, no evaluation, converging whenever the loads act on the
-/// accelerations more weakly than the inertia does (|A^-1 F| < 1; for stiffening loads on small
-/// deformations it is far below). An empty class for scenes without such effects.
+/// factorisation per iteration, no evaluation. It converges when the spectral radius of A^-1 F is
+/// below 1 (the loads act on the accelerations more weakly than the inertia does; for stiffening
+/// loads on small deformations it is far below); the stop test uses the contraction rate it
+/// measures, so a slow contraction stops as soon as the remaining change is below the tolerance.
+/// An empty class for scenes without such effects.
 template <class SceneT, bool = SceneT::reads_last_solve>
 class LaggedLoadIteration {
  public:
@@ -53,8 +55,8 @@ class LaggedLoadIteration<SceneT, true> {
   using Scalar = typename SceneT::Scalar;
   /// Iterations before a stage gives up with not_converged (the loads would not settle).
   static constexpr int max_iterations = 30;
-  /// Relative change of v_dot and lambda (to their largest entry) at which the loads count as
-  /// the solution's: 1e-13 in double, 100 epsilons in float.
+  /// Relative change of v_dot and lambda (to their largest entry), with the changes still to
+  /// come, at which the loads count as the solution's: 1e-13 in double, 100 epsilons in float.
   static constexpr Scalar tolerance = tolerance_for<Scalar>(1e-13, 100.0);
 
   /// The (v_dot, lambda) the next evaluation's loads are taken from.
@@ -62,11 +64,13 @@ class LaggedLoadIteration<SceneT, true> {
     v_dot_ = data.v_dot;
     lambda_ = data.lambda;
   }
-  /// After the solve: iterate data.v_dot, data.lambda to the loads' fixed point.
+  /// After the solve: iterate data.v_dot, data.lambda to the loads' fixed point. not_converged
+  /// when the changes stop shrinking or 30 iterations do not reach the tolerance.
   template <class Solver>
   Status converge(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver) noexcept {
     dv_dot_ = data.v_dot - v_dot_;
     dlambda_ = data.lambda - lambda_;
+    Scalar previous = Scalar(0);
     for (int k = 0; k < max_iterations; ++k) {
       df_.setZero();
       static_for<SceneT::num_effects>([&](auto ec) {
@@ -79,18 +83,33 @@ class LaggedLoadIteration<SceneT, true> {
       data.v_dot += dv_dot_;
       data.lambda += dlambda_;
       if (!data.v_dot.allFinite() || !data.lambda.allFinite()) return Status::non_finite;
-      if (settled(dv_dot_, data.v_dot) && settled(dlambda_, data.lambda)) return Status::ok;
+      // Change relative to the solution; with the measured rate theta, the changes still to
+      // come sum to theta / (1 - theta) of this one.
+      const Scalar change = std::max(relative(dv_dot_, data.v_dot), relative(dlambda_, data.lambda));
+      if (change <= tolerance) return Status::ok;
+      if (k > 0) {
+        const Scalar theta = change / previous;
+        if (!(theta < Scalar(1))) {
+          if (k >= 3) return Status::not_converged;  // not contracting (after a transient)
+          previous = change;
+          continue;
+        }
+        if (theta / (Scalar(1) - theta) * change <= tolerance) return Status::ok;
+      }
+      previous = change;
     }
     return Status::not_converged;
   }
 
  private:
+  /// max |change| / max |value| (0 for an empty or a zero change).
   template <class V>
-  static bool settled(const V& change, const V& value) noexcept {
+  static Scalar relative(const V& change, const V& value) noexcept {
     if constexpr (V::SizeAtCompileTime == 0) {
-      return true;
+      return Scalar(0);
     } else {
-      return change.cwiseAbs().maxCoeff() <= tolerance * value.cwiseAbs().maxCoeff();
+      const Scalar c = change.cwiseAbs().maxCoeff();
+      return c > Scalar(0) ? c / value.cwiseAbs().maxCoeff() : Scalar(0);
     }
   }
 

@@ -25,8 +25,8 @@ void remove_rows(Blocks& jb, std::uint8_t mask) noexcept {
       jb.Jy_i.row(r).setZero();
       jb.Jy_j.row(r).setZero();
       // No rows of the R x 0 block of a ground or rigid side (a null pointer offset).
-      if constexpr (std::decay_t<decltype(jb.Ja_i)>::ColsAtCompileTime > 0) jb.Ja_i.row(r).setZero();
-      if constexpr (std::decay_t<decltype(jb.Ja_j)>::ColsAtCompileTime > 0) jb.Ja_j.row(r).setZero();
+      if constexpr (std::decay_t<decltype(jb.Ja_i)>::ColsAtCompileTime != 0) jb.Ja_i.row(r).setZero();
+      if constexpr (std::decay_t<decltype(jb.Ja_j)>::ColsAtCompileTime != 0) jb.Ja_j.row(r).setZero();
       jb.Ca_i.row(r).setZero();
       jb.Ca_j.row(r).setZero();
     }

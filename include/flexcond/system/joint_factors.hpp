@@ -26,7 +26,9 @@ bool side_factored(const Eigen::Ref<const MatrixX<S>>& Ja, const Eigen::Ref<cons
     for (Eigen::Index r = 0; r < Ja.rows(); ++r) {
       S factored = S(0);
       for (int k = 0; k < 3; ++k) factored += Ca(r, k) * Phi(k, c) + Ca(r, 3 + k) * Psi(k, c);
-      gap = std::max(gap, std::abs(Ja(r, c) - factored));
+      const S diff = std::abs(Ja(r, c) - factored);
+      if (!std::isfinite(diff)) return false;
+      gap = std::max(gap, diff);
     }
   }
   const S scale = Ja.cwiseAbs().maxCoeff() + Ca.cwiseAbs().maxCoeff() * modes;
