@@ -78,15 +78,25 @@ endif()
 # (core/precompiled_kernels.hpp). A target that links flexcond::kernels gets
 # FLEXCOND_PRECOMPILED_KERNELS and compiles none of them; the run-time wing stays header-only
 # without it. Build it with the flags of its users (-march): they share Eigen types.
-file(GLOB FLEXCOND_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/kernels/*.cpp)
-add_library(flexcond_kernels ${FLEXCOND_KERNEL_SOURCES})
-add_library(flexcond::kernels ALIAS flexcond_kernels)
-set_target_properties(flexcond_kernels PROPERTIES EXPORT_NAME kernels POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(flexcond_kernels PUBLIC flexcond::flexcond)
-target_compile_definitions(flexcond_kernels INTERFACE FLEXCOND_PRECOMPILED_KERNELS)
-if(FLEXCOND_TOP_LEVEL)
-  target_link_libraries(flexcond_kernels PRIVATE $<BUILD_INTERFACE:flexcond_warnings>)
+# FLEXCOND_PRECOMPILE_KERNELS=OFF makes flexcond::kernels an empty interface: every unit then
+# instantiates the kernels it uses, which costs less than the whole library for a build of a few
+# programs (the sanitizer tier, scripts/sanitize.sh --ci).
+option(FLEXCOND_PRECOMPILE_KERNELS "Compile the step's kernels once into flexcond::kernels" ON)
+if(FLEXCOND_PRECOMPILE_KERNELS)
+  file(GLOB FLEXCOND_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/kernels/*.cpp)
+  add_library(flexcond_kernels ${FLEXCOND_KERNEL_SOURCES})
+  set_target_properties(flexcond_kernels PROPERTIES EXPORT_NAME kernels POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(flexcond_kernels PUBLIC flexcond::flexcond)
+  target_compile_definitions(flexcond_kernels INTERFACE FLEXCOND_PRECOMPILED_KERNELS)
+  if(FLEXCOND_TOP_LEVEL)
+    target_link_libraries(flexcond_kernels PRIVATE $<BUILD_INTERFACE:flexcond_warnings>)
+  endif()
+else()
+  add_library(flexcond_kernels INTERFACE)
+  set_target_properties(flexcond_kernels PROPERTIES EXPORT_NAME kernels)
+  target_link_libraries(flexcond_kernels INTERFACE flexcond::flexcond)
 endif()
+add_library(flexcond::kernels ALIAS flexcond_kernels)
 # flexcond-reduce: reduce a body once and write it as a body file or a generated header for a
 # run-time-only target (tools/flexcond_reduce.cpp, reduction/body_export.hpp).
 add_executable(flexcond-reduce tools/flexcond_reduce.cpp)

@@ -55,6 +55,19 @@ std::size_t element_nodes(const std::string& type) {
   return 0;
 }
 
+// A node set may name at most this many labels: a GENERATE range or a set copied into itself
+// could otherwise ask for billions (a mistyped last label), which takes minutes and gigabytes
+// before anything else is checked.
+constexpr std::size_t kMaxSetLabels = 10'000'000;
+
+/// Room for n more labels in node set `name`, or a failure naming the line.
+std::vector<int>& set_with_room(const LineReader& r, InpMesh& mesh, const std::string& name, std::size_t n) {
+  std::vector<int>& labels = mesh.node_sets[name];
+  if (n > kMaxSetLabels - std::min(labels.size(), kMaxSetLabels))
+    r.fail("node set '" + name + "' would hold more than " + std::to_string(kMaxSetLabels) + " labels");
+  return labels;
+}
+
 void read_deck(const std::string& path, InpMesh& mesh, int depth) {
   if (depth > 16) throw std::invalid_argument("flexcond: " + path + ": *INCLUDE nested deeper than 16 files");
   LineReader r(path);
@@ -106,12 +119,13 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
       case Block::nset:
         for (const std::string& item : f) {
           if (std::isdigit(static_cast<unsigned char>(item[0])) || item[0] == '-') {
-            mesh.node_sets[set].push_back(detail::to_int(r, item, "node label"));
+            set_with_room(r, mesh, set, 1).push_back(detail::to_int(r, item, "node label"));
           } else {
             const auto other = mesh.node_sets.find(detail::upper(item));
             if (other == mesh.node_sets.end()) r.fail("node set '" + item + "' is not defined before its use");
             const std::vector<int> copy = other->second;
-            mesh.node_sets[set].insert(mesh.node_sets[set].end(), copy.begin(), copy.end());
+            std::vector<int>& labels = set_with_room(r, mesh, set, copy.size());
+            labels.insert(labels.end(), copy.begin(), copy.end());
           }
         }
         break;
@@ -120,7 +134,9 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
         const int a = detail::to_int(r, f[0], "first"), b = detail::to_int(r, f[1], "last");
         const int inc = f.size() == 3 ? detail::to_int(r, f[2], "increment") : 1;
         if (inc <= 0 || b < a) r.fail("GENERATE needs first <= last and an increment > 0");
-        for (long v = a; v <= b; v += inc) mesh.node_sets[set].push_back(static_cast<int>(v));
+        const long count = (static_cast<long>(b) - a) / inc + 1;
+        std::vector<int>& labels = set_with_room(r, mesh, set, static_cast<std::size_t>(count));
+        for (long v = a; v <= b; v += inc) labels.push_back(static_cast<int>(v));
         break;
       }
       case Block::element: {

@@ -40,7 +40,9 @@ void write_text(const std::string& path, const std::string& text) { std::ofstrea
 /// Loads path into a model filled with a sentinel; on failure the model must keep the sentinel.
 template <int NM>
 body::BodyFileStatus load_into_sentinel(const std::string& path, bool& untouched) {
-  body::FlexibleBodyModel<NM, double> m;
+  // Every field set (a default-constructed model leaves Eigen's storage uninitialised, which
+  // need not compare equal to its copy), then a mass no file here holds.
+  body::FlexibleBodyModel<NM, double> m = body::fixed_model<NM>(scenes::reduce_link({}, NM));
   m.mass = 123.0;
   const body::FlexibleBodyModel<NM, double> before = m;
   const body::BodyFileStatus st = body::load_body_file<NM>(path.c_str(), m);

@@ -259,6 +259,23 @@ TEST_CASE("input decks: *NODE with NSET, *NSET lists, GENERATE and set names, *I
   }
   CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/unknown_set.inp"), doctest::Contains("node set 'B' is not defined"),
                        std::invalid_argument);
+  // A mistyped last label (found by fuzz_calculix: 26 s and gigabytes before the cap) and a set
+  // doubled into itself line by line: refused at the line that would pass 10 million labels.
+  {
+    std::ofstream f(dir + "/huge_range.inp");
+    f << "*NODE\n1, 0, 0, 0\n*NSET, NSET=ALL2, GENERATE\n1, 647619048\n";
+  }
+  CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/huge_range.inp"),
+                       doctest::Contains("huge_range.inp:4: node set 'ALL2' would hold more than 10000000 labels"),
+                       std::invalid_argument);
+  {
+    std::ofstream f(dir + "/doubling.inp");
+    f << "*NODE\n1, 0, 0, 0\n*NSET, NSET=A, GENERATE\n1, 1000000\n*NSET, NSET=A\n";
+    for (int i = 0; i < 5; ++i) f << "A, A\n";
+  }
+  CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/doubling.inp"),
+                       doctest::Contains("doubling.inp:7: node set 'A' would hold more than 10000000 labels"),
+                       std::invalid_argument);
 }
 
 TEST_CASE("interface points refuse what they cannot define") {

@@ -7,6 +7,7 @@
 // enter a_{n+1} with weight alpha_f, a delay of about alpha_f h on a loop that has no margin for it.
 #include <doctest/doctest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <numeric>
 
@@ -55,6 +56,70 @@ scenes::ArmRun genalpha(const ClosedLoopArm& scene, const scenes::ArmController&
     }
     return Status::ok;
   });
+}
+
+/// The sampled loop over one frame as a map of its state: the arm's state and the controller's
+/// filtered rate at the frame's start to those at its end (the torque computed, held, RK4 at 50 us).
+struct LoopState {
+  system::State<ClosedLoopArm> s;
+  double rate_filtered = 0.0;
+};
+LoopState loop_frame(const ClosedLoopArm& scene, scenes::ArmController c, LoopState x) {
+  system::SceneData<ClosedLoopArm> data(scene);
+  integrators::RK4<ClosedLoopArm>::Options o;
+  o.assembly.enabled = false;  // a perturbed state is off its joints by eps; the projection takes it back
+  integrators::RK4<ClosedLoopArm> rk4(scene, o);
+  c.rate_filtered = x.rate_filtered;
+  data.input_of<effects::JointActuator<0>>()[0] = c.torque(scene, x.s);
+  for (int k = 0; k < 20; ++k) REQUIRE(rk4.step(scene, data, x.s, kFrame / 20).status == Status::ok);
+  x.rate_filtered = c.rate_filtered;
+  return x;
+}
+
+/// b - a in tangent coordinates: per body [r; rotation vector of A_a^T A_b; a], then v, then the
+/// filtered rate (2 nv + 1 entries).
+Eigen::VectorXd loop_difference(const LoopState& a, const LoopState& b) {
+  constexpr int nv = ClosedLoopArm::nv;
+  Eigen::VectorXd d(2 * nv + 1);
+  for (int k = 0; k < ClosedLoopArm::num_bodies; ++k) {
+    const int oq = ClosedLoopArm::q_offset(k), ov = ClosedLoopArm::v_offset(k), nm = ClosedLoopArm::nm[k];
+    d.segment<3>(ov) = b.s.q.segment<3>(oq) - a.s.q.segment<3>(oq);
+    const Eigen::AngleAxisd turn(a.s.rotation(k).conjugate() * b.s.rotation(k));
+    d.segment<3>(ov + 3) = turn.angle() * turn.axis();
+    d.segment(ov + 6, nm) = b.s.q.segment(oq + 7, nm) - a.s.q.segment(oq + 7, nm);
+  }
+  d.segment<nv>(nv) = b.s.v - a.s.v;
+  d[2 * nv] = b.rate_filtered - a.rate_filtered;
+  return d;
+}
+
+/// The largest eigenvalue modulus of the frame map linearised at the loop's start (the level arm
+/// at rest, the first frame of every run), by central differences in tangent coordinates.
+/// Perturbations off the joints are projected back by RK4's projection (moduli near 0); the
+/// link's twist on its spherical joint and the cube's turn about the wrist are free (moduli 1).
+double frame_map_spectral_radius(const ClosedLoopArm& scene, const scenes::ArmController& c) {
+  constexpr int nv = ClosedLoopArm::nv, n = 2 * nv + 1;
+  const LoopState x0{scenes::closed_loop_arm_start(scene), 0.0};
+  const double eps = 1e-6;  // the moduli agree to 1e-5 with eps = 1e-5 and 1e-7
+  Eigen::MatrixXd J(n, n);
+  for (int i = 0; i < n; ++i) {
+    LoopState plus = x0, minus = x0;
+    if (i < nv) {
+      Eigen::VectorXd delta = Eigen::VectorXd::Zero(nv);
+      delta[i] = eps;
+      system::retract<ClosedLoopArm>(plus.s.q, delta);
+      delta[i] = -eps;
+      system::retract<ClosedLoopArm>(minus.s.q, delta);
+    } else if (i < 2 * nv) {
+      plus.s.v[i - nv] += eps;
+      minus.s.v[i - nv] -= eps;
+    } else {
+      plus.rate_filtered += eps;
+      minus.rate_filtered -= eps;
+    }
+    J.col(i) = loop_difference(loop_frame(scene, c, minus), loop_frame(scene, c, plus)) / (2 * eps);
+  }
+  return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 double mean(const std::vector<int>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
@@ -183,4 +248,30 @@ TEST_CASE("closed loop: the real-time contract caps a step's work and keeps the 
   });
   REQUIRE(with_option.status == Status::ok);
   CHECK(scenes::worst_payload_gap(plain, with_option) == 0.0);
+}
+
+TEST_CASE("closed loop: the linearised sampled loop tells the unstable loop from the three stable gains") {
+  // A loop that the 1 ms sampling and the filter's lag cannot carry grows in its own linearisation,
+  // with no integrator but the reference: kp 3000, kd 250, tau 5 ms (RK4 at 50 us reaches body
+  // rates of 720-1250 rad/s, docs/stability.md) against the three gains of the runs above.
+  // Measured: 1.586 per frame against 1.0046, 1.0044, 1.0032. The three stable gains share a real
+  // pair slightly above 1 in the hanging link's swing, nearly independent of the gains, which a
+  // perturbed nonlinear run from the same start does not show growing: the start is a transient
+  // (the reference's rate and the links' sag are not at rest), not an equilibrium, so moduli within
+  // 1 % of 1 do not decide stability there; a growth of 59 % a frame does.
+  const ClosedLoopArm scene = scenes::make_closed_loop_arm();
+  struct Loop {
+    double kp, kd, filter;
+    bool stable;
+  };
+  for (const Loop l : {Loop{200, 6, 0.02, true}, Loop{500, 15, 0.02, true}, Loop{2000, 60, 0.02, true},
+                       Loop{3000, 250, 0.005, false}}) {
+    scenes::ArmController c = controller(scene, l.kp, l.kd);
+    c.filter = l.filter;
+    const double rho = frame_map_spectral_radius(scene, c);
+    MESSAGE("kp " << l.kp << ", kd " << l.kd << ", filter " << l.filter << " s: spectral radius of the frame map "
+                  << rho);
+    if (l.stable) CHECK(rho <= 1.01);
+    else CHECK(rho >= 1.2);
+  }
 }

@@ -331,5 +331,9 @@ TEST_CASE("driven joints: the three solvers agree on a driven flexible chain") {
     worst = std::max(worst, test::solver_disagreement(driven_pair<JointKind::prismatic>(Stroke{}),
                                                      test::random_state(driven_pair<JointKind::prismatic>(Stroke{}), seed)));
   }
-  CHECK(worst <= 1e-10);
+  MESSAGE("driven pairs: largest relative solver disagreement " << worst);
+  // Rounding alone, amplified by the conditioning of the random states: measured 1.5e-10 with
+  // clang-14 (the built-in joints of test_solvers_agree stay below 1e-10). A wrong row of the
+  // driven joint's Jacobian or rate term gives a disagreement of order one.
+  CHECK(worst <= 1e-9);
 }

@@ -341,7 +341,7 @@ NodePose node_pose(const BodyConfig<NM>& c) {
   const body::AttachmentNode<NM, double>& node = c.model->nodes[c.node];
   const Matrix3d A = body::rotation_from_quaternion(c.q.template segment<4>(3));
   const ModalVector<NM> a = c.q.template tail<NM>();
-  return {c.q.template head<3>() + A * (node.s + node.Phi * a), A * node.frame};
+  return {c.q.template head<3>() + A * (node.s + modal_product(node.Phi, a)), A * node.frame};
 }
 NodePose node_pose(const GroundConfig& g) { return {g.anchor.point, g.anchor.frame}; }
 
@@ -351,7 +351,7 @@ void place(BodyConfig<NM>& c, const NodePose& target) {
   const body::AttachmentNode<NM, double>& node = c.model->nodes[c.node];
   const Matrix3d A = target.frame * node.frame.transpose();
   const ModalVector<NM> a = c.q.template tail<NM>();
-  c.q.template head<3>() = target.point - A * (node.s + node.Phi * a);
+  c.q.template head<3>() = target.point - A * (node.s + modal_product(node.Phi, a));
   set_rotation(c.q.template segment<4>(3), A);
 }
 void place(GroundConfig& g, const NodePose& target) {

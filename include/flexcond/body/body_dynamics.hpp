@@ -143,12 +143,12 @@ void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S
     }
   }
   const Vector3<S> Muw_w = ib.M_uw * w;
-  const Vector3<S> Mua_adot = model.M_ua * adot;
-  const Vector3<S> p_w = ib.M_uw.transpose() * u + ib.M_ww * w + ib.M_wa * adot;
+  const Vector3<S> Mua_adot = modal_product(model.M_ua, adot);
+  const Vector3<S> p_w = ib.M_uw.transpose() * u + ib.M_ww * w + modal_product(ib.M_wa, adot);
 
   // Quadratic velocity vector: everything in the equations above except M v_dot.
   const Vector3<S> qv_r = -(A * (dM_uw * w + W * (Muw_w + Mua_adot)));
-  const Vector3<S> qv_w = -(dM_uw.transpose() * u - ib.M_uw.transpose() * (W * u) + dM_ww * w + dM_wa * adot +
+  const Vector3<S> qv_w = -(dM_uw.transpose() * u - ib.M_uw.transpose() * (W * u) + dM_ww * w + modal_product(dM_wa, adot) +
                             W * p_w + u.cross(Muw_w + Mua_adot));
   const ModalVector qv_a = -(-model.M_ua.transpose() * (W * u) + dM_wa.transpose() * w - dT_da);
 
@@ -162,7 +162,7 @@ template <int NM, class S, class DV>
 S kinetic_energy(const FlexibleBodyData<NM, S>& data, const Eigen::MatrixBase<DV>& v) noexcept {
   const Vector6<S> y = v.template segment<6>(0);
   const Eigen::Matrix<S, NM, 1> ad = v.template segment<NM>(6);
-  return S(0.5) * (y.dot(data.M_yy * y) + S(2) * y.dot(data.M_ya * ad) + ad.squaredNorm());
+  return S(0.5) * (y.dot(data.M_yy * y) + S(2) * y.dot(modal_product(data.M_ya, ad)) + ad.squaredNorm());
 }
 
 /// Elastic strain energy 1/2 a^T K_aa a.

@@ -20,7 +20,7 @@ struct ModalSectionLoads {
   /// Section load at attachment node k for the modal coordinates a.
   template <class DA>
   Vector6<S> at(int k, const Eigen::MatrixBase<DA>& a) const noexcept {
-    return at_node[static_cast<std::size_t>(k)] * a;
+    return modal_product(at_node[static_cast<std::size_t>(k)], a);
   }
 };
 

@@ -44,4 +44,24 @@ Matrix3<typename Derived::Scalar> skew(const Eigen::MatrixBase<Derived>& a) noex
   return m;
 }
 
+/// a * x where the inner dimension is a body's mode count, evaluated to a fixed size; zero when
+/// that count is 0 (a rigid body). Eigen forms each coefficient of a product with an empty inner
+/// dimension from blocks of the empty factors, whose null data pointers it offsets (undefined
+/// behaviour, reported by UBSan's pointer-overflow check). modal_lazy_product: the same for the
+/// coefficient-wise a.lazyProduct(x), so each site keeps its rounding.
+template <class DA, class DX>
+Eigen::Matrix<typename DA::Scalar, DA::RowsAtCompileTime, DX::ColsAtCompileTime> modal_product(
+    const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DX>& x) noexcept {
+  using Out = Eigen::Matrix<typename DA::Scalar, DA::RowsAtCompileTime, DX::ColsAtCompileTime>;
+  if constexpr (DA::ColsAtCompileTime == 0) return Out::Zero();
+  else return a * x;
+}
+template <class DA, class DX>
+Eigen::Matrix<typename DA::Scalar, DA::RowsAtCompileTime, DX::ColsAtCompileTime> modal_lazy_product(
+    const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DX>& x) noexcept {
+  using Out = Eigen::Matrix<typename DA::Scalar, DA::RowsAtCompileTime, DX::ColsAtCompileTime>;
+  if constexpr (DA::ColsAtCompileTime == 0) return Out::Zero();
+  else return a.lazyProduct(x);
+}
+
 }  // namespace flexcond

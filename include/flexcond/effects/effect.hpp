@@ -61,7 +61,7 @@ template <int NM, class S>
 void add_node_wrench(const body::AttachmentNode<NM, S>& node, body::FlexibleBodyData<NM, S>& d, const Vector3<S>& F,
                      const Vector3<S>& T) noexcept {
   const Vector3<S> F_b = d.A.transpose() * F, T_b = d.A.transpose() * T;
-  const Vector3<S> x = node.s + node.Phi * d.a;
+  const Vector3<S> x = node.s + modal_product(node.Phi, d.a);
   d.f_y.template head<3>() += F;
   d.f_y.template tail<3>() += x.cross(F_b) + T_b;
   if constexpr (NM > 0) {

@@ -13,7 +13,7 @@ template <int NM, class S>
 void add_gravity_forces(const Vector3<S>& g, const body::FlexibleBodyModel<NM, S>& m,
                         body::FlexibleBodyData<NM, S>& d) noexcept {
   const Vector3<S> g_body = d.A.transpose() * g;
-  const Vector3<S> s = m.first_moment + m.M_ua * d.a;
+  const Vector3<S> s = m.first_moment + modal_product(m.M_ua, d.a);
   d.f_y.template head<3>() += m.mass * g;
   d.f_y.template tail<3>() += s.cross(g_body);
   d.f_a.noalias() += m.M_ua.transpose() * g_body;
@@ -29,7 +29,7 @@ struct Gravity {
   }
   template <int NM, class S>
   S potential(const body::FlexibleBodyModel<NM, S>& m, const body::FlexibleBodyData<NM, S>& d) const noexcept {
-    const Vector3<S> s = m.first_moment + m.M_ua * d.a;
+    const Vector3<S> s = m.first_moment + modal_product(m.M_ua, d.a);
     return -g.template cast<S>().dot(m.mass * d.r + d.A * s);
   }
 };

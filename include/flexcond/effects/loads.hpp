@@ -104,7 +104,7 @@ struct JointActuator {
     if constexpr (bi >= 0) {
       const auto& node = boost::hana::at_c<bi>(scene.bodies).nodes[static_cast<std::size_t>(joint.node_i)];
       const auto& d = boost::hana::at_c<bi>(data.bodies);
-      const Vector3<S> psi_a = node.Psi * d.a, zero = Vector3<S>::Zero();
+      const Vector3<S> psi_a = modal_product(node.Psi, d.a), zero = Vector3<S>::Zero();
       axis = joints::node_direction(node, d, psi_a, zero, Vector3<S>(joint.frame_i.col(2))).value;
     } else {
       axis = joint.anchor.frame * joint.frame_i.col(2);

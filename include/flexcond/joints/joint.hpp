@@ -265,7 +265,7 @@ struct BodySide {
   const body::FlexibleBodyData<NM, S>& data;
   Vector3<S> psi_a, psi_adot;
   BodySide(const body::AttachmentNode<NM, S>& n, const body::FlexibleBodyData<NM, S>& d) noexcept
-      : node(n), data(d), psi_a(n.Psi.lazyProduct(d.a)), psi_adot(n.Psi.lazyProduct(d.adot)) {}
+      : node(n), data(d), psi_a(modal_lazy_product(n.Psi, d.a)), psi_adot(modal_lazy_product(n.Psi, d.adot)) {}
   NodeVector<NM, S> point() const noexcept { return node_point(node, data); }
   NodeDirection<NM, S> direction(const Vector3<S>& h0) const noexcept {
     return node_direction(node, data, psi_a, psi_adot, h0);

@@ -25,8 +25,8 @@ struct NodeVector {
 template <int NM, class S>
 NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d) noexcept {
   NodeVector<NM, S> out;
-  const Vector3<S> x = node.s + node.Phi * d.a;
-  const Vector3<S> phi_adot = node.Phi * d.adot;
+  const Vector3<S> x = node.s + modal_product(node.Phi, d.a);
+  const Vector3<S> phi_adot = modal_product(node.Phi, d.adot);
   out.value = d.r + d.A * x;
   out.J_y.template leftCols<3>().setIdentity();
   out.J_y.template rightCols<3>().noalias() = -d.A * skew(x);

@@ -240,7 +240,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     c.condensed_mass.template topRightCorner<3, 3>() -= uw;
     c.condensed_mass.template bottomLeftCorner<3, 3>() -= uw.transpose();
     c.condensed_mass.template bottomRightCorner<3, 3>().noalias() -= mr.Mw_t.transpose().lazyProduct(mr.Mw_t);
-  } else {
+  } else if constexpr (NM > 0) {  // a rigid body: M_i = M_yy (no product over an empty inner dimension)
     c.condensed_mass.noalias() -= c.M_ya.lazyProduct(c.M_ya.transpose());
   }
   c.condensed_mass_L = c.condensed_mass;
@@ -255,7 +255,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
       c.Phi_bar.template middleRows<Rm>(L).noalias() -=
           mr.Ca.template middleRows<Rm>(L).lazyProduct(mr.Z.template middleRows<6>(6 * m));
     });
-  } else {
+  } else if constexpr (NM > 0) {
     c.Phi_bar.noalias() -= mr.Phi_a.lazyProduct(c.M_ya.transpose());
   }
   c.Y = c.Phi_bar.transpose();
@@ -276,8 +276,10 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
         }
       });
     });
-  } else {
+  } else if constexpr (NM > 0) {
     c.N_bar.noalias() = mr.Phi_a.lazyProduct(mr.Phi_a.transpose());
+  } else {
+    c.N_bar.setZero();
   }
   c.local_schur = c.N_bar;
   c.local_schur.noalias() += c.Y.transpose().lazyProduct(c.Y);
@@ -305,11 +307,11 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
     if constexpr (decltype(is_i)::value) {
       c.Phi_y.template middleRows<R>(L) = jb.Jy_i;
       if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_i;
-      else mr.Phi_a.template middleRows<R>(L) = jb.Ja_i;
+      else if constexpr (NM > 0) mr.Phi_a.template middleRows<R>(L) = jb.Ja_i;  // no rows of R x 0
     } else {
       c.Phi_y.template middleRows<R>(L) = jb.Jy_j;
       if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_j;
-      else mr.Phi_a.template middleRows<R>(L) = jb.Ja_j;
+      else if constexpr (NM > 0) mr.Phi_a.template middleRows<R>(L) = jb.Ja_j;  // no rows of R x 0
     }
   });
   src.M_ua = &model.M_ua;

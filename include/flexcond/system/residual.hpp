@@ -34,7 +34,7 @@ void add_side_rate(const Eigen::Matrix<S, R, 6>& Jy, const Eigen::Matrix<S, R, N
   const Eigen::Map<const VectorN<S, 6 + NM>> vb(v);
   Eigen::Map<VectorN<S, R>> cb(c_dot);
   cb.noalias() += Jy * vb.template head<6>();
-  cb.noalias() += Ja * vb.template tail<NM>();
+  if constexpr (NM > 0) cb.noalias() += Ja * vb.template tail<NM>();
 }
 
 /// One body's rows of r_v = f - M x (M_aa = I); x and r_v: the body's 6 + NM entries.
@@ -46,7 +46,7 @@ void body_residual(const body::FlexibleBodyData<NM, S>& d, const S* x, S* r_v) n
   const VectorN<S, NM> a = xb.template tail<NM>();
   rb.template head<6>() = d.f_y;
   rb.template head<6>().noalias() -= d.M_yy * y;
-  rb.template head<6>().noalias() -= d.M_ya * a;
+  if constexpr (NM > 0) rb.template head<6>().noalias() -= d.M_ya * a;
   rb.template tail<NM>() = d.f_a - a;
   rb.template tail<NM>().noalias() -= d.M_ya.transpose() * y;
 }
@@ -60,7 +60,7 @@ void side_residual(const Eigen::Matrix<S, R, 6>& Jy, const Eigen::Matrix<S, R, N
   Eigen::Map<VectorN<S, 6 + NM>> rb(r_v);
   Eigen::Map<VectorN<S, R>> cb(r_c);
   cb.noalias() -= Jy * xb.template head<6>();
-  cb.noalias() -= Ja * xb.template tail<NM>();
+  if constexpr (NM > 0) cb.noalias() -= Ja * xb.template tail<NM>();
   rb.template head<6>().noalias() -= Jy.transpose() * l;
   rb.template tail<NM>().noalias() -= Ja.transpose() * l;
 }

@@ -54,7 +54,7 @@ joints::NodeVector<SceneT::nm[B], typename SceneT::Scalar> node_reading(const Sc
   out.position = p.value;
   out.velocity = p.rate;
   out.acceleration.setConstant(std::numeric_limits<S>::quiet_NaN());
-  out.angular_velocity = d.A * (d.w + n.Psi * d.adot);
+  out.angular_velocity = d.A * (d.w + modal_product(n.Psi, d.adot));
   return p;
 }
 }  // namespace detail
@@ -105,7 +105,7 @@ JointMotion<typename SceneT::Scalar> revolute_motion(const SceneT& scene, const 
     } else {
       const auto& n = hana::at_c<b>(scene.bodies).nodes[static_cast<std::size_t>(node_index)];
       const auto d = body_kinematics_at<b>(state);
-      const Vector3<S> psi_a = n.Psi * d.a, psi_adot = n.Psi * d.adot;
+      const Vector3<S> psi_a = modal_product(n.Psi, d.a), psi_adot = modal_product(n.Psi, d.adot);
       omega = d.A * (d.w + psi_adot);
       return joints::node_direction(n, d, psi_a, psi_adot, h0).value;
     }
