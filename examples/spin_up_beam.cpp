@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
               run.min_deflection, run.t_min, run.max_abs_deflection);
   std::printf("tip at the end: deflection %.4g m, axial %.4g m; root rate %.4f rad/s; wall time %.2f s\n",
               run.samples.back().deflection, run.samples.back().axial, run.final_rate, wall);
+  std::printf("generalized-alpha: %.2f Newton iterations a step (at most %d), at most %d substeps a step\n",
+              run.steps ? static_cast<double>(run.iterations) / run.steps : 0.0, run.max_iterations, run.max_substeps);
   std::printf("wrote %s.csv\n", out.c_str());
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     const std::string cmd =

@@ -79,3 +79,26 @@ TEST_CASE("spin-up beam: without geometric stiffening the response grows without
   CHECK(e11 > 10.0 * e9);
   CHECK(e9 > 0.6);
 }
+
+TEST_CASE("spin-up beam at 30 and 100 rad/s: generalized-alpha at 1 ms converges without substeps") {
+  // K_G is not in generalized-alpha's iteration matrix (the condensation's modal block is
+  // diagonal); its Newton iteration still converges on the residual, which holds K_G, in every step
+  // at the spin rates where the stiffening dominates the beam's bending stiffness. Measured with 16
+  // modes: 1.16 iterations a step on average (at most 2) at 30 rad/s, 2.83 (at most 5) at 100 rad/s,
+  // never a substep.
+  for (const double omega : {30.0, 100.0}) {
+    CAPTURE(omega);
+    scenes::SpinUpOptions o;
+    o.omega_s = omega;
+    const scenes::SpinUpRun r = scenes::run_spin_up<16>(o);
+    REQUIRE(r.status == Status::ok);
+    const double mean = static_cast<double>(r.iterations) / r.steps;
+    MESSAGE("Omega_s " << omega << " rad/s: " << mean << " Newton iterations a step (at most " << r.max_iterations
+                       << "), at most " << r.max_substeps << " substeps, root rate " << r.final_rate << " rad/s");
+    CHECK(r.steps == 20000);
+    CHECK(r.max_substeps == 1);
+    CHECK(mean <= 4.0);
+    CHECK(r.max_iterations <= 8);
+    CHECK(r.final_rate == doctest::Approx(omega).epsilon(1e-6));
+  }
+}

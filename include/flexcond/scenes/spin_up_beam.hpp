@@ -7,6 +7,7 @@
 #ifdef FLEXCOND_RUNTIME_ONLY
 #error "flexcond: a set-up header (FE, reduction, link building) is included in a run-time-only build"
 #endif
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -59,6 +60,10 @@ struct SpinUpRun {
   double min_deflection = 0.0, t_min = 0.0;
   double max_abs_deflection = 0.0;
   double final_rate = 0.0;  ///< root rate at the end (rad/s), from the body's angular velocity
+  long iterations = 0;      ///< Newton iterations over the run
+  int max_iterations = 0;   ///< of one step
+  int max_substeps = 0;     ///< of one step (1: the step was taken whole)
+  int steps = 0;            ///< steps taken
 };
 
 namespace detail {
@@ -89,6 +94,10 @@ SpinUpRun run_spin_up(const SpinUpOptions& o) {
       run.status = rep.status;
       break;
     }
+    ++run.steps;
+    run.iterations += rep.iterations;
+    run.max_iterations = std::max(run.max_iterations, rep.iterations);
+    run.max_substeps = std::max(run.max_substeps, rep.substeps);
     const Vector3d u = tip.Phi * state.template modes<0>();
     if (u.y() < run.min_deflection) {
       run.min_deflection = u.y();
