@@ -5,8 +5,8 @@
 # scripts/test.sh; so is the install test, which builds a consumer with the system compiler.
 #   scripts/sanitize.sh              # the whole suite (build/sanitize)
 #   scripts/sanitize.sh --ci         # the tier .ci/run calls (build/sanitize-ci): the three fuzz
-#                                    # targets (2000 executions each) and the run-time wing's two
-#                                    # programs (the ten-link step with every solver, a shipped body)
+#                                    # targets (2000 executions each) and a run-time-only program
+#                                    # (a shipped body file loaded, the ten-link chain stepped)
 #   FLEXCOND_FUZZ_RUNS=1000000 scripts/sanitize.sh -R fuzz_   # a long fuzz run
 # Further arguments go to ctest.
 source "$(dirname "$0")/common.sh"
@@ -27,11 +27,11 @@ cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-
   -DFLEXCOND_BUILD_EXAMPLES=$([ $ci = 1 ] && echo OFF || echo ON) \
   -DFLEXCOND_PRECOMPILE_KERNELS=$([ $ci = 1 ] && echo OFF || echo ON) -DFLEXCOND_BUILD_BENCH=OFF -DFLEXCOND_SANITIZE=ON \
   -DFLEXCOND_FUZZ=ON -DFLEXCOND_FUZZ_RUNS="${FLEXCOND_FUZZ_RUNS:-$([ $ci = 1 ] && echo 2000 || echo 20000)}" $(flexcond_cmake_args "$build") >/dev/null
-tier=(fuzz_calculix fuzz_matrix_market fuzz_body_file test_runtime_wing test_runtime_body)
+tier=(fuzz_calculix fuzz_matrix_market fuzz_body_file test_runtime_body)
 if [ $ci = 1 ]; then
   cmake --build "$build" -j "$FLEXCOND_JOBS" --target "${tier[@]}"
-  # The tier's tests: the fuzz runs and the two run-time programs.
-  set -- -R '^(fuzz_|test_runtime_)' "$@"
+  # The tier's tests: the fuzz runs and the shipped body's run-time program.
+  set -- -R '^(fuzz_|test_runtime_body$)' "$@"
 else
   cmake --build "$build" -j "$FLEXCOND_JOBS"
 fi
