@@ -2,6 +2,7 @@
 #include "flexcond/import/calculix.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
@@ -55,20 +56,23 @@ std::size_t element_nodes(const std::string& type) {
   return 0;
 }
 
-// A node set may name at most this many labels: a GENERATE range or a set copied into itself
-// could otherwise ask for billions (a mistyped last label), which takes minutes and gigabytes
-// before anything else is checked.
+// The node sets of a deck name at most this many labels in all: a GENERATE range or a set copied
+// into itself could otherwise ask for billions (a mistyped last label), which takes minutes and
+// gigabytes before anything else is checked.
 constexpr std::size_t kMaxSetLabels = 10'000'000;
 
-/// Room for n more labels in node set `name`, or a failure naming the line.
-std::vector<int>& set_with_room(const LineReader& r, InpMesh& mesh, const std::string& name, std::size_t n) {
-  std::vector<int>& labels = mesh.node_sets[name];
-  if (n > kMaxSetLabels - std::min(labels.size(), kMaxSetLabels))
-    r.fail("node set '" + name + "' would hold more than " + std::to_string(kMaxSetLabels) + " labels");
-  return labels;
+/// Node set `name` with room for n more labels (`total`: the labels of every set so far, n
+/// included on return), or a failure naming the line.
+std::vector<int>& set_with_room(const LineReader& r, InpMesh& mesh, const std::string& name, std::size_t n,
+                                std::size_t& total) {
+  if (n > kMaxSetLabels - std::min(total, kMaxSetLabels))
+    r.fail("node set '" + name + "' would make the node sets hold more than " + std::to_string(kMaxSetLabels) +
+           " labels");
+  total += n;
+  return mesh.node_sets[name];
 }
 
-void read_deck(const std::string& path, InpMesh& mesh, int depth) {
+void read_deck(const std::string& path, InpMesh& mesh, int depth, std::size_t& set_labels) {
   if (depth > 16) throw std::invalid_argument("flexcond: " + path + ": *INCLUDE nested deeper than 16 files");
   LineReader r(path);
   std::string line;
@@ -99,7 +103,7 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
         if (!k.params.count("INPUT") || k.params.at("INPUT").empty()) r.fail("*INCLUDE needs INPUT=<file>");
         std::filesystem::path inc = k.params.at("INPUT");
         if (inc.is_relative()) inc = std::filesystem::path(path).parent_path() / inc;
-        read_deck(inc.string(), mesh, depth + 1);
+        read_deck(inc.string(), mesh, depth + 1, set_labels);
       }
       continue;
     }
@@ -113,18 +117,18 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
         Vector3d x = Vector3d::Zero();
         for (std::size_t i = 1; i < f.size(); ++i) x[static_cast<int>(i) - 1] = detail::to_double(r, f[i], "coordinate");
         if (!mesh.nodes.emplace(label, x).second) r.fail("node " + f[0] + " is defined twice");
-        if (!set.empty()) mesh.node_sets[set].push_back(label);
+        if (!set.empty()) set_with_room(r, mesh, set, 1, set_labels).push_back(label);
         break;
       }
       case Block::nset:
         for (const std::string& item : f) {
           if (std::isdigit(static_cast<unsigned char>(item[0])) || item[0] == '-') {
-            set_with_room(r, mesh, set, 1).push_back(detail::to_int(r, item, "node label"));
+            set_with_room(r, mesh, set, 1, set_labels).push_back(detail::to_int(r, item, "node label"));
           } else {
             const auto other = mesh.node_sets.find(detail::upper(item));
             if (other == mesh.node_sets.end()) r.fail("node set '" + item + "' is not defined before its use");
             const std::vector<int> copy = other->second;
-            std::vector<int>& labels = set_with_room(r, mesh, set, copy.size());
+            std::vector<int>& labels = set_with_room(r, mesh, set, copy.size(), set_labels);
             labels.insert(labels.end(), copy.begin(), copy.end());
           }
         }
@@ -134,9 +138,9 @@ void read_deck(const std::string& path, InpMesh& mesh, int depth) {
         const int a = detail::to_int(r, f[0], "first"), b = detail::to_int(r, f[1], "last");
         const int inc = f.size() == 3 ? detail::to_int(r, f[2], "increment") : 1;
         if (inc <= 0 || b < a) r.fail("GENERATE needs first <= last and an increment > 0");
-        const long count = (static_cast<long>(b) - a) / inc + 1;
-        std::vector<int>& labels = set_with_room(r, mesh, set, static_cast<std::size_t>(count));
-        for (long v = a; v <= b; v += inc) labels.push_back(static_cast<int>(v));
+        const std::int64_t count = (static_cast<std::int64_t>(b) - a) / inc + 1;
+        std::vector<int>& labels = set_with_room(r, mesh, set, static_cast<std::size_t>(count), set_labels);
+        for (std::int64_t v = a; v <= b; v += inc) labels.push_back(static_cast<int>(v));
         break;
       }
       case Block::element: {
@@ -238,7 +242,8 @@ void add_cells(FEPart& part, const std::vector<InpElement>& elements) {
 
 InpMesh read_inp_mesh(const std::string& path) {
   InpMesh mesh;
-  read_deck(path, mesh, 0);
+  std::size_t set_labels = 0;
+  read_deck(path, mesh, 0, set_labels);
   return mesh;
 }
 

@@ -259,14 +259,15 @@ TEST_CASE("input decks: *NODE with NSET, *NSET lists, GENERATE and set names, *I
   }
   CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/unknown_set.inp"), doctest::Contains("node set 'B' is not defined"),
                        std::invalid_argument);
-  // A mistyped last label (found by fuzz_calculix: 26 s and gigabytes before the cap) and a set
-  // doubled into itself line by line: refused at the line that would pass 10 million labels.
+  // A mistyped last label (found by fuzz_calculix: 26 s and gigabytes before the cap), a set
+  // doubled into itself line by line, and many sets each under the cap: refused at the line that
+  // would make the sets hold more than 10 million labels in all.
   {
     std::ofstream f(dir + "/huge_range.inp");
     f << "*NODE\n1, 0, 0, 0\n*NSET, NSET=ALL2, GENERATE\n1, 647619048\n";
   }
   CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/huge_range.inp"),
-                       doctest::Contains("huge_range.inp:4: node set 'ALL2' would hold more than 10000000 labels"),
+                       doctest::Contains("huge_range.inp:4: node set 'ALL2' would make the node sets hold more than 10000000 labels"),
                        std::invalid_argument);
   {
     std::ofstream f(dir + "/doubling.inp");
@@ -274,7 +275,15 @@ TEST_CASE("input decks: *NODE with NSET, *NSET lists, GENERATE and set names, *I
     for (int i = 0; i < 5; ++i) f << "A, A\n";
   }
   CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/doubling.inp"),
-                       doctest::Contains("doubling.inp:7: node set 'A' would hold more than 10000000 labels"),
+                       doctest::Contains("doubling.inp:7: node set 'A' would make the node sets hold more than 10000000 labels"),
+                       std::invalid_argument);
+  {
+    std::ofstream f(dir + "/many_sets.inp");
+    f << "*NODE\n1, 0, 0, 0\n";
+    for (int i = 0; i < 3; ++i) f << "*NSET, NSET=S" << i << ", GENERATE\n1, 4000000\n";
+  }
+  CHECK_THROWS_WITH_AS(import::read_inp_mesh(dir + "/many_sets.inp"),
+                       doctest::Contains("many_sets.inp:8: node set 'S2' would make the node sets hold more than"),
                        std::invalid_argument);
 }
 

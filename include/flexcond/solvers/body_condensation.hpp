@@ -341,7 +341,7 @@ void condense_rhs(CondensationBlocks<S, NM, Rows, Gram>& c, const S* r) noexcept
   const Eigen::Map<const VectorN<S, 6 + NM>> rb(r);
   c.f_a = c.scale.cwiseProduct(rb.template tail<NM>());
   c.f = rb.template head<6>();
-  c.f.noalias() -= c.M_ya.lazyProduct(c.f_a);
+  if constexpr (NM > 0) c.f.noalias() -= c.M_ya.lazyProduct(c.f_a);
 }
 
 /// Eq. 2 for a body given c.alpha and c.lambda: writes [alpha; a_ddot] into its segment x (6 + NM).

@@ -57,7 +57,7 @@ void momentum(const SceneT& scene, const SceneData<SceneT>& data, const Eigen::R
     const VectorN<S, 6 + NM> vb = v.template segment<6 + NM>(SceneT::v_offset(b));
     // Generalized momentum M v: the first three rows are A p_u (global), the next three p_w (body).
     Vector6<S> p = d.M_yy * vb.template head<6>();
-    p.noalias() += d.M_ya * vb.template tail<NM>();
+    if constexpr (NM > 0) p.noalias() += d.M_ya * vb.template tail<NM>();
     P += p.template head<3>();
     L += d.r.cross(p.template head<3>()) + d.A * p.template tail<3>();
     (void)scene;
