@@ -89,12 +89,11 @@ class LaggedLoadIteration<SceneT, true> {
       if (change <= tolerance) return Status::ok;
       if (k > 0) {
         const Scalar theta = change / previous;
-        if (!(theta < Scalar(1))) {
-          if (k >= 3) return Status::not_converged;  // not contracting (after a transient)
-          previous = change;
-          continue;
+        if (theta < Scalar(1)) {
+          if (theta / (Scalar(1) - theta) * change <= tolerance) return Status::ok;
+        } else if (k >= 3) {
+          return Status::not_converged;  // not contracting (after a transient); also a NaN rate
         }
-        if (theta / (Scalar(1) - theta) * change <= tolerance) return Status::ok;
       }
       previous = change;
     }
