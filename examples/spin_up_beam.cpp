@@ -3,7 +3,7 @@
 // in-plane tip deflection in the rotating frame, axial tip displacement; metres) and, when
 // gnuplot is installed, results/spin_up_beam.png with both curves.
 //
-//   spin_up_beam [--omega 6] [--ts 15] [--t-end 20] [--step 1e-3] [--stiffening on|off]
+//   spin_up_beam [--omega 6] [--ts 15] [--t-end 20] [--step 1e-3] [--stiffening on|off] [--kg-matrix on|off]
 //                [--modes 4|8|16|32 (16)] [--elements 20] [--out results/spin_up_beam]
 //
 // Without geometric stiffening the linear FFR model diverges once Omega passes the first
@@ -30,12 +30,13 @@ int main(int argc, char** argv) {
     else if (key == "--t-end") o.t_end = std::atof(value.c_str());
     else if (key == "--step") o.h = std::atof(value.c_str());
     else if (key == "--stiffening") o.stiffening = value != "off";
+    else if (key == "--kg-matrix") o.stiffness_in_matrix = value != "off";
     else if (key == "--modes") modes = std::atoi(value.c_str());
     else if (key == "--elements") o.elements = std::atoi(value.c_str());
     else if (key == "--out") out = value;
     else {
       std::fprintf(stderr,
-                   "unknown option %s (options: --omega, --ts, --t-end, --step, --stiffening on|off, --modes, "
+                   "unknown option %s (options: --omega, --ts, --t-end, --step, --stiffening on|off, --kg-matrix on|off, --modes, "
                    "--elements, --out)\n",
                    argv[i]);
       return 2;

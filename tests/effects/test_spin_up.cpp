@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "flexcond/scenes/spin_up_beam.hpp"
 
@@ -81,24 +82,33 @@ TEST_CASE("spin-up beam: without geometric stiffening the response grows without
 }
 
 TEST_CASE("spin-up beam at 30 and 100 rad/s: generalized-alpha at 1 ms converges without substeps") {
-  // K_G is not in generalized-alpha's iteration matrix (the condensation's modal block is
-  // diagonal); its Newton iteration still converges on the residual, which holds K_G, in every step
-  // at the spin rates where the stiffening dominates the beam's bending stiffness. Measured with 16
-  // modes: 1.16 iterations a step on average (at most 2) at 30 rad/s, 2.83 (at most 5) at 100 rad/s,
-  // never a substep.
+  // At these rates the stiffening dominates the beam's bending stiffness. With K_G in the
+  // iteration matrix (the default) and without it (the matrix's modal block diagonal, Newton
+  // converging on the residual alone), 16 modes, every step taken whole. Iterations a step are
+  // printed; the matrix with K_G must need fewer at 100 rad/s, where the part it adds is largest.
   for (const double omega : {30.0, 100.0}) {
-    CAPTURE(omega);
-    scenes::SpinUpOptions o;
-    o.omega_s = omega;
-    const scenes::SpinUpRun r = scenes::run_spin_up<16>(o);
-    REQUIRE(r.status == Status::ok);
-    const double mean = static_cast<double>(r.iterations) / r.steps;
-    MESSAGE("Omega_s " << omega << " rad/s: " << mean << " Newton iterations a step (at most " << r.max_iterations
-                       << "), at most " << r.max_substeps << " substeps, root rate " << r.final_rate << " rad/s");
-    CHECK(r.steps == 20000);
-    CHECK(r.max_substeps == 1);
-    CHECK(mean <= 4.0);
-    CHECK(r.max_iterations <= 8);
-    CHECK(r.final_rate == doctest::Approx(omega).epsilon(1e-6));
+    double means[2] = {0.0, 0.0};
+    for (const bool in_matrix : {true, false}) {
+      CAPTURE(omega);
+      CAPTURE(in_matrix);
+      scenes::SpinUpOptions o;
+      o.omega_s = omega;
+      o.stiffness_in_matrix = in_matrix;
+      const scenes::SpinUpRun r = scenes::run_spin_up<16>(o);
+      REQUIRE(r.status == Status::ok);
+      const double mean = static_cast<double>(r.iterations) / r.steps;
+      means[in_matrix ? 0 : 1] = mean;
+      MESSAGE("Omega_s " << omega << " rad/s, K_G " << std::string(in_matrix ? "in" : "not in") << " the matrix: " << mean
+                         << " Newton iterations a step (at most " << r.max_iterations << "), at most " << r.max_substeps
+                         << " substeps, root rate " << r.final_rate << " rad/s");
+      CHECK(r.steps == 20000);
+      CHECK(r.max_substeps == 1);
+      CHECK(mean <= 4.0);
+      CHECK(r.max_iterations <= 8);
+      CHECK(r.final_rate == doctest::Approx(omega).epsilon(1e-6));
+    }
+    // Measured: 1.16 iterations either way at 30 rad/s; 1.85 (at most 3) with K_G against 2.83 (at
+    // most 5) without at 100 rad/s. Bound: at most 0.8 times.
+    if (omega == 100.0) CHECK(means[0] < 0.8 * means[1]);
   }
 }

@@ -8,6 +8,8 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <numeric>
 
@@ -93,33 +95,61 @@ Eigen::VectorXd loop_difference(const LoopState& a, const LoopState& b) {
   return d;
 }
 
-/// The largest eigenvalue modulus of the frame map linearised at the loop's start (the level arm
-/// at rest, the first frame of every run), by central differences in tangent coordinates.
-/// Perturbations off the joints are projected back by RK4's projection (moduli near 0); the
-/// link's twist on its spherical joint and the cube's turn about the wrist are free (moduli 1).
-double frame_map_spectral_radius(const ClosedLoopArm& scene, const scenes::ArmController& c) {
-  constexpr int nv = ClosedLoopArm::nv, n = 2 * nv + 1;
-  const LoopState x0{scenes::closed_loop_arm_start(scene), 0.0};
+/// x moved by dx in tangent coordinates (the layout of loop_difference).
+LoopState moved(LoopState x, const Eigen::VectorXd& dx) {
+  constexpr int nv = ClosedLoopArm::nv;
+  Eigen::VectorXd dq = dx.head(nv);
+  system::retract<ClosedLoopArm>(x.s.q, dq);
+  x.s.v += dx.segment(nv, nv);
+  x.rate_filtered += dx[2 * nv];
+  return x;
+}
+
+/// The Jacobian of the frame map at x0, by central differences in tangent coordinates.
+/// Perturbations off the joints are projected back by RK4's projection (eigenvalues near 0); the
+/// link's twist on its spherical joint and the cube's turn about the wrist are free (eigenvalue 1,
+/// twice: angle and rate).
+Eigen::MatrixXd frame_map_jacobian(const ClosedLoopArm& scene, const scenes::ArmController& c, const LoopState& x0) {
+  constexpr int n = 2 * ClosedLoopArm::nv + 1;
   const double eps = 1e-6;  // the moduli agree to 1e-5 with eps = 1e-5 and 1e-7
   Eigen::MatrixXd J(n, n);
   for (int i = 0; i < n; ++i) {
-    LoopState plus = x0, minus = x0;
-    if (i < nv) {
-      Eigen::VectorXd delta = Eigen::VectorXd::Zero(nv);
-      delta[i] = eps;
-      system::retract<ClosedLoopArm>(plus.s.q, delta);
-      delta[i] = -eps;
-      system::retract<ClosedLoopArm>(minus.s.q, delta);
-    } else if (i < 2 * nv) {
-      plus.s.v[i - nv] += eps;
-      minus.s.v[i - nv] -= eps;
-    } else {
-      plus.rate_filtered += eps;
-      minus.rate_filtered -= eps;
-    }
-    J.col(i) = loop_difference(loop_frame(scene, c, minus), loop_frame(scene, c, plus)) / (2 * eps);
+    const Eigen::VectorXd e = eps * Eigen::VectorXd::Unit(n, i);
+    J.col(i) = loop_difference(loop_frame(scene, c, moved(x0, -e)), loop_frame(scene, c, moved(x0, e))) / (2 * eps);
   }
+  return J;
+}
+
+double spectral_radius(const Eigen::MatrixXd& J) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+/// The largest modulus among the eigenvalues farther than 1e-6 from 1 (the free twist and turn left out).
+double largest_modulus_off_one(const Eigen::MatrixXd& J) {
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+  double m = 0.0;
+  for (Eigen::Index i = 0; i < ev.size(); ++i)
+    if (std::abs(ev[i] - 1.0) > 1e-6) m = std::max(m, std::abs(ev[i]));
+  return m;
+}
+
+/// The loop's equilibrium for a held reference (c.amplitude = 0: the arm level, the link and the
+/// cube hanging, every body sagging under gravity): the fixed point of the frame map, by Newton on
+/// F(x) - x with the Jacobian above. The free twist and turn make J - I singular; the corrections
+/// are the least-squares ones of minimum norm, with pivots below 1e-6 of the largest taken as zero
+/// (the difference noise in those directions is about 1e-9).
+LoopState equilibrium(const ClosedLoopArm& scene, const scenes::ArmController& c, double& residual) {
+  LoopState x{scenes::closed_loop_arm_start(scene), 0.0};
+  for (int it = 0; it < 10; ++it) {
+    const Eigen::VectorXd r = loop_difference(x, loop_frame(scene, c, x));
+    residual = r.norm();
+    if (residual < 1e-11) break;
+    Eigen::MatrixXd A = frame_map_jacobian(scene, c, x);
+    A.diagonal().array() -= 1.0;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    svd.setThreshold(1e-8 / svd.singularValues()[0]);
+    x = moved(x, svd.solve(-r));
+  }
+  return x;
 }
 
 double mean(const std::vector<int>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
@@ -254,11 +284,15 @@ TEST_CASE("closed loop: the linearised sampled loop tells the unstable loop from
   // A loop that the 1 ms sampling and the filter's lag cannot carry grows in its own linearisation,
   // with no integrator but the reference: kp 3000, kd 250, tau 5 ms (RK4 at 50 us reaches body
   // rates of 720-1250 rad/s, docs/stability.md) against the three gains of the runs above.
-  // Measured: 1.586 per frame against 1.0046, 1.0044, 1.0032. The three stable gains share a real
-  // pair slightly above 1 in the hanging link's swing, nearly independent of the gains, which a
-  // perturbed nonlinear run from the same start does not show growing: the start is a transient
-  // (the reference's rate and the links' sag are not at rest), not an equilibrium, so moduli within
-  // 1 % of 1 do not decide stability there; a growth of 59 % a frame does.
+  // Linearised at the equilibrium of a held reference (the level arm, every body sagging at rest),
+  // where moduli above 1 mean growth. Measured there: 1 + 6e-11 for the three gains (the free twist
+  // and turn, eigenvalue 1 to the differences' noise) and 1 - 1.3e-9 (kp 500: 1 - 1.3e-9, kp 2000:
+  // 1 - 4.7e-10) away from them, the hanging link's swing, which nothing damps; 1.576 for the
+  // unstable loop. Bounds: 1 + 1e-6 and 1 + 1e-8 (the noise of eps = 1e-6 central differences is
+  // about 1e-10). At the runs' start, a transient (the reference moves at 0.94 rad/s, the links do
+  // not sag yet), the stable gains show a real pair slightly above 1 (1.0046, 1.0044, 1.0032) that
+  // a perturbed nonlinear run does not show growing: the map changes along the transient, so its
+  // moduli there do not decide stability; the unstable loop shows 1.586 there too.
   const ClosedLoopArm scene = scenes::make_closed_loop_arm();
   struct Loop {
     double kp, kd, filter;
@@ -268,10 +302,24 @@ TEST_CASE("closed loop: the linearised sampled loop tells the unstable loop from
                        Loop{3000, 250, 0.005, false}}) {
     scenes::ArmController c = controller(scene, l.kp, l.kd);
     c.filter = l.filter;
-    const double rho = frame_map_spectral_radius(scene, c);
+    const double at_start = spectral_radius(frame_map_jacobian(scene, c, {scenes::closed_loop_arm_start(scene), 0.0}));
+    c.amplitude = 0.0;
+    double residual = 0.0;
+    const LoopState rest = equilibrium(scene, c, residual);
+    const Eigen::MatrixXd J = frame_map_jacobian(scene, c, rest);
+    const double rho = spectral_radius(J), swing = largest_modulus_off_one(J);
+    const double angle = system::revolute_motion<0>(scene, rest.s).angle;
     MESSAGE("kp " << l.kp << ", kd " << l.kd << ", filter " << l.filter << " s: spectral radius of the frame map "
-                  << rho);
-    if (l.stable) CHECK(rho <= 1.01);
-    else CHECK(rho >= 1.2);
+                  << rho << " = 1 + " << rho - 1.0 << " at the equilibrium (shoulder " << angle << " rad, fixed-point residual " << residual
+                  << "; largest away from the free directions " << swing << "), " << at_start << " at the runs' start");
+    REQUIRE(residual < 1e-9);
+    CHECK(rest.s.v.norm() < 1e-8);  // a state at rest, not a periodic orbit
+    if (l.stable) {
+      CHECK(rho <= 1.0 + 1e-6);
+      CHECK(swing <= 1.0 + 1e-8);
+    } else {
+      CHECK(rho >= 1.2);
+      CHECK(at_start >= 1.2);
+    }
   }
 }

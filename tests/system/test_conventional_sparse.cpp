@@ -1,6 +1,7 @@
 // The sparse conventional solve (solvers/conventional_sparse.hpp), the baseline of the cost study,
 // against the dense conventional solve it must equal: random states of a ten-link chain, a branched
-// tree and a closed loop, with and without a modal shift (generalized-alpha's iteration matrix).
+// tree and a closed loop, with and without a modal shift (generalized-alpha's iteration matrix),
+// and with a full modal block on the first body (solvers::ModalFactors).
 // Both are backward-stable LU factorisations of the same matrix: 1e-10 of the solution, as in
 // test_solvers_agree.
 #include <doctest/doctest.h>
@@ -27,19 +28,27 @@ void check_against_dense(const SceneT& scene) {
   solvers::ShiftVector<SceneT> shift = solvers::ShiftVector<SceneT>::Zero();
   for (int b = 0; b < SceneT::num_bodies; ++b)
     for (int i = 0; i < SceneT::nm[0]; ++i) shift[SceneT::v_offset(b) + 6 + i] = 0.1 * (i + 1);
+  // A full block on body 0: L lower with a positive diagonal and coupling entries.
+  Eigen::Matrix<double, NM, NM> L = Eigen::Matrix<double, NM, NM>::Zero();
+  for (int i = 0; i < NM; ++i)
+    for (int k = 0; k <= i; ++k) L(i, k) = i == k ? 1.0 + 0.3 * i : 0.2 * (i - k) - 0.1 * k;
+  solvers::ModalFactors<SceneT> modal;
+  modal.factor[0] = L.data();
   for (int t = 0; t < 3; ++t) {
     const system::State s = test::random_state(scene, 200 + t);
     REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
     const solvers::ShiftVector<SceneT>* const shifts[2] = {nullptr, &shift};
-    for (const solvers::ShiftVector<SceneT>* sh : shifts) {
+    for (int k = 0; k < 3; ++k) {
+      const solvers::ShiftVector<SceneT>* sh = shifts[k > 0];
+      const solvers::ModalFactors<SceneT>* m = k == 2 ? &modal : nullptr;
       Eigen::VectorXd f(SceneT::nv);
       solvers::gather_forces(data, f);
       Eigen::VectorXd x0(SceneT::nv), x1(SceneT::nv), l0(SceneT::nc), l1(SceneT::nc);
-      REQUIRE(dense.factor(scene, data, sh) == Status::ok);
+      REQUIRE(dense.factor(scene, data, sh, m) == Status::ok);
       REQUIRE(dense.substitute(scene, f, data.gamma, x0, l0) == Status::ok);
-      REQUIRE(sparse.factor(scene, data, sh) == Status::ok);
+      REQUIRE(sparse.factor(scene, data, sh, m) == Status::ok);
       REQUIRE(sparse.substitute(scene, f, data.gamma, x1, l1) == Status::ok);
-      INFO("trial " << t << (sh ? ", shifted" : ""));
+      INFO("trial " << t << (sh ? ", shifted" : "") << (m ? ", full modal block" : ""));
       CHECK((x1 - x0).norm() <= 1e-10 * x0.norm());
       CHECK((l1 - l0).norm() <= 1e-10 * l0.norm());
     }

@@ -3,11 +3,16 @@
 // give the same accelerations and multipliers with either form, to round-off, on chains, a closed
 // loop and a chain of every joint kind, with and without the generalized-alpha modal shift, and
 // when the shift changes between factorisations (the Gram blocks are formed again only then); the
-// shifted Gram-form solves also against the conventional solve with the same shift.
+// shifted Gram-form solves also against the conventional solve with the same shift. Full modal
+// blocks (solvers::ModalFactors, generalized-alpha's geometric stiffness) in both forms and both
+// condensed solvers against the conventional solve with the same blocks.
 #include <doctest/doctest.h>
 
 #include <optional>
 #include <random>
+#include <vector>
+
+#include <Eigen/Cholesky>
 
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
@@ -39,11 +44,11 @@ struct Solution {
 
 template <class Solver, class SceneT>
 Solution solve_with(Solver& solver, const SceneT& scene, system::SceneData<SceneT>& data,
-                    const solvers::ShiftVector<SceneT>* shift) {
+                    const solvers::ShiftVector<SceneT>* shift, const solvers::ModalFactors<SceneT>* modal = nullptr) {
   Eigen::VectorXd f(SceneT::nv);
   solvers::gather_forces(data, f);
   Solution out{Eigen::VectorXd::Zero(SceneT::nv), Eigen::VectorXd::Zero(SceneT::nc)};
-  REQUIRE(solver.factor(scene, data, shift) == Status::ok);
+  REQUIRE(solver.factor(scene, data, shift, modal) == Status::ok);
   REQUIRE(solver.substitute(scene, f, data.gamma, out.x, out.lambda) == Status::ok);
   return out;
 }
@@ -65,6 +70,17 @@ constexpr double floor_cap = 2e-11;
 // forms (which the comparisons above cannot see) shows. Measured 4.6e-12 (4-mode chain); same cap.
 constexpr double conventional_tol = floor_cap;
 
+/// The condensed solvers in both forms, and the conventional solve.
+template <class SceneT>
+struct Solvers {
+  explicit Solvers(const SceneT& scene) : sd(scene), sg(scene), dd(scene), dg(scene), conventional(scene) {}
+  solvers::CondensedStructured<SceneT, CondensationForm::direct> sd;
+  solvers::CondensedStructured<SceneT, CondensationForm::gram> sg;
+  solvers::CondensedDense<SceneT, CondensationForm::direct> dd;
+  solvers::CondensedDense<SceneT, CondensationForm::gram> dg;
+  solvers::Conventional<SceneT> conventional;
+};
+
 /// Both condensed solvers in both forms at random states; shifts none, A, B, none, B, none in turn on
 /// one solver object each, so a stale Gram block would show: the first four form new blocks in the
 /// two slots, the last two find theirs in the slot formed before (as generalized-alpha alternates).
@@ -72,11 +88,8 @@ constexpr double conventional_tol = floor_cap;
 template <class SceneT>
 void check_forms_agree(const SceneT& scene, int trials = 3) {
   system::SceneData<SceneT> data(scene);
-  solvers::CondensedStructured<SceneT, CondensationForm::direct> sd(scene);
-  solvers::CondensedStructured<SceneT, CondensationForm::gram> sg(scene);
-  solvers::CondensedDense<SceneT, CondensationForm::direct> dd(scene);
-  solvers::CondensedDense<SceneT, CondensationForm::gram> dg(scene);
-  solvers::Conventional<SceneT> conventional(scene);
+  Solvers<SceneT> solvers_of(scene);
+  auto& [sd, sg, dd, dg, conventional] = solvers_of;
   const solvers::ShiftVector<SceneT> shift_a = random_shift<SceneT>(7), shift_b = random_shift<SceneT>(8);
   const solvers::ShiftVector<SceneT>* shifts[6] = {nullptr, &shift_a, &shift_b, nullptr, &shift_b, nullptr};
   double worst = 0.0, worst_floor = 0.0, worst_conventional = 0.0, shift_effect = 0.0;
@@ -115,7 +128,66 @@ void check_forms_agree(const SceneT& scene, int trials = 3) {
   CHECK(shift_effect > 1e3 * conventional_tol);
 }
 
+/// Full modal blocks on every other flexible body: D = I + diag(shift) + s B B^T with a random B
+/// (a coupling of the size generalized-alpha's K_G / beta' reaches), factored as L L^T. Each
+/// condensed solver and form solves with them, with no blocks, and with them again, so a Gram slot
+/// formed for a full block and reused later would show; every full-block solve must equal the
+/// conventional solve with the same blocks, and the blocks must move the solution.
+template <class SceneT>
+void check_full_modal_blocks(const SceneT& scene) {
+  system::SceneData<SceneT> data(scene);
+  Solvers<SceneT> solvers_of(scene);
+  auto& [sd, sg, dd, dg, conventional] = solvers_of;
+  const solvers::ShiftVector<SceneT> shift = random_shift<SceneT>(9);
+  std::vector<Eigen::MatrixXd> factors(SceneT::num_bodies);
+  solvers::ModalFactors<SceneT> modal;
+  std::mt19937 gen(21);
+  std::normal_distribution<double> n01;
+  for (int b = 0; b < SceneT::num_bodies; b += 2) {
+    const int nm = SceneT::nm[b];
+    if (nm == 0) continue;
+    Eigen::MatrixXd B(nm, nm);
+    for (int i = 0; i < nm * nm; ++i) B.data()[i] = n01(gen);
+    Eigen::MatrixXd D = 5.0 * B * B.transpose() / nm;
+    D.diagonal().array() += 1.0 + shift.segment(SceneT::v_offset(b) + 6, nm).array();
+    factors[static_cast<std::size_t>(b)] = D.llt().matrixL();
+    modal.factor[static_cast<std::size_t>(b)] = factors[static_cast<std::size_t>(b)].data();
+  }
+  double worst = 0.0, effect = 0.0;
+  const auto difference = [](const Solution& a, const Solution& b) {
+    const double ex = (a.x - b.x).norm() / b.x.norm();
+    return SceneT::nc > 0 ? std::max(ex, (a.lambda - b.lambda).norm() / b.lambda.norm()) : ex;
+  };
+  for (int t = 0; t < 2; ++t) {
+    const system::State s = test::random_state(scene, 500 + t);
+    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    const Solution reference = solve_with(conventional, scene, data, &shift, &modal);
+    const Solution plain = solve_with(conventional, scene, data, &shift);
+    effect = std::max(effect, difference(plain, reference));
+    for (int k = 0; k < 3; ++k) {
+      INFO("trial " << t << ", pass " << k);
+      const solvers::ModalFactors<SceneT>* m = k == 1 ? nullptr : &modal;
+      const Solution& ref = k == 1 ? plain : reference;
+      for (const Solution& c : {solve_with(sd, scene, data, &shift, m), solve_with(sg, scene, data, &shift, m),
+                                solve_with(dd, scene, data, &shift, m), solve_with(dg, scene, data, &shift, m)})
+        worst = std::max(worst, difference(c, ref));
+    }
+  }
+  MESSAGE("full modal blocks: largest relative difference to the conventional solve " << worst
+                                                                                        << " (the blocks move the solution by "
+                                                                                        << effect << ")");
+  CHECK(worst <= conventional_tol);
+  CHECK(effect > 1e3 * conventional_tol);
+}
+
 }  // namespace
+
+TEST_CASE("full modal blocks: both condensed solvers, both forms, equal the conventional solve") {
+  check_full_modal_blocks(scenes::make_pendulum_chain<10, 16>(scenes::make_link<16>({})));
+  const body::FlexibleBodyModel<16, double> link16 = scenes::make_link<16>({});
+  const body::FlexibleBodyModel<4, double> link4 = scenes::make_link<4>({});
+  check_full_modal_blocks(test::rssr_four_bar(link16, link4, link16));
+}
 
 TEST_CASE("Gram form: automatic takes it from gram_min_modes modes on, never on a rigid body") {
   using Chain8 = scenes::PendulumChain<2, 8>;

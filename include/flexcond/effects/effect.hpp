@@ -18,6 +18,10 @@
 // change of its force when they change by (dv_dot, dlambda), linear in them; the explicit
 // integrators then iterate each stage's solve until the force is that of the stage's own solution
 // (integrators/common.hpp). effects::GeometricStiffening is one.
+// Optional: an effect whose modal force on body B has a stiffness K = -d f_a / d a worth putting
+// into an implicit integrator's iteration matrix declares `static constexpr int stiffened_body = B`
+// and `add_modal_stiffness(scene, data, K)` (K += its NM x NM stiffness at the state evaluated
+// into data); generalized-alpha uses it (integrators/generalized_alpha.hpp).
 #include <type_traits>
 
 #include "flexcond/body/flexible_body_data.hpp"
@@ -47,6 +51,13 @@ template <class E>
 constexpr bool reads_last_solve() {
   if constexpr (requires { E::reads_last_solve; }) return E::reads_last_solve;
   else return false;
+}
+
+/// The body whose modal stiffness effect E provides, or -1.
+template <class E>
+constexpr int stiffened_body_of() {
+  if constexpr (requires { E::stiffened_body; }) return E::stiffened_body;
+  else return -1;
 }
 
 template <class E, class T>

@@ -33,6 +33,8 @@ struct GeometricStiffening {
 
   /// The evaluation reads data.v_dot and data.lambda (effects/effect.hpp).
   static constexpr bool reads_last_solve = true;
+  /// K_G(l) enters generalized-alpha's iteration matrix (add_modal_stiffness, effects/effect.hpp).
+  static constexpr int stiffened_body = B;
 
   /// The load factors l of body B at the state last evaluated into `data`, with the
   /// accelerations and multipliers of the last solve.
@@ -95,6 +97,18 @@ struct GeometricStiffening {
       auto f_a = df.template segment<NM>(SceneT::v_offset(B) + 6);
       for (const typename Stiffness::Case& c : stiffness.cases)
         if (dl[c.load] != S(0)) f_a.noalias() -= dl[c.load] * (c.K * d.a);
+    }
+  }
+
+  /// K += K_G(l) with the load factors of apply_scene at the state evaluated into data: the
+  /// stiffness of f_a = -K_G(l) a for fixed l (K_G(dl) a, the change of l along the iteration
+  /// times the small a, is left out).
+  template <class SceneT, class DataT>
+  void add_modal_stiffness(const SceneT& scene, const DataT& data, Eigen::Ref<Eigen::Matrix<S, NM, NM>> K) const noexcept {
+    if constexpr (NM > 0) {
+      const LoadVector l = load_factors(scene, data);
+      for (const typename Stiffness::Case& c : stiffness.cases)
+        if (l[c.load] != S(0)) K.noalias() += l[c.load] * c.K;
     }
   }
 

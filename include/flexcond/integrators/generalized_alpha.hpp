@@ -19,7 +19,12 @@
 // (the stiff part, exact; the rigid-body terms are left out). Each iteration evaluates the
 // residual r = [f - M x_k - Phi_q^T lambda_k; gamma - Phi_q x_k] and solves W d = r. K_e enters
 // the solvers as an explicit modal shift: their modal block becomes I + K_e, still diagonal,
-// so Eq. 1-2 hold with it. By default W is condensed and factored once per step, at the
+// so Eq. 1-2 hold with it. A body with a modal stiffness effect (geometric stiffening,
+// effects/effect.hpp) gets the full block I + K_e + K_G/beta' instead (Options::
+// stiffness_in_matrix), factored here as L L^T and condensed with L^-T in place of the diagonal
+// scaling (solvers::ModalFactors). K_G is symmetric but not definite (compression softens):
+// where the block is not positive definite, which takes a compressive stiffness beyond
+// 1/beta' + omega^2 (4e6 1/s^2 at 1 ms), that factorisation keeps the diagonal block. By default W is condensed and factored once per step, at the
 // predictor, and every iteration only re-substitutes (a frozen iteration matrix: within a step
 // q moves by O(h^2 beta |dx|), so W changes far less than the rigid-body terms it omits anyway);
 // Options::newton_matrix = per_iteration refactors it every iteration (full Newton as far as W
@@ -91,6 +96,10 @@ class GeneralizedAlpha {
     /// or an input jump), plus the projection's (docs/stability.md).
     bool accept_iteration_limit = false;
     NewtonMatrix newton_matrix = NewtonMatrix::per_step;
+    /// Modal stiffness effects (geometric stiffening) in the iteration matrix: their K_G / beta'
+    /// joins the modal block of their body. Off: the matrix has the diagonal K_e only, as for a
+    /// body without them. Measured on the spin-up beam (tests/effects/test_spin_up.cpp).
+    bool stiffness_in_matrix = true;
     /// Newton's starting guess for x_dd_{n+1}: linear extrapolation 2 x_dd_n - x_dd_{n-1} (the
     /// error drops from O(h x_dddot) to O(h^2 x_ddddot), saving about one iteration), or false:
     /// x_dd_n (constant acceleration). The first step after a (re)start always uses x_dd_n.
@@ -216,7 +225,7 @@ class GeneralizedAlpha {
       stabilization::apply_baumgarte(data, v_new_, opt_.baumgarte, c_dot_);
       if (it == 1 || opt_.newton_matrix == NewtonMatrix::per_iteration) {
         ++rep.factorizations;
-        if ((rep.status = solver_.factor(scene, data, &k_e_)) != Status::ok) return rep;
+        if ((rep.status = solver_.factor(scene, data, &k_e_, modal_blocks(scene, data, dq_dx))) != Status::ok) return rep;
       }
       system::dynamic_residual(data, x_k_, lambda_k_, r_v_, r_c_);
       if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
@@ -296,6 +305,42 @@ class GeneralizedAlpha {
     lambda_prev_ = saved_.lambda_prev;
   }
 
+  /// Offset of body b's full modal block in modal_storage_ (bodies with a modal stiffness effect).
+  static constexpr int modal_block_offset(int b) {
+    int o = 0;
+    for (int i = 0; i < b; ++i)
+      if (SceneT::stiffened(i)) o += SceneT::nm[i] * SceneT::nm[i];
+    return o;
+  }
+  static constexpr int modal_storage_size = modal_block_offset(SceneT::num_bodies);
+
+  /// The full modal blocks D = I + diag(K_e) + K_G dq_dx of the stiffened bodies at the state
+  /// evaluated into data, factored as L L^T for the solver; null when there are none or they are
+  /// off. A block that is not positive definite is left out (the body keeps its diagonal).
+  const solvers::ModalFactors<SceneT>* modal_blocks(const SceneT& scene, const system::SceneData<SceneT>& data,
+                                                   Scalar dq_dx) noexcept {
+    if constexpr (modal_storage_size == 0) {
+      return nullptr;
+    } else {
+      if (!opt_.stiffness_in_matrix) return nullptr;
+      static_for<SceneT::num_bodies>([&](auto bc) {
+        constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];
+        if constexpr (SceneT::stiffened(b) && NM > 0) {
+          Eigen::Map<Eigen::Matrix<Scalar, NM, NM>> D(modal_storage_.data() + modal_block_offset(b));
+          D.setZero();
+          static_for<SceneT::num_effects>([&](auto ec) {
+            const auto& e = system::hana::at_c<decltype(ec)::value>(scene.effects);
+            if constexpr (effects::stiffened_body_of<std::decay_t<decltype(e)>>() == b) e.add_modal_stiffness(scene, data, D);
+          });
+          D *= dq_dx;
+          D.diagonal().array() += Scalar(1) + k_e_.template segment<NM>(SceneT::v_offset(b) + 6).array();
+          modal_.factor[b] = solvers::detail::cholesky_in_place<NM>(D) ? D.data() : nullptr;
+        }
+      });
+      return &modal_;
+    }
+  }
+
   void position_and_velocity(const State& state, Scalar dq_dx, Scalar dv_dx) noexcept {
     q_new_ = state.q;
     v_new_ = incr_;  // v_new_ as scratch for the tangent increment
@@ -324,6 +369,8 @@ class GeneralizedAlpha {
                    dlambda_ = ConstraintVector::Zero(), r_c_ = ConstraintVector::Zero(),
                    c_dot_ = ConstraintVector::Zero(), lambda_prev_ = ConstraintVector::Zero();
   LaggedLoadIteration<SceneT> lagged_;  ///< the starting accelerations' loads (Newton settles the step's)
+  VectorN<Scalar, modal_storage_size> modal_storage_ = VectorN<Scalar, modal_storage_size>::Zero();  ///< L of each full block
+  solvers::ModalFactors<SceneT> modal_{};
 };
 
 // Out of the class body, so not inline: a unit that declares the class extern

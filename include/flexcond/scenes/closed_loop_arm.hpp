@@ -93,11 +93,12 @@ struct ArmController {
   double kp = 2000.0, kd = 60.0, filter = 0.02, frame = 1e-3;
   double hold = 0.0;  ///< gravity feed-forward (N m at the level pose), arm_hold()
   double rate_filtered = 0.0;
-  static double reference(double t) noexcept { return 0.3 * std::sin(std::numbers::pi * t); }
+  double amplitude = 0.3;  ///< of the reference amplitude sin(pi t) (rad); 0 holds the arm level
+  double reference(double t) const noexcept { return amplitude * std::sin(std::numbers::pi * t); }
   double torque(const ClosedLoopArm& scene, const system::State<ClosedLoopArm>& s) noexcept {
     const system::JointMotion<double> q0 = system::revolute_motion<0>(scene, s);
     rate_filtered += frame / (filter + frame) * (q0.rate - rate_filtered);
-    const double ref_rate = 0.3 * std::numbers::pi * std::cos(std::numbers::pi * s.t);
+    const double ref_rate = amplitude * std::numbers::pi * std::cos(std::numbers::pi * s.t);
     return kp * (reference(s.t) - q0.angle) + kd * (ref_rate - rate_filtered) - hold * std::cos(q0.angle);
   }
 };

@@ -46,6 +46,7 @@ inline LinkSpec spin_up_link_spec(int elements = 20) {
 struct SpinUpOptions {
   double omega_s = 6.0, T = 15.0, t_end = 20.0, h = 1e-3;
   bool stiffening = true;
+  bool stiffness_in_matrix = true;  ///< K_G in generalized-alpha's iteration matrix (Options::stiffness_in_matrix)
   int elements = 20;
   int sample_every = 10;  ///< steps between samples
 };
@@ -83,7 +84,9 @@ SpinUpRun run_spin_up(const SpinUpOptions& o) {
   using SceneT = std::decay_t<decltype(scene)>;
   system::SceneData<SceneT> data(scene);
   system::State<SceneT> state = system::initial_state(scene);
-  integrators::GeneralizedAlpha<SceneT> integrator(scene);
+  typename integrators::GeneralizedAlpha<SceneT>::Options ga;
+  ga.stiffness_in_matrix = o.stiffness_in_matrix;
+  integrators::GeneralizedAlpha<SceneT> integrator(scene, ga);
   const auto& tip = link.nodes[1];
   SpinUpRun run;
   const int steps = static_cast<int>(std::lround(o.t_end / o.h));

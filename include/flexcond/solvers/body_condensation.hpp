@@ -5,6 +5,9 @@
 //   M_i = M_yy - M_ya_s M_ya_s^T,  Phi_bar_i = Phi_y - Phi_a_s M_ya_s^T,  N_bar_i = Phi_a_s Phi_a_s^T,
 // and for a right-hand side [r_y; r_a; r_c]:  f_i = r_y - M_ya_s (S r_a)               (Eq. 1 rhs)
 //   a_ddot_i = S (S r_a - M_ya_s^T alpha_i - Phi_a_s^T lambda_i)                        (Eq. 2).
+// A full modal block D = L L^T (solvers::ModalFactors: generalized-alpha's geometric stiffness)
+// takes the same formulas with S r_a -> L^-1 r_a, the scaled columns X S -> X L^-T and the
+// final S -> L^-T: D^-1 = L^-T L^-1 as D^-1 = S S.
 // The joint rows of the body are gathered from the joint blocks at compile-time offsets; the
 // arithmetic after that depends on the body's scalar, modes, attachment pattern and form only
 // (CondensationBlocks), never on its index in the scene.
@@ -131,6 +134,9 @@ struct CondensationBlocks {
   using RowVector = Eigen::Matrix<Scalar, R, 1>;
 
   ModalVector scale = ModalVector::Ones();                           ///< S = (1 + shift)^-1/2
+  /// The lower factor L (NM x NM, column-major) of a full modal block D = L L^T that replaces
+  /// I + diag(shift), or null (ModalFactors; the caller's storage, unchanged until the next factor).
+  const Scalar* modal_L = nullptr;
   Eigen::Matrix<Scalar, 6, NM> M_ya = Eigen::Matrix<Scalar, 6, NM>::Zero();   ///< M_ya S
   Eigen::Matrix<Scalar, R, 6> Phi_y = Eigen::Matrix<Scalar, R, 6>::Zero();    ///< joint rows on y
   detail::ModalRows<Scalar, R, NM, NA, gram> modal_rows;                        ///< joint rows on a (form)
@@ -186,39 +192,64 @@ struct GramSource {
 
 namespace detail {
 /// Gram form: N = [Phi_k; Psi_k] S of every attached joint's node, G = N N^T, N (M_ua S)^T and
-/// M_ua S^2 M_ua^T, formed again only when S or the scene changed (O(NM) per node pair).
+/// M_ua S^2 M_ua^T, formed again only when S or the scene changed (O(NM) per node pair). A full
+/// modal block (c.modal_L: S -> L^-T) changes with every factorisation: its blocks are formed
+/// each time, in the slot the last scaling did not use, and match no later scaling.
 template <class S, int NM, class Rows>
 void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource<S, NM, Rows::count>& src) noexcept {
   auto& mr = c.modal_rows;
+  const bool full = c.modal_L != nullptr;
   const auto formed = [&](int k) { return mr.slots[k].formed_scene == src.scene && mr.slots[k].formed_scale == c.scale; };
-  if (formed(mr.current)) return;
+  if (!full && formed(mr.current)) return;
   mr.current = 1 - mr.current;  // the other slot: the scaling used before, or the older one to replace
-  if (formed(mr.current)) return;
+  if (!full && formed(mr.current)) return;
   auto& g = mr.slots[mr.current];
-  for (int m = 0; m < Rows::count; ++m) {
-    const body::AttachmentNode<NM, S>& node = *src.nodes[static_cast<std::size_t>(m)];
-    g.modes_t.template middleCols<3>(6 * m) = c.scale.asDiagonal() * node.Phi.transpose();
-    g.modes_t.template middleCols<3>(6 * m + 3) = c.scale.asDiagonal() * node.Psi.transpose();
+  Eigen::Matrix<S, NM, 3> M_ua_st;
+  if (full) {
+    const Eigen::Map<const Eigen::Matrix<S, NM, NM>> L(c.modal_L);
+    for (int m = 0; m < Rows::count; ++m) {
+      const body::AttachmentNode<NM, S>& node = *src.nodes[static_cast<std::size_t>(m)];
+      g.modes_t.template middleCols<3>(6 * m) = node.Phi.transpose();
+      g.modes_t.template middleCols<3>(6 * m + 3) = node.Psi.transpose();
+    }
+    for (int k = 0; k < 6 * Rows::count; ++k) detail::forward_substitute<NM>(L, g.modes_t.col(k));
+    M_ua_st = src.M_ua->transpose();
+    for (int k = 0; k < 3; ++k) detail::forward_substitute<NM>(L, M_ua_st.col(k));
+  } else {
+    for (int m = 0; m < Rows::count; ++m) {
+      const body::AttachmentNode<NM, S>& node = *src.nodes[static_cast<std::size_t>(m)];
+      g.modes_t.template middleCols<3>(6 * m) = c.scale.asDiagonal() * node.Phi.transpose();
+      g.modes_t.template middleCols<3>(6 * m + 3) = c.scale.asDiagonal() * node.Psi.transpose();
+    }
+    M_ua_st = c.scale.asDiagonal() * src.M_ua->transpose();
   }
-  const Eigen::Matrix<S, NM, 3> M_ua_st = c.scale.asDiagonal() * src.M_ua->transpose();
   g.gram.noalias() = g.modes_t.transpose().lazyProduct(g.modes_t);
   g.gram_u.noalias() = g.modes_t.transpose().lazyProduct(M_ua_st);
   g.mass_uu.noalias() = M_ua_st.transpose().lazyProduct(M_ua_st);
-  g.formed_scale = c.scale;
+  if (full) g.formed_scale.setConstant(std::numeric_limits<S>::quiet_NaN());
+  else g.formed_scale = c.scale;
   g.formed_scene = src.scene;
 }
 }  // namespace detail
 
 /// Forms the condensed blocks from the gathered joint rows (c.Phi_y, and Phi_a or Ca) and the
-/// body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null.
-/// singular_matrix if M_i is not positive definite.
+/// body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null;
+/// modal_L: the lower factor of a full modal block D = L L^T in place of I + diag(shift), or
+/// null. singular_matrix if M_i is not positive definite.
 template <class S, int NM, class Rows, bool Gram>
 Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::FlexibleBodyData<NM, S>& d,
-                       const S* modal_shift, const GramSource<S, NM, Rows::count>& src) noexcept {
+                       const S* modal_shift, const S* modal_L, const GramSource<S, NM, Rows::count>& src) noexcept {
   constexpr int R = Rows::total, NA = Rows::count;
   auto& mr = c.modal_rows;
+  c.modal_L = NM > 0 ? modal_L : nullptr;
   if constexpr (NM > 0) {
-    if (modal_shift) {
+    if (modal_L) {  // X S -> X L^-T, row by row against L
+      const Eigen::Map<const Eigen::Matrix<S, NM, NM>> L(modal_L);
+      c.scale.setOnes();
+      c.M_ya = d.M_ya;
+      detail::solve_right_transpose<6, NM>(L, c.M_ya);
+      if constexpr (!Gram) detail::solve_right_transpose<R, NM>(L, mr.Phi_a);
+    } else if (modal_shift) {
       c.scale = (S(1) + Eigen::Map<const VectorN<S, NM>>(modal_shift).array()).rsqrt().matrix();
       c.M_ya = d.M_ya * c.scale.asDiagonal();
       if constexpr (!Gram) mr.Phi_a = mr.Phi_a * c.scale.asDiagonal();
@@ -290,7 +321,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
 /// blocks (condense_blocks). singular_matrix if M_i is not positive definite.
 template <int B, class SceneT, class Blocks>
 Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data, Blocks& c,
-                     const ShiftVector<SceneT>* shift) noexcept {
+                     const ShiftVector<SceneT>* shift, const ModalFactors<SceneT>* modal = nullptr) noexcept {
   using S = typename SceneT::Scalar;
   constexpr int NM = SceneT::nm[B];
   static_assert(std::is_same_v<Blocks, BodyCondensation<SceneT, B, CondensationForm::direct>> ||
@@ -317,7 +348,7 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
   src.M_ua = &model.M_ua;
   src.scene = scene.instance_id.value();
   return condense_blocks(c, system::hana::at_c<B>(data.bodies), shift ? shift->data() + SceneT::v_offset(B) + 6 : nullptr,
-                         src);
+                         modal ? modal->factor[B] : nullptr, src);
 }
 
 /// out += Phi_a_s f_a, the modal share of a body's condensed constraint right-hand side.
@@ -339,7 +370,12 @@ void add_modal_rhs(const CondensationBlocks<S, NM, Rows, Gram>& c, Eigen::Matrix
 template <class S, int NM, class Rows, bool Gram>
 void condense_rhs(CondensationBlocks<S, NM, Rows, Gram>& c, const S* r) noexcept {
   const Eigen::Map<const VectorN<S, 6 + NM>> rb(r);
-  c.f_a = c.scale.cwiseProduct(rb.template tail<NM>());
+  if (c.modal_L) {  // S r_a -> L^-1 r_a
+    c.f_a = rb.template tail<NM>();
+    detail::forward_substitute<NM>(Eigen::Map<const Eigen::Matrix<S, NM, NM>>(c.modal_L), c.f_a);
+  } else {
+    c.f_a = c.scale.cwiseProduct(rb.template tail<NM>());
+  }
   c.f = rb.template head<6>();
   if constexpr (NM > 0) c.f.noalias() -= c.M_ya.lazyProduct(c.f_a);
 }
@@ -364,7 +400,12 @@ void modal_recovery(const CondensationBlocks<S, NM, Rows, Gram>& c, S* x) noexce
   } else if constexpr (NM > 0) {
     t.noalias() -= mr.Phi_a.transpose().lazyProduct(c.lambda);
   }
-  xb.template tail<NM>() = c.scale.cwiseProduct(t);
+  if (c.modal_L) {  // the final S -> L^-T
+    detail::backward_substitute<NM>(Eigen::Map<const Eigen::Matrix<S, NM, NM>>(c.modal_L), t);
+    xb.template tail<NM>() = t;
+  } else {
+    xb.template tail<NM>() = c.scale.cwiseProduct(t);
+  }
 }
 
 /// The forward half of a body's substitution in the range-space solve (condensed_structured.hpp):
@@ -403,7 +444,7 @@ void gather_multipliers(Blocks& c, const Eigen::Ref<const VectorX<typename Scene
 #define FLEXCOND_CONDENSATION_KERNELS(NM, S, G, ...)                                                                 \
   FLEXCOND_KERNEL_LINKAGE template Status condense_blocks<S, NM, AttachedRows<__VA_ARGS__>, G>(                      \
       CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const body::FlexibleBodyData<NM, S>&, const S*,     \
-      const GramSource<S, NM, AttachedRows<__VA_ARGS__>::count>&) noexcept;                                         \
+      const S*, const GramSource<S, NM, AttachedRows<__VA_ARGS__>::count>&) noexcept;                               \
   FLEXCOND_KERNEL_LINKAGE template void condense_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                           \
       CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const S*) noexcept;                                 \
   FLEXCOND_KERNEL_LINKAGE template void add_modal_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                          \

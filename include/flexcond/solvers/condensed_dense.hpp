@@ -49,14 +49,14 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
         lu_(n) {}
 
   Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
-                const ShiftVector<SceneT>* shift = nullptr) noexcept {
+                const ShiftVector<SceneT>* shift = nullptr, const ModalFactors<SceneT>* modal = nullptr) noexcept {
     Status status = Status::ok;
     matrix_.setZero();
     static_for<N>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body<b>(scene, data, c, shift)) != Status::ok) return;
+      if ((status = condense_body<b>(scene, data, c, shift, modal)) != Status::ok) return;
       detail::put_condensed_blocks(matrix_, 6 * b, bordered_rows<b>, c);
     });
     if (status != Status::ok) return status;

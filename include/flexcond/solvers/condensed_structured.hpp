@@ -18,7 +18,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
   explicit CondensedStructured(const SceneT&) {}
 
   Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
-                const ShiftVector<SceneT>* shift = nullptr) noexcept {
+                const ShiftVector<SceneT>* shift = nullptr, const ModalFactors<SceneT>* modal = nullptr) noexcept {
     Status status = Status::ok;
     failure_ = {};
     schur_.clear();
@@ -26,7 +26,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body<b>(scene, data, c, shift)) != Status::ok) {
+      if ((status = condense_body<b>(scene, data, c, shift, modal)) != Status::ok) {
         failure_.body = b;
         return;
       }

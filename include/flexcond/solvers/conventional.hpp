@@ -10,12 +10,19 @@
 namespace flexcond::solvers {
 
 namespace detail {
-/// Body blocks of M + diag(shift) at v offset o: M_yy, M_ya and its transpose, I + shift_a.
+/// Body blocks of M + diag(shift) at v offset o: M_yy, M_ya and its transpose, I + shift_a, or
+/// the full modal block L L^T when modal_L (ModalFactors) is given.
 template <int NM, class S>
-void put_body_mass(MatrixX<S>& m, int o, const body::FlexibleBodyData<NM, S>& d, const S* modal_shift) noexcept {
+void put_body_mass(MatrixX<S>& m, int o, const body::FlexibleBodyData<NM, S>& d, const S* modal_shift,
+                   const S* modal_L) noexcept {
   m.template block<6, 6>(o, o) = d.M_yy;
   m.template block<6, NM>(o, o + 6) = d.M_ya;
   m.template block<NM, 6>(o + 6, o) = d.M_ya.transpose();
+  if (modal_L) {
+    const Eigen::Map<const Eigen::Matrix<S, NM, NM>> L(modal_L);
+    m.template block<NM, NM>(o + 6, o + 6).noalias() = L * L.transpose();
+    return;
+  }
   m.template block<NM, NM>(o + 6, o + 6).setIdentity();
   if (modal_shift) m.template block<NM, NM>(o + 6, o + 6).diagonal() += Eigen::Map<const VectorN<S, NM>>(modal_shift);
 }
@@ -30,15 +37,17 @@ void put_side_rows(MatrixX<S>& m, int g, int o, const Eigen::Matrix<S, R, 6>& Jy
 }  // namespace detail
 
 /// The augmented matrix [M + diag(shift), Phi_q^T; Phi_q, 0] of the last evaluation into m
-/// ((nv + nc) x (nv + nc), zeroed first); shift: nv entries of the modal shift, or null.
+/// ((nv + nc) x (nv + nc), zeroed first); shift: nv entries of the modal shift, or null; modal:
+/// full modal blocks of some bodies (ModalFactors), or null.
 template <class SceneT>
 void assemble_augmented(const system::SceneData<SceneT>& data, const ShiftVector<SceneT>* shift,
-                        MatrixX<typename SceneT::Scalar>& m) noexcept {
+                        MatrixX<typename SceneT::Scalar>& m, const ModalFactors<SceneT>* modal = nullptr) noexcept {
   constexpr int nv = SceneT::nv;
   m.setZero();
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, o = SceneT::v_offset(b);
-    detail::put_body_mass(m, o, system::hana::at_c<b>(data.bodies), shift ? shift->data() + o + 6 : nullptr);
+    detail::put_body_mass(m, o, system::hana::at_c<b>(data.bodies), shift ? shift->data() + o + 6 : nullptr,
+                          modal ? modal->factor[b] : nullptr);
     for_each_attached<SceneT, b>([&](auto jc, auto, auto is_i) {
       constexpr int j = decltype(jc)::value;
       const auto& jb = system::hana::at_c<j>(data.joints);
@@ -59,8 +68,8 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
         lu_(n) {}
 
   Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
-                const ShiftVector<SceneT>* shift = nullptr) noexcept {
-    assemble_augmented(data, shift, matrix_);
+                const ShiftVector<SceneT>* shift = nullptr, const ModalFactors<SceneT>* modal = nullptr) noexcept {
+    assemble_augmented(data, shift, matrix_, modal);
     for_each_removed_row(scene, [&](int g, auto, int) { matrix_(nv + g, nv + g) = Scalar(-1); });
     lu_.compute(matrix_);
     return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;

@@ -48,7 +48,7 @@ class ConventionalSparse : public SolverBase<SceneT, ConventionalSparse<SceneT>>
   }
 
   Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
-                const ShiftVector<SceneT>* shift = nullptr) noexcept {
+                const ShiftVector<SceneT>* shift = nullptr, const ModalFactors<SceneT>* modal = nullptr) noexcept {
     matrix_.coeffs().setZero();
     for_each_removed_row(scene, [&](int g, auto, int) { matrix_.coeffRef(nv + g, nv + g) = Scalar(-1); });
     static_for<SceneT::num_bodies>([&](auto bc) {
@@ -57,8 +57,13 @@ class ConventionalSparse : public SolverBase<SceneT, ConventionalSparse<SceneT>>
       put(o, o, d.M_yy);
       put(o, o + 6, d.M_ya);
       put(o + 6, o, d.M_ya.transpose());
-      for (int i = 0; i < NM; ++i)
-        matrix_.coeffRef(o + 6 + i, o + 6 + i) = Scalar(1) + (shift ? (*shift)[o + 6 + i] : Scalar(0));
+      if (modal && modal->factor[b]) {  // a full modal block L L^T (ModalFactors)
+        const Eigen::Map<const Eigen::Matrix<Scalar, NM, NM>> L(modal->factor[b]);
+        put(o + 6, o + 6, (L * L.transpose()).eval());
+      } else {
+        for (int i = 0; i < NM; ++i)
+          matrix_.coeffRef(o + 6 + i, o + 6 + i) = Scalar(1) + (shift ? (*shift)[o + 6 + i] : Scalar(0));
+      }
       for_each_attached<SceneT, b>([&](auto jc, auto, auto is_i) {
         constexpr int j = decltype(jc)::value, g = nv + SceneT::row_offset(j);
         const auto& jb = system::hana::at_c<j>(data.joints);

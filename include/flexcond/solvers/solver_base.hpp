@@ -1,14 +1,17 @@
 #pragma once
 // What the three acceleration solvers share. A solver is a policy class over the scene type
 // that owns exactly the workspace it needs (as Eigen's decompositions do) and offers
-//   factor(scene, data, shift)      the iteration matrix [M + diag(shift), Phi_q^T; Phi_q, 0]
+//   factor(scene, data, shift, modal)  the iteration matrix [M + diag(shift), Phi_q^T; Phi_q, 0]
 //                                   at the state last evaluated into data (shift: an optional
 //                                   modal stiffness/damping shift in v layout, zero on the
-//                                   reference coordinates; generalized-alpha passes K_e),
+//                                   reference coordinates; generalized-alpha passes K_e; modal:
+//                                   optional full modal blocks of some bodies, ModalFactors),
 //   substitute(scene, rhs_v, rhs_c, x, lambda)   [x; lambda] for the right-hand side
 //                                   [rhs_v; rhs_c] with the last factorisation,
 //   solve(scene, data)              both with the evaluated forces and gamma: data.v_dot, data.lambda.
 // All three are noexcept and allocation-free, and report through Status.
+#include <array>
+
 #include <Eigen/Core>
 
 #include "flexcond/core/status.hpp"
@@ -18,6 +21,17 @@ namespace flexcond::solvers {
 
 template <class SceneT>
 using ShiftVector = VectorN<typename SceneT::Scalar, SceneT::nv>;
+
+/// Full modal blocks of the iteration matrix: factor[b], when not null, points to the lower
+/// Cholesky factor L (NM x NM, column-major, body b's mode count) of body b's modal block
+/// D = L L^T, which then replaces I + diag(shift) for that body (generalized-alpha's geometric
+/// stiffness, integrators/generalized_alpha.hpp). The condensed solvers scale the body's modal
+/// columns by L^-T instead of D^-1/2 and keep the pointer: L must stay unchanged until the
+/// solver's next factor().
+template <class SceneT>
+struct ModalFactors {
+  std::array<const typename SceneT::Scalar*, (SceneT::num_bodies > 0 ? SceneT::num_bodies : 1)> factor{};
+};
 
 /// Generalized forces of the last evaluation in v layout: per body [f_y; f_a].
 template <class SceneT>

@@ -58,6 +58,8 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
 
   /// Whether any effect reads the last solve's v_dot and lambda (effects/effect.hpp).
   static constexpr bool reads_last_solve = (effects::reads_last_solve<E>() || ...);
+  /// Whether an effect gives body b a modal stiffness for the iteration matrix (effects/effect.hpp).
+  static constexpr bool stiffened(int b) { return ((effects::stiffened_body_of<E>() == b) || ...); }
 
   /// Whether any joint depends on time (driven joints): then c_dot = Phi_q v + c_t.
   static constexpr bool rheonomic = (joints::is_rheonomic<J>() || ...);
