@@ -69,7 +69,7 @@ void evaluate_solve(benchmark::State& bs) { evaluate_solve_scene<SolverT>(bs, ch
 /// same stretch (t = 0.3 ... 1.3 s of the horizontal release), not the excited motion after the
 /// whip at 4.35 s that needs substeps (tests/integrators/test_generalized_alpha.cpp).
 template <integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
-          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held, class SceneT>
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, class SceneT>
 void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
   system::SceneData<SceneT> data(scene);
   const system::State s0 = moving_state(scene);
@@ -103,7 +103,7 @@ void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
 
 /// The generalized-alpha step of the N-link chain (scalar S).
 template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
-          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held, class S = double>
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, class S = double>
 void genalpha_step(benchmark::State& bs) { genalpha_step_scene<NMX, Masses>(bs, chain<N, NM, S>()); }
 
 }  // namespace flexcond::bench

@@ -7,7 +7,7 @@ using namespace flexcond;
 using bench::chain;
 
 template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
-          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held>
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once>
 static void BM_genalpha_step(benchmark::State& bs) { bench::genalpha_step<N, NM, NMX, Masses>(bs); }
 
 template <int N, int NM>
@@ -71,7 +71,9 @@ FC_NM(4)
 FC_NM(8)
 FC_NM(16)
 FC_NM(32)
-// Against the defaults above (Newton matrix once per step, projection with held masses): the
-// Newton matrix refactored every iteration (the landed behaviour), and the fresh projection.
+// Against the defaults above (Newton matrix once per step, projection with held masses factored
+// once): the Newton matrix refactored every iteration, the projection refactored at every
+// correction, and the fresh projection.
 BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_iteration>);
+BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::held>);
 BENCHMARK(BM_genalpha_step<10, 8, integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::fresh>);

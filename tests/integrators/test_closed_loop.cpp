@@ -135,8 +135,8 @@ double largest_modulus_off_one(const Eigen::MatrixXd& J) {
 /// The loop's equilibrium for a held reference (c.amplitude = 0: the arm level, the link and the
 /// cube hanging, every body sagging under gravity): the fixed point of the frame map, by Newton on
 /// F(x) - x with the Jacobian above. The free twist and turn make J - I singular; the corrections
-/// are the least-squares ones of minimum norm, with pivots below 1e-6 of the largest taken as zero
-/// (the difference noise in those directions is about 1e-9).
+/// are the least-squares ones of minimum norm, singular values below 1e-8 taken as zero (the
+/// free directions' come out near 1e-11, the smallest of the others near 2e-5).
 LoopState equilibrium(const ClosedLoopArm& scene, const scenes::ArmController& c, double& residual) {
   LoopState x{scenes::closed_loop_arm_start(scene), 0.0};
   for (int it = 0; it < 10; ++it) {
@@ -149,6 +149,7 @@ LoopState equilibrium(const ClosedLoopArm& scene, const scenes::ArmController& c
     svd.setThreshold(1e-8 / svd.singularValues()[0]);
     x = moved(x, svd.solve(-r));
   }
+  residual = loop_difference(x, loop_frame(scene, c, x)).norm();  // of the state returned
   return x;
 }
 

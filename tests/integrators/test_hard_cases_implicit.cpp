@@ -35,10 +35,12 @@ struct EnergyRun {
 
 /// Runs generalized-alpha at step h to t_end; energy sampled every `every` steps.
 template <class SceneT>
-EnergyRun run_energy(const SceneT& scene, system::State<SceneT> s, double h, double t_end, double rho, int every = 10) {
+EnergyRun run_energy(const SceneT& scene, system::State<SceneT> s, double h, double t_end, double rho, int every = 10,
+                     stabilization::ProjectionMasses masses = stabilization::ProjectionMasses::held_once) {
   system::SceneData<SceneT> data(scene);
   typename integrators::GeneralizedAlpha<SceneT>::Options opt;
   opt.rho_inf = rho;
+  opt.projection_masses = masses;
   integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
   EnergyRun r;
   long iterations = 0;
@@ -90,6 +92,10 @@ TEST_CASE("hard case 1d: the seed's horizontal release, 1 ms, rho_inf = 1, 10 s:
   const auto link = scenes::make_link<NM>({});
   const auto scene = scenes::make_pendulum_chain<10, NM>(link);
   const EnergyRun r = run_energy(scene, scenes::chain_initial_state(scene), 1e-3, 10.0, 1.0);
+  const EnergyRun held = run_energy(scene, scenes::chain_initial_state(scene), 1e-3, 10.0, 1.0, 10,
+                                    stabilization::ProjectionMasses::held);
+  MESSAGE("the same with the projection refactored at the corrected state (held): energy drift / peak T "
+          << held.drift_first / held.kin_max << " (0-5 s), " << held.drift_second / held.kin_max << " (5-10 s)");
   MESSAGE("GA 1 ms, rho 1, 10 s (horizontal release): energy drift / peak T "
           << r.drift_first / r.kin_max << " (0-5 s), " << r.drift_second / r.kin_max << " (5-10 s); max violation "
           << r.violation << " m; Newton " << r.mean_iterations << " it/step, max " << r.max_iterations
@@ -97,9 +103,15 @@ TEST_CASE("hard case 1d: the seed's horizontal release, 1 ms, rho_inf = 1, 10 s:
           << " rad/s, coupled modes up to " << link.max_frequency << " rad/s)");
   // The whip excites the fast coupled modes (h omega ~ 3.4 at 1 ms), which take up energy that
   // no 1 ms step resolves (RK4 at 0.2 ms loses 5.8 %, hard case 1b; DOPRI5 at ~2e-5 s keeps it,
-  // hard case 1). Required here: the step never fails and energy stays bounded.
+  // hard case 1). Required here: the step never fails and energy stays bounded. Measured (clang-14):
+  // 1.80e-3 in the first half with either projection (equal to 6 digits), 4.6e-2 in the second
+  // with the default and 3.7e-2 refactoring at the corrected state (held); 3.5e-2 when the default
+  // reuses its factorisation only after corrections below 1e-8. After the whip the motion is
+  // chaotic, so any change of rounding moves the second half's figure by tens of percent.
+  // Bound: about twice the largest measured.
   CHECK(r.drift_first / r.kin_max <= 3e-3);
-  CHECK(r.drift_second / r.kin_max <= 5e-2);  // twice the 2.4e-2 measured: bounded, not accurate
+  CHECK(r.drift_second / r.kin_max <= 0.1);
+  CHECK(held.drift_second / held.kin_max <= 0.1);
   CHECK(r.violation <= 1e-9);
 }
 

@@ -224,11 +224,11 @@ void check_all_integrators(const SceneT& scene, const test::StateOf<SceneT>& s0,
   other.v *= 0.5;
   other.t = 0.25;
   assembled(other);
-  Counted b[2];  // projection masses held (default), fresh
+  Counted b[2];  // projection masses held and factored once (default), fresh
   for (int fresh = 0; fresh < 2; ++fresh) {
     typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
     go.baumgarte = {10.0, 10.0};
-    go.projection_masses = fresh == 1 ? stabilization::ProjectionMasses::fresh : stabilization::ProjectionMasses::held;
+    go.projection_masses = fresh == 1 ? stabilization::ProjectionMasses::fresh : stabilization::ProjectionMasses::held_once;
     integrators::GeneralizedAlpha<SceneT, Solver> ga(scene, go);
     b[fresh] = count_ga_with_restarts(scene, ga, start, other, 1e-3);
   }

@@ -28,10 +28,10 @@ void check_against_dense(const SceneT& scene) {
   solvers::ShiftVector<SceneT> shift = solvers::ShiftVector<SceneT>::Zero();
   for (int b = 0; b < SceneT::num_bodies; ++b)
     for (int i = 0; i < SceneT::nm[0]; ++i) shift[SceneT::v_offset(b) + 6 + i] = 0.1 * (i + 1);
-  // A full block on body 0: L lower with a positive diagonal and coupling entries.
+  // A full block on body 0: L lower with a positive diagonal and coupling entries, garbage above.
   Eigen::Matrix<double, NM, NM> L = Eigen::Matrix<double, NM, NM>::Zero();
   for (int i = 0; i < NM; ++i)
-    for (int k = 0; k <= i; ++k) L(i, k) = i == k ? 1.0 + 0.3 * i : 0.2 * (i - k) - 0.1 * k;
+    for (int k = 0; k < NM; ++k) L(i, k) = k > i ? 1e3 : i == k ? 1.0 + 0.3 * i : 0.2 * (i - k) - 0.1 * k;  // above: not read
   solvers::ModalFactors<SceneT> modal;
   modal.factor[0] = L.data();
   for (int t = 0; t < 3; ++t) {

@@ -150,7 +150,10 @@ void check_full_modal_blocks(const SceneT& scene) {
     for (int i = 0; i < nm * nm; ++i) B.data()[i] = n01(gen);
     Eigen::MatrixXd D = 5.0 * B * B.transpose() / nm;
     D.diagonal().array() += 1.0 + shift.segment(SceneT::v_offset(b) + 6, nm).array();
-    factors[static_cast<std::size_t>(b)] = D.llt().matrixL();
+    Eigen::MatrixXd& L = factors[static_cast<std::size_t>(b)];
+    L = D.llt().matrixL();
+    // Only the lower triangle is L: the solvers must not read what lies above it.
+    L.triangularView<Eigen::StrictlyUpper>() = Eigen::MatrixXd::Constant(nm, nm, 1e3);
     modal.factor[static_cast<std::size_t>(b)] = factors[static_cast<std::size_t>(b)].data();
   }
   double worst = 0.0, effect = 0.0;

@@ -319,27 +319,41 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
   double t0 = 0.0;
   test::total_energy(scene, data, s0, &t0);
   CHECK(t0 > 0.5);
-  // Both projections after the step: masses fresh at every projected state (the library's only
-  // projection before the redesign) and held from the last Newton evaluation (the default).
-  SignedEnergy loss[2][2];  // [held, fresh][rho 1, rho 0.8]
-  for (const bool fresh : {true, false}) {
-    const char* projection = fresh ? "projection masses fresh (full evaluations at the projected states)"
-                                   : "projection masses held from the last Newton evaluation (default)";
-    INFO(std::string(projection));
-    const stabilization::ProjectionMasses masses = fresh ? stabilization::ProjectionMasses::fresh : stabilization::ProjectionMasses::held;
-    const SignedEnergy one = ga_energy(scene, s0, 1.0, 1e-3, 3.0, masses);
-    const SignedEnergy damped = ga_energy(scene, s0, 0.8, 1e-3, 3.0, masses);
-    loss[fresh][0] = one;
-    loss[fresh][1] = damped;
-    MESSAGE(std::string(projection));
+  // The projection's metrics: masses fresh at every projected state (full evaluations), held from
+  // the last Newton evaluation (refactored at each correction, or factored once: the default), and
+  // the Newton iteration matrix itself (no factorisation).
+  using stabilization::ProjectionMasses;
+  constexpr int n_metrics = 4, iteration_matrix = 3;
+  const ProjectionMasses metrics[n_metrics] = {ProjectionMasses::fresh, ProjectionMasses::held, ProjectionMasses::held_once,
+                                               ProjectionMasses::iteration_matrix};
+  const char* names[n_metrics] = {"projection masses fresh (full evaluations at the projected states)",
+                                  "projection masses held from the last Newton evaluation, refactored per correction",
+                                  "projection masses held, factored once (default)",
+                                  "projection in the metric of the Newton iteration matrix"};
+  SignedEnergy loss[n_metrics][2];  // [metric][rho 1, rho 0.8]
+  for (int m = 0; m < n_metrics; ++m) {
+    INFO(std::string(names[m]));
+    const SignedEnergy one = ga_energy(scene, s0, 1.0, 1e-3, 3.0, metrics[m]);
+    const SignedEnergy damped = ga_energy(scene, s0, 0.8, 1e-3, 3.0, metrics[m]);
+    loss[m][0] = one;
+    loss[m][1] = damped;
+    MESSAGE(std::string(names[m]));
     report("vibrating, rho_inf = 1  ", one);
     report("vibrating, rho_inf = 0.8", damped);
     MESSAGE("initial kinetic energy (vibration) " << t0 << " J; lost at 3 s: rho_inf = 1 " << -one.end_error
                                                   << " J, rho_inf = 0.8 " << -damped.end_error << " J (ratio "
                                                   << damped.end_error / one.end_error << ")");
-    // No gain, as in the previous case (measured: E < E0 at every sample for both).
+    // No gain, as in the previous case (measured: E < E0 at every sample for every metric).
     CHECK(one.max_gain <= 1e-5 * one.kin_max);
     CHECK(damped.max_gain <= 1e-5 * damped.kin_max);
+    if (m == iteration_matrix) {
+      // The metric W = M + K_e is not the kinetic energy's: the velocity correction is not
+      // M-orthogonal to the constraints' tangent space and changes the motion along it to first
+      // order. Measured: 0.106 J lost at rho_inf = 1, 0.104 J at 0.8 -- the projection damps the
+      // vibration as much as rho_inf = 0.8 does, which is why it is not the default.
+      CHECK(-one.end_error > 1.5 * -loss[0][0].end_error);
+      continue;
+    }
     // Measured losses at 3 s with fresh masses: 0.050 J (rho_inf = 1: the velocity projection's;
     // without projection the same run loses nothing) and 0.094 J (0.8), unchanged by the redesign
     // (0.0495 J and 0.0941 J before it). (An earlier variant that also froze Phi_q at the predictor
@@ -350,14 +364,17 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
     CHECK(-damped.end_error >= 1.5 * -one.end_error);
   }
   // Held masses weight the projection with M from within the Newton tolerance of the end state:
-  // the energy the projection removes must be the fresh projection's to first order. Measured
-  // relative difference of the loss at 3 s: see the MESSAGE; required below 2 %.
-  for (int r = 0; r < 2; ++r) {
-    const double held = -loss[0][r].end_error, fresh = -loss[1][r].end_error;
-    MESSAGE("loss at 3 s, held vs fresh masses (rho_inf " << (r ? 0.8 : 1.0) << "): " << held << " J vs " << fresh
-                                                          << " J, relative difference " << std::abs(held - fresh) / fresh);
-    CHECK(std::abs(held - fresh) <= 0.02 * fresh);
-  }
+  // the energy the projection removes must be the fresh projection's to first order, factored once
+  // or per correction. Measured relative difference of the loss at 3 s: 1.0 % refactored, 1.9 %
+  // factored once (rho_inf = 1; 7e-5 and 2e-3 at 0.8); required below 3 % (the Newton matrix as
+  // the metric is 114 % off).
+  for (int m = 1; m < iteration_matrix; ++m)
+    for (int r = 0; r < 2; ++r) {
+      const double other = -loss[m][r].end_error, fresh = -loss[0][r].end_error;
+      MESSAGE("loss at 3 s, " << std::string(names[m]) << " vs fresh masses (rho_inf " << (r ? 0.8 : 1.0) << "): " << other
+                              << " J vs " << fresh << " J, relative difference " << std::abs(other - fresh) / fresh);
+      CHECK(std::abs(other - fresh) <= 0.03 * fresh);
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

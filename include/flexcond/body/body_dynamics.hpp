@@ -27,13 +27,19 @@ Matrix3<typename Derived::Scalar> rotation_from_quaternion(const Eigen::MatrixBa
   return Eigen::Quaternion<S>(p[0], p[1], p[2], p[3]).toRotationMatrix();
 }
 
-/// The a-weighted sums R_j = sum_i a_i J2_ij (3 x 3 each), one fixed-size product J2[j] a per mode.
+/// The a-weighted sums R_j = sum_i a_i J2_ij (3 x 3 each). The J2 array is one contiguous
+/// (9 NM) x NM matrix Y with Y(9 i + r, j) = J2[j](r, i), so all R_j together are the column
+/// updates sum_i a_i Y_i of 9 x NM blocks, which vectorise down their columns (a product per mode,
+/// J2[j] a, forms each entry as a strided dot product).
 template <int NM, class S, class DA>
 std::array<Matrix3<S>, NM> quadratic_sums(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a) noexcept {
   std::array<Matrix3<S>, NM> R;
-  for (int j = 0; j < NM; ++j) {
-    const Eigen::Matrix<S, 9, 1> r = model.J2[j].lazyProduct(a);
-    R[j] = Eigen::Map<const Matrix3<S>>(r.data());
+  if constexpr (NM > 0) {
+    static_assert(sizeof(model.J2) == sizeof(S) * 9 * NM * NM, "flexcond: J2 must be stored contiguously");
+    const Eigen::Map<const Eigen::Matrix<S, 9 * NM, NM>> Y(model.J2[0].data());
+    Eigen::Matrix<S, 9, NM> sums = a[0] * Y.template topRows<9>();
+    for (int i = 1; i < NM; ++i) sums.noalias() += a[i] * Y.template middleRows<9>(9 * i);
+    for (int j = 0; j < NM; ++j) R[static_cast<std::size_t>(j)] = Eigen::Map<const Matrix3<S>>(sums.col(j).data());
   }
   return R;
 }

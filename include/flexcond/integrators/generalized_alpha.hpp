@@ -24,21 +24,25 @@
 // stiffness_in_matrix), factored here as L L^T and condensed with L^-T in place of the diagonal
 // scaling (solvers::ModalFactors). K_G is symmetric but not definite (compression softens):
 // where the block is not positive definite, which takes a compressive stiffness beyond
-// 1/beta' + omega^2 (4e6 1/s^2 at 1 ms), that factorisation keeps the diagonal block. By default W is condensed and factored once per step, at the
+// beta' + omega^2 (beta' = 4e6 1/s^2 at 1 ms, damping aside), that factorisation keeps the
+// diagonal block. By default W is condensed and factored once per step, at the
 // predictor, and every iteration only re-substitutes (a frozen iteration matrix: within a step
 // q moves by O(h^2 beta |dx|), so W changes far less than the rigid-body terms it omits anyway);
 // Options::newton_matrix = per_iteration refactors it every iteration (full Newton as far as W
 // goes). Newton stops when the correction, or its estimated remainder theta/(1 - theta) |dx|
 // with the measured rate theta, meets the tolerance.
-// Projection after the step: mass-weighted, as RK4's (stabilization::project), with the exact
-// Phi_q of each iterate from kinematic evaluations. By default the masses are held from the last
-// Newton evaluation (Options::projection_masses = held): that evaluation is at a state within
-// the Newton tolerance of q_{n+1} (h^2 beta' |dx| away), so the metric is M(q_{n+1}) to that order
-// and the two full evaluations of a fresh projection are saved. Measured against the fresh one
-// (tests/system/test_redesign_guards.cpp): a vibrating chain loses 1 % more energy at rho_inf = 1
-// (0.0500 J against 0.0495 J in 3 s) and the same to 7e-5 at 0.8, for two fewer evaluations. An
-// earlier cheaper variant that also froze Phi_q at the predictor lost twice the energy and
-// stalled in the whip of the horizontal release, which is why Phi_q is always re-evaluated.
+// Projection after the step: mass-weighted, as RK4's (stabilization::project), with c(q) and
+// Phi_q v of each iterate from kinematic evaluations. By default the masses are held from the last
+// Newton evaluation and the projection matrix is factored once, with Phi_q at q_{n+1}
+// (Options::projection_masses = held_once): that evaluation is at a state within the Newton
+// tolerance of q_{n+1} (h^2 beta' |dx| away), so the metric is M(q_{n+1}) to that order and the
+// two full evaluations of a fresh projection are saved; a correction moves q by the drift of one
+// step, so Phi_q of its start serves the next one and the velocities. Measured against the fresh
+// projection (tests/system/test_redesign_guards.cpp): a vibrating chain loses 1 % more energy at
+// rho_inf = 1 (0.0500 J against 0.0495 J in 3 s) and the same to 7e-5 at 0.8. The metric must be
+// the masses: the Newton matrix's own (no factorisation at all) damps the vibration as much as
+// rho_inf = 0.8 (0.106 J), and an earlier variant that also froze Phi_q at the predictor lost
+// twice the energy and stalled in the whip of the horizontal release.
 #include <algorithm>
 #include <cmath>
 
@@ -114,11 +118,14 @@ class GeneralizedAlpha {
     /// 2000 frames and ends 0.12 m off).
     bool follow_input_jumps = true;
     bool project = true;  ///< position and velocity projection after the step
-    /// held (default): the projection weights its corrections with the masses of the last Newton
-    /// evaluation and evaluates only the kinematics (two kinematic evaluations and two
-    /// factorisations when the drift needs one correction); fresh: full evaluations at every
-    /// projected state, as RK4 (two more evaluations per step).
-    stabilization::ProjectionMasses projection_masses = stabilization::ProjectionMasses::held;
+    /// held_once (default): the projection weights its corrections with the masses of the last
+    /// Newton evaluation, evaluates only the kinematics and factors once, with Phi_q at the step's
+    /// end state (two kinematic evaluations and one factorisation when the drift needs one
+    /// correction); held: the same, refactored at every correction (two factorisations); fresh:
+    /// full evaluations at every projected state, as RK4 (two more evaluations per step);
+    /// iteration_matrix: no factorisation, the Newton matrix as the metric, which damps vibration
+    /// like rho_inf = 0.8 (stabilization/projection.hpp, tests/system/test_redesign_guards.cpp).
+    stabilization::ProjectionMasses projection_masses = stabilization::ProjectionMasses::held_once;
     stabilization::BasicProjectionOptions<Scalar> projection{};
     stabilization::BasicBaumgarte<Scalar> baumgarte{};
     BasicAssemblyCheck<Scalar> assembly{};  ///< a state met first must satisfy its constraints
@@ -334,7 +341,12 @@ class GeneralizedAlpha {
           });
           D *= dq_dx;
           D.diagonal().array() += Scalar(1) + k_e_.template segment<NM>(SceneT::v_offset(b) + 6).array();
-          modal_.factor[b] = solvers::detail::cholesky_in_place<NM>(D) ? D.data() : nullptr;
+          if (solvers::detail::cholesky_in_place<NM>(D)) {
+            D.template triangularView<Eigen::StrictlyUpper>().setZero();  // L alone (the conventional solvers read it whole)
+            modal_.factor[b] = D.data();
+          } else {
+            modal_.factor[b] = nullptr;
+          }
         }
       });
       return &modal_;

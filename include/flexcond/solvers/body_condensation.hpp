@@ -12,6 +12,7 @@
 // arithmetic after that depends on the body's scalar, modes, attachment pattern and form only
 // (CondensationBlocks), never on its index in the scene.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -194,15 +195,21 @@ namespace detail {
 /// Gram form: N = [Phi_k; Psi_k] S of every attached joint's node, G = N N^T, N (M_ua S)^T and
 /// M_ua S^2 M_ua^T, formed again only when S or the scene changed (O(NM) per node pair). A full
 /// modal block (c.modal_L: S -> L^-T) changes with every factorisation: its blocks are formed
-/// each time, in the slot the last scaling did not use, and match no later scaling.
+/// each time, in the slot of the last full block or else the one the last scaling did not use,
+/// and match no later scaling.
 template <class S, int NM, class Rows>
 void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource<S, NM, Rows::count>& src) noexcept {
   auto& mr = c.modal_rows;
   const bool full = c.modal_L != nullptr;
   const auto formed = [&](int k) { return mr.slots[k].formed_scene == src.scene && mr.slots[k].formed_scale == c.scale; };
-  if (!full && formed(mr.current)) return;
-  mr.current = 1 - mr.current;  // the other slot: the scaling used before, or the older one to replace
-  if (!full && formed(mr.current)) return;
+  if (full) {
+    // Into the slot of the last full block (or an unused one), keeping the other slot's scaling.
+    if (!std::isnan(mr.slots[mr.current].formed_scale[0])) mr.current = 1 - mr.current;
+  } else {
+    if (formed(mr.current)) return;
+    mr.current = 1 - mr.current;  // the other slot: the scaling used before, or the older one to replace
+    if (formed(mr.current)) return;
+  }
   auto& g = mr.slots[mr.current];
   Eigen::Matrix<S, NM, 3> M_ua_st;
   if (full) {

@@ -23,7 +23,7 @@ template <class SceneT>
 using ShiftVector = VectorN<typename SceneT::Scalar, SceneT::nv>;
 
 /// Full modal blocks of the iteration matrix: factor[b], when not null, points to the lower
-/// Cholesky factor L (NM x NM, column-major, body b's mode count) of body b's modal block
+/// Cholesky factor L (NM x NM, column-major, body b's mode count; only the lower triangle is read) of body b's modal block
 /// D = L L^T, which then replaces I + diag(shift) for that body (generalized-alpha's geometric
 /// stiffness, integrators/generalized_alpha.hpp). The condensed solvers scale the body's modal
 /// columns by L^-T instead of D^-1/2 and keep the pointer: L must stay unchanged until the

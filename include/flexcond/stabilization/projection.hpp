@@ -10,7 +10,21 @@
 // evaluated. Phi_q is exact either way, so Gauss-Newton converges as fast; the metric differs by
 // O(|q - q_eval|), which changes the projected state and the kinetic energy the velocity
 // projection removes only to that order (measured: tests/system/test_redesign_guards.cpp).
+// ProjectionMasses::held_once corrects the positions as held does, and then projects the
+// velocities with the factorisation of the last position correction instead of one at the
+// corrected state, when that correction was small (BasicProjectionOptions::reuse_step): its Phi_q
+// is that of a state a drift correction away (1e-9 m in a step), which changes the velocity
+// correction's direction by far less than the velocity tolerance can see. One factorisation in a
+// step that needs one position correction, against held's two.
+// ProjectionMasses::iteration_matrix factors nothing: every correction substitutes with the
+// solver's last factorisation, an implicit integrator's iteration matrix [W, Phi_f^T; Phi_f, 0]
+// (W = M + K_e is symmetric positive definite, so it is a valid metric), Phi_f the Jacobian of
+// the state it was factored at. c(q) and Phi_q v are evaluated exactly at every iterate, so the
+// projection converges to the manifold; with Phi_f != Phi_q the iteration is a simplified
+// Gauss-Newton, contracting by about |Phi_q - Phi_f| per correction, which is small when the
+// factorisation's state is within a step's Newton correction of q (generalized-alpha's).
 #include <algorithm>
+#include <limits>
 
 #include "flexcond/core/status.hpp"
 #include "flexcond/system/evaluate.hpp"
@@ -30,10 +44,14 @@ struct BasicProjectionOptions {
   S tolerance = tolerance_for<S>(1e-12, 32.0);       ///< max |c| (m or rad-equivalent) to stop position iterations
   S max_violation = tolerance_for<S>(1e-8, 1000.0);  ///< above this after max_iterations the projection fails
   int max_iterations = 4;
+  /// held_once: the largest entry of the last position correction (m, rad, modal amplitude) with
+  /// which the velocity projection reuses that correction's factorisation; larger ones (the whip of
+  /// a chain, 1e-5 and up) refactor at the corrected state, as held does.
+  S reuse_step = tolerance_for<S>(1e-6, 1000.0);
 };
 using ProjectionOptions = BasicProjectionOptions<double>;
 
-enum class ProjectionMasses { fresh, held };
+enum class ProjectionMasses { fresh, held, held_once, iteration_matrix };
 
 /// Scratch of a projection: zero forces, the increment, the multipliers (all in v / c layout).
 template <class SceneT>
@@ -47,7 +65,8 @@ struct ProjectionWorkspace {
 };
 
 /// Projects q (positions, Gauss-Newton) then v (velocity, one linear step) in place, each with a
-/// mass-weighted factorisation at the current iterate. Writes the remaining position violation
+/// mass-weighted factorisation at the current iterate (iteration_matrix: the solver's last
+/// factorisation, which the caller must not have replaced). Writes the remaining position violation
 /// max|c| into `violation`. Afterwards data holds the kinematics of the projected (q, v), and its
 /// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation).
 template <class SceneT, class Solver>
@@ -60,6 +79,8 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
     violation = 0;
     return Status::ok;
   } else {
+    using S = typename SceneT::Scalar;
+    S last_step = std::numeric_limits<S>::infinity();  // largest entry of the last position correction
     for (int it = 0; it <= opt.max_iterations; ++it) {
       if (masses == ProjectionMasses::fresh) {
         ++ws.evaluations;
@@ -74,14 +95,21 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
         if (violation > opt.max_violation) return Status::not_converged;
         break;
       }
-      ++ws.factorizations;
-      if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+      if (masses != ProjectionMasses::iteration_matrix) {
+        ++ws.factorizations;
+        if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+      }
       ws.rhs_c = -data.value;
       if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
+      last_step = ws.delta.cwiseAbs().maxCoeff();
       system::retract<SceneT>(q, ws.delta);
     }
-    ++ws.factorizations;
-    if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+    const bool reuse = masses == ProjectionMasses::iteration_matrix ||
+                       (masses == ProjectionMasses::held_once && last_step <= opt.reuse_step);
+    if (!reuse) {
+      ++ws.factorizations;
+      if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+    }
     system::constraint_rate(data, v, ws.rhs_c);
     ws.rhs_c = -ws.rhs_c;
     if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
