@@ -1,0 +1,50 @@
+// Side-by-side step cost of two trees of the library: the ten-link 8-mode pendulum (horizontal
+// release, 2 s, 1 ms), generalized-alpha with the default options of the tree it is compiled
+// against; per-step wall times, the median over every step of 5 runs, the tip error against the
+// stored RK4 0.2 ms reference, and evaluations, kinematic evaluations and factorisations a step.
+// Compiled once per tree with the same flags, the kernels inline (no kernel library), and run
+// alternately on one core:
+//   git worktree add /tmp/old <commit>
+//   for t in /tmp/old .; do clang++-14 -std=c++20 -O3 -DNDEBUG -I$t/include -Itests -isystem /usr/include/eigen3 \
+//     bench/step_ab.cpp build/test/libflexcond_setup.a -o results/step_ab_$(basename $t); done
+//   for r in 1 2 3; do taskset -c 1 results/step_ab_old; taskset -c 1 results/step_ab_.; done
+// The set-up library comes from the current tree, so both trees must share the body model's layout;
+// -march=native needs the set-up library built with it too (Eigen's alignment differs).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/scenes/link_spec.hpp"
+#include "support/pendulum_tip_reference.hpp"
+#include "support/pendulum_tip.hpp"
+using namespace flexcond;
+int main() {
+  constexpr int NM = 8;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  namespace ref = test::pendulum_tip_reference;
+  std::vector<double> us;
+  double err = 0; long fa = 0, kin = 0, ev = 0;
+  for (int run = 0; run < 5; ++run) {
+    system::SceneData<SceneT> data(scene);
+    auto s = scenes::chain_initial_state(scene);
+    GA ga(scene);
+    for (int k = 1; k < ref::samples; ++k) {
+      for (int i = 0; i < 100; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto r = ga.step(scene, data, s, 1e-3);
+        us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+        if (r.status != Status::ok) { std::printf("failed\n"); return 1; }
+        fa += r.factorizations; kin += r.kinematic_evaluations; ev += r.evaluations;
+      }
+      const Vector3d p = test::node_position<SceneT::num_bodies - 1>(scene, s, 1);
+      err = std::max(err, (p - Vector3d(ref::tip[k][0], ref::tip[k][1], ref::tip[k][2])).norm());
+    }
+  }
+  std::sort(us.begin(), us.end());
+  std::printf("median %.2f us  p99 %.1f  err %.3e m  ev %.2f kin %.2f fact %.2f\n", us[us.size() / 2], us[us.size() * 99 / 100], err,
+              ev / 1e4, kin / 1e4, fa / 1e4);
+}
