@@ -3,11 +3,13 @@
 // against; per-step wall times, the median over every step of 5 runs, the tip error against the
 // stored RK4 0.2 ms reference, and evaluations, kinematic evaluations and factorisations a step.
 // Compiled once per tree with the same flags, the kernels inline (no kernel library), and run
-// alternately on one core:
-//   git worktree add /tmp/old <commit>
-//   for t in /tmp/old .; do clang++-14 -std=c++20 -O3 -DNDEBUG -I$t/include -Itests -isystem /usr/include/eigen3 \
-//     bench/step_ab.cpp build/test/libflexcond_setup.a -o results/step_ab_$(basename $t); done
-//   for r in 1 2 3; do taskset -c 1 results/step_ab_old; taskset -c 1 results/step_ab_.; done
+// alternately on one core, from the repository root after scripts/test.sh (build/test's set-up
+// library):
+//   git worktree add /tmp/old <commit> && mkdir -p results
+//   for t in old new; do inc=include; [ $t = old ] && inc=/tmp/old/include
+//     clang++-14 -std=c++20 -O3 -DNDEBUG -I$inc -Itests -isystem /usr/include/eigen3 bench/step_ab.cpp \
+//       build/test/libflexcond_setup.a -o results/step_ab_$t; done
+//   for r in 1 2 3; do taskset -c 1 results/step_ab_old; taskset -c 1 results/step_ab_new; done
 // The set-up library comes from the current tree, so both trees must share the body model's layout;
 // -march=native needs the set-up library built with it too (Eigen's alignment differs).
 #include <algorithm>

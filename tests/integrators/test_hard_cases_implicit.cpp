@@ -104,7 +104,7 @@ TEST_CASE("hard case 1d: the seed's horizontal release, 1 ms, rho_inf = 1, 10 s:
   // The whip excites the fast coupled modes (h omega ~ 3.4 at 1 ms), which take up energy that
   // no 1 ms step resolves (RK4 at 0.2 ms loses 5.8 %, hard case 1b; DOPRI5 at ~2e-5 s keeps it,
   // hard case 1). Required here: the step never fails and energy stays bounded. Measured (clang-14):
-  // 1.80e-3 in the first half with either projection (equal to 6 digits), 4.6e-2 in the second
+  // 1.80e-3 in the first half with either projection (equal to 6 digits), 4.1e-2 in the second
   // with the default and 3.7e-2 refactoring at the corrected state (held); 3.5e-2 when the default
   // reuses its factorisation only after corrections below 1e-8. After the whip the motion is
   // chaotic, so any change of rounding moves the second half's figure by tens of percent.

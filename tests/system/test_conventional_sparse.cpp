@@ -32,8 +32,10 @@ void check_against_dense(const SceneT& scene) {
   Eigen::Matrix<double, NM, NM> L = Eigen::Matrix<double, NM, NM>::Zero();
   for (int i = 0; i < NM; ++i)
     for (int k = 0; k < NM; ++k) L(i, k) = k > i ? 1e3 : i == k ? 1.0 + 0.3 * i : 0.2 * (i - k) - 0.1 * k;  // above: not read
-  solvers::ModalFactors<SceneT> modal;
+  solvers::ModalFactors<SceneT> modal, clean;
   modal.factor[0] = L.data();
+  const Eigen::Matrix<double, NM, NM> L_clean = L.triangularView<Eigen::Lower>();
+  clean.factor[0] = L_clean.data();
   for (int t = 0; t < 3; ++t) {
     const system::State s = test::random_state(scene, 200 + t);
     REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
@@ -51,6 +53,12 @@ void check_against_dense(const SceneT& scene) {
       INFO("trial " << t << (sh ? ", shifted" : "") << (m ? ", full modal block" : ""));
       CHECK((x1 - x0).norm() <= 1e-10 * x0.norm());
       CHECK((l1 - l0).norm() <= 1e-10 * l0.norm());
+      if (m) {  // what lies above L's diagonal is not read: the same solve with it zeroed
+        Eigen::VectorXd x2(SceneT::nv), l2(SceneT::nc);
+        REQUIRE(dense.factor(scene, data, sh, &clean) == Status::ok);
+        REQUIRE(dense.substitute(scene, f, data.gamma, x2, l2) == Status::ok);
+        CHECK((x2 - x0).norm() <= 1e-14 * x0.norm());
+      }
     }
   }
   MESSAGE("sparse augmented matrix: " << sparse.nonzeros() << " stored entries of " << SceneT::nv + SceneT::nc << "^2");

@@ -276,6 +276,73 @@ void report(const char* name, const SignedEnergy& r) {
 
 }  // namespace
 
+TEST_CASE("projection: held_once reuses the position correction's factorisation only after a small correction") {
+  // A moving ten-link chain pushed off its joints by a step's drift (1e-9) and by a whip's (1e-4):
+  // the factorisations each metric takes, and the state it leaves on the constraints.
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using stabilization::ProjectionMasses;
+  auto s0 = scenes::chain_initial_state(scene, 1.0, -M_PI / 6);
+  for (int b = 0; b < SceneT::num_bodies; ++b) s0.v[SceneT::v_offset(b) + 5] = 0.5 * (b + 1);
+  make_consistent(scene, s0, 2);
+  struct Case {
+    ProjectionMasses masses;
+    double push;
+    int factorizations;  ///< expected
+  };
+  // held: one per position correction and one for the velocities; held_once: the velocities reuse
+  // the last correction's after a small one (1e-9 push), not after a large one (1e-4: its first
+  // correction is about as large); iteration_matrix: none.
+  for (const Case c : {Case{ProjectionMasses::held, 1e-9, 2}, Case{ProjectionMasses::held_once, 1e-9, 1},
+                       Case{ProjectionMasses::iteration_matrix, 1e-9, 0}}) {
+    CAPTURE(static_cast<int>(c.masses));
+    test::StateOf<SceneT> s = s0;
+    Eigen::VectorXd push(SceneT::nv);
+    for (int i = 0; i < SceneT::nv; ++i) push[i] = c.push * std::sin(1.0 + 7.0 * i);
+    system::retract<SceneT>(s.q, push);
+    s.v += 1e3 * push;  // off the velocity constraints too
+    system::SceneData<SceneT> data(scene);
+    solvers::CondensedStructured<SceneT> solver(scene);
+    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    REQUIRE(solver.factor(scene, data) == Status::ok);  // the "iteration matrix" iteration_matrix reuses
+    stabilization::ProjectionWorkspace<SceneT> ws;
+    double violation = 0.0;
+    REQUIRE(stabilization::project(scene, data, solver, ws, s.q, s.v, violation, {}, c.masses) == Status::ok);
+    Eigen::VectorXd rate(SceneT::nc);
+    system::constraint_rate(data, s.v, rate);  // data: the kinematics at the projected q
+    MESSAGE("push " << c.push << ": " << ws.factorizations << " factorisations, " << ws.kinematic_evaluations
+                    << " kinematic evaluations, violation " << violation << " m, velocity residual "
+                    << rate.cwiseAbs().maxCoeff() << " m/s");
+    CHECK(ws.factorizations == c.factorizations);
+    CHECK(violation <= 1e-12);
+    CHECK(rate.cwiseAbs().maxCoeff() <= 1e-12);
+  }
+  // A large push: several position corrections; after the last (small) one held_once reuses its
+  // factorisation for the velocities and, the residual that leaves being above velocity_tolerance
+  // (1e-10; measured 3.9e-9 m/s), refactors at the projected state and corrects again: as many
+  // factorisations as held in all (4), the same residual (4e-15 m/s).
+  for (const ProjectionMasses m : {ProjectionMasses::held, ProjectionMasses::held_once}) {
+    test::StateOf<SceneT> s = s0;
+    Eigen::VectorXd push(SceneT::nv);
+    for (int i = 0; i < SceneT::nv; ++i) push[i] = 1e-4 * std::sin(1.0 + 7.0 * i);
+    system::retract<SceneT>(s.q, push);
+    system::SceneData<SceneT> data(scene);
+    solvers::CondensedStructured<SceneT> solver(scene);
+    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    stabilization::ProjectionWorkspace<SceneT> ws;
+    double violation = 0.0;
+    REQUIRE(stabilization::project(scene, data, solver, ws, s.q, s.v, violation, {}, m) == Status::ok);
+    Eigen::VectorXd rate(SceneT::nc);
+    system::constraint_rate(data, s.v, rate);
+    MESSAGE("push 1e-4, " << std::string(m == ProjectionMasses::held ? "held" : "held_once") << ": " << ws.factorizations
+                          << " factorisations, " << ws.kinematic_evaluations << " kinematic evaluations, velocity residual "
+                          << rate.cwiseAbs().maxCoeff() << " m/s");
+    CHECK(ws.factorizations == ws.kinematic_evaluations);  // held: each correction and the velocities
+    CHECK(rate.cwiseAbs().maxCoeff() <= 1e-12);
+  }
+}
+
 TEST_CASE("energy, signed: generalized-alpha at 1 ms, rho_inf = 1 gains nothing but O(h^2); 0.8 loses more") {
   // Ten-link chain, 4 modes per link, conservative (no damping), released at rest 30 deg below
   // the horizontal (hard case 1c's release), 3 s at h = 1 ms, default options (projection on).
@@ -365,15 +432,15 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
   }
   // Held masses weight the projection with M from within the Newton tolerance of the end state:
   // the energy the projection removes must be the fresh projection's to first order, factored once
-  // or per correction. Measured relative difference of the loss at 3 s: 1.0 % refactored, 1.9 %
-  // factored once (rho_inf = 1; 7e-5 and 2e-3 at 0.8); required below 3 % (the Newton matrix as
-  // the metric is 114 % off).
+  // or per correction. Measured relative difference of the loss at 3 s: 1.0 % refactored (held),
+  // 1.0 % factored once (held_once: 0.0500149 against 0.0500139 J; 7e-5 at 0.8); required below 2 %
+  // and 3 % (the Newton matrix as the metric is 114 % off).
   for (int m = 1; m < iteration_matrix; ++m)
     for (int r = 0; r < 2; ++r) {
       const double other = -loss[m][r].end_error, fresh = -loss[0][r].end_error;
       MESSAGE("loss at 3 s, " << std::string(names[m]) << " vs fresh masses (rho_inf " << (r ? 0.8 : 1.0) << "): " << other
                               << " J vs " << fresh << " J, relative difference " << std::abs(other - fresh) / fresh);
-      CHECK(std::abs(other - fresh) <= 0.03 * fresh);
+      CHECK(std::abs(other - fresh) <= (metrics[m] == ProjectionMasses::held ? 0.02 : 0.03) * fresh);
     }
 }
 

@@ -36,8 +36,8 @@
 // Newton evaluation and the projection matrix is factored once, with Phi_q at q_{n+1}
 // (Options::projection_masses = held_once): that evaluation is at a state within the Newton
 // tolerance of q_{n+1} (h^2 beta' |dx| away), so the metric is M(q_{n+1}) to that order and the
-// two full evaluations of a fresh projection are saved; a correction moves q by the drift of one
-// step, so Phi_q of its start serves the next one and the velocities. Measured against the fresh
+// two full evaluations of a fresh projection are saved; a position correction moves q by the
+// drift of one step, so the velocities are projected with that correction's factorisation. Measured against the fresh
 // projection (tests/system/test_redesign_guards.cpp): a vibrating chain loses 1 % more energy at
 // rho_inf = 1 (0.0500 J against 0.0495 J in 3 s) and the same to 7e-5 at 0.8. The metric must be
 // the masses: the Newton matrix's own (no factorisation at all) damps the vibration as much as
@@ -342,7 +342,7 @@ class GeneralizedAlpha {
           D *= dq_dx;
           D.diagonal().array() += Scalar(1) + k_e_.template segment<NM>(SceneT::v_offset(b) + 6).array();
           if (solvers::detail::cholesky_in_place<NM>(D)) {
-            D.template triangularView<Eigen::StrictlyUpper>().setZero();  // L alone (the conventional solvers read it whole)
+            D.template triangularView<Eigen::StrictlyUpper>().setZero();  // L alone, as ModalFactors describes it
             modal_.factor[b] = D.data();
           } else {
             modal_.factor[b] = nullptr;

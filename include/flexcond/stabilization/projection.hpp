@@ -13,9 +13,12 @@
 // ProjectionMasses::held_once corrects the positions as held does, and then projects the
 // velocities with the factorisation of the last position correction instead of one at the
 // corrected state, when that correction was small (BasicProjectionOptions::reuse_step): its Phi_q
-// is that of a state a drift correction away (1e-9 m in a step), which changes the velocity
-// correction's direction by far less than the velocity tolerance can see. One factorisation in a
-// step that needs one position correction, against held's two.
+// is that of a state a drift correction away (1e-9 m in a step), so the velocity correction's
+// direction changes to that order and the velocity residual is still evaluated exactly (measured:
+// the vibrating chain's projection removes 0.0500149 J in 3 s against held's 0.0500139 J); a
+// residual left above velocity_tolerance (a large velocity correction after large position
+// corrections) is corrected again with a factorisation at q. One factorisation in a step that
+// needs one position correction, against held's two.
 // ProjectionMasses::iteration_matrix factors nothing: every correction substitutes with the
 // solver's last factorisation, an implicit integrator's iteration matrix [W, Phi_f^T; Phi_f, 0]
 // (W = M + K_e is symmetric positive definite, so it is a valid metric), Phi_f the Jacobian of
@@ -47,7 +50,13 @@ struct BasicProjectionOptions {
   /// held_once: the largest entry of the last position correction (m, rad, modal amplitude) with
   /// which the velocity projection reuses that correction's factorisation; larger ones (the whip of
   /// a chain, 1e-5 and up) refactor at the corrected state, as held does.
-  S reuse_step = tolerance_for<S>(1e-6, 1000.0);
+  S reuse_step = tolerance_for<S>(1e-6, 32.0);
+  /// held_once: the largest velocity residual |Phi_q v + c_t| (m/s, rad/s) a reused factorisation
+  /// may leave; above it the velocities are corrected again with a factorisation at the projected q.
+  /// 1e-10 m/s moves the positions by 1e-13 m in a 1 ms step, below `tolerance`. Measured on the
+  /// ten-link pendulum (2 s, 1 ms): the residuals after a reuse lie between 1e-12 and 1e-10 (2.38
+  /// factorisations a step at 1e-10, 2.46 at 1e-11, 2.81 at 1e-12).
+  S velocity_tolerance = tolerance_for<S>(1e-10, 1000.0);
 };
 using ProjectionOptions = BasicProjectionOptions<double>;
 
@@ -114,6 +123,19 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
     ws.rhs_c = -ws.rhs_c;
     if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
     v += ws.delta;
+    if (masses == ProjectionMasses::held_once && reuse) {
+      // The reused factorisation's Phi_q is a correction away from q: the velocity residual after
+      // it is about |Phi_q(q) - Phi_q(q_last)| |delta v|. Where that is above the tolerance (a large
+      // velocity correction after large position corrections), refactor here and correct again.
+      system::constraint_rate(data, v, ws.rhs_c);
+      if (!(ws.rhs_c.cwiseAbs().maxCoeff() <= opt.velocity_tolerance)) {
+        ++ws.factorizations;
+        if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+        ws.rhs_c = -ws.rhs_c;
+        if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
+        v += ws.delta;
+      }
+    }
     return Status::ok;
   }
 }
