@@ -51,8 +51,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   # With -march=native on AVX-512 machines GCC 12 reports false -W(maybe-)uninitialized inside its
   # own avx512fintrin.h/avxintrin.h (the self-initialised __Y of _mm*_undefined_pd), reached from
   # Eigen's packet code; hundreds per build, so they are off for native builds only.
+  # The same builds report a false -Warray-bounds in _mm512_loadu_pd when Eigen copies a small
+  # fixed-size matrix (3 x 2) into a dynamic one (integrators/stability_limit.hpp): the packet loop
+  # never runs for 6 entries, which GCC does not see. Kept as a warning, not an error.
   if(FLEXCOND_NATIVE)
-    target_compile_options(flexcond_warnings INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized)
+    target_compile_options(flexcond_warnings INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized
+                                                       -Wno-error=array-bounds)
   endif()
 endif()
 
