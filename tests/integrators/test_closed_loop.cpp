@@ -8,7 +8,6 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <numeric>
@@ -120,15 +119,18 @@ Eigen::MatrixXd frame_map_jacobian(const ClosedLoopArm& scene, const scenes::Arm
   return J;
 }
 
-double spectral_radius(const Eigen::MatrixXd& J) {
-  return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues().cwiseAbs().maxCoeff();
-}
-/// The largest modulus among the eigenvalues farther than 1e-6 from 1 (the free twist and turn left out).
-double largest_modulus_off_one(const Eigen::MatrixXd& J) {
+/// The largest eigenvalue modulus of J, and the largest among the eigenvalues farther than 1e-6
+/// from 1 (the free twist and turn left out).
+struct Moduli {
+  double largest = 0.0, off_one = 0.0;
+};
+Moduli moduli(const Eigen::MatrixXd& J) {
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
-  double m = 0.0;
-  for (Eigen::Index i = 0; i < ev.size(); ++i)
-    if (std::abs(ev[i] - 1.0) > 1e-6) m = std::max(m, std::abs(ev[i]));
+  Moduli m;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    m.largest = std::max(m.largest, std::abs(ev[i]));
+    if (std::abs(ev[i] - 1.0) > 1e-6) m.off_one = std::max(m.off_one, std::abs(ev[i]));
+  }
   return m;
 }
 
@@ -139,17 +141,16 @@ double largest_modulus_off_one(const Eigen::MatrixXd& J) {
 /// free directions' come out near 1e-11, the smallest of the others near 2e-5).
 LoopState equilibrium(const ClosedLoopArm& scene, const scenes::ArmController& c, double& residual) {
   LoopState x{scenes::closed_loop_arm_start(scene), 0.0};
-  for (int it = 0; it < 10; ++it) {
+  for (int it = 0;; ++it) {
     const Eigen::VectorXd r = loop_difference(x, loop_frame(scene, c, x));
-    residual = r.norm();
-    if (residual < 1e-11) break;
+    residual = r.norm();  // of the state returned
+    if (residual < 1e-11 || it == 10) break;
     Eigen::MatrixXd A = frame_map_jacobian(scene, c, x);
     A.diagonal().array() -= 1.0;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
     svd.setThreshold(1e-8 / svd.singularValues()[0]);
     x = moved(x, svd.solve(-r));
   }
-  residual = loop_difference(x, loop_frame(scene, c, x)).norm();  // of the state returned
   return x;
 }
 
@@ -303,12 +304,12 @@ TEST_CASE("closed loop: the linearised sampled loop tells the unstable loop from
                        Loop{3000, 250, 0.005, false}}) {
     scenes::ArmController c = controller(scene, l.kp, l.kd);
     c.filter = l.filter;
-    const double at_start = spectral_radius(frame_map_jacobian(scene, c, {scenes::closed_loop_arm_start(scene), 0.0}));
+    const double at_start = moduli(frame_map_jacobian(scene, c, {scenes::closed_loop_arm_start(scene), 0.0})).largest;
     c.amplitude = 0.0;
     double residual = 0.0;
     const LoopState rest = equilibrium(scene, c, residual);
-    const Eigen::MatrixXd J = frame_map_jacobian(scene, c, rest);
-    const double rho = spectral_radius(J), swing = largest_modulus_off_one(J);
+    const Moduli at_rest = moduli(frame_map_jacobian(scene, c, rest));
+    const double rho = at_rest.largest, swing = at_rest.off_one;
     const double angle = system::revolute_motion<0>(scene, rest.s).angle;
     MESSAGE("kp " << l.kp << ", kd " << l.kd << ", filter " << l.filter << " s: spectral radius of the frame map "
                   << rho << " = 1 + " << rho - 1.0 << " at the equilibrium (shoulder " << angle << " rad, fixed-point residual " << residual

@@ -42,6 +42,14 @@ struct Solution {
   Eigen::VectorXd x, lambda;
 };
 
+/// a against b relative to b, the larger of the accelerations' and the multipliers' (when the
+/// scene has any).
+template <class SceneT>
+double relative_difference(const Solution& a, const Solution& b) {
+  const double ex = (a.x - b.x).norm() / b.x.norm();
+  return SceneT::nc > 0 ? std::max(ex, (a.lambda - b.lambda).norm() / b.lambda.norm()) : ex;
+}
+
 template <class Solver, class SceneT>
 Solution solve_with(Solver& solver, const SceneT& scene, system::SceneData<SceneT>& data,
                     const solvers::ShiftVector<SceneT>* shift, const solvers::ModalFactors<SceneT>* modal = nullptr) {
@@ -104,17 +112,13 @@ void check_forms_agree(const SceneT& scene, int trials = 3) {
       const Solution pairs[2][2] = {{solve_with(sd, scene, data, shifts[k]), solve_with(sg, scene, data, shifts[k])},
                                     {solve_with(dd, scene, data, shifts[k]), solve_with(dg, scene, data, shifts[k])}};
       const Solution reference = solve_with(conventional, scene, data, shifts[k]);
-      const auto difference = [](const Solution& a, const Solution& b) {
-        const double ex = (a.x - b.x).norm() / b.x.norm();
-        return SceneT::nc > 0 ? std::max(ex, (a.lambda - b.lambda).norm() / b.lambda.norm()) : ex;
-      };
-      const double floor = difference(pairs[1][0], pairs[0][0]);
+      const double floor = relative_difference<SceneT>(pairs[1][0], pairs[0][0]);
       for (const auto& [ref, c] : pairs) {
-        worst = std::max(worst, difference(c, ref));
+        worst = std::max(worst, relative_difference<SceneT>(c, ref));
         worst_floor = std::max(worst_floor, floor);
-        worst_conventional = std::max(worst_conventional, difference(c, reference));
+        worst_conventional = std::max(worst_conventional, relative_difference<SceneT>(c, reference));
       }
-      if (shifts[k]) shift_effect = std::max(shift_effect, difference(reference, unshifted));
+      if (shifts[k]) shift_effect = std::max(shift_effect, relative_difference<SceneT>(reference, unshifted));
     }
   }
   MESSAGE("largest relative difference, Gram vs direct form: " << worst << " (dense vs structured, direct form: "
@@ -154,26 +158,22 @@ void check_full_modal_blocks(const SceneT& scene) {
     L = D.llt().matrixL();
     // Only the lower triangle is L: the solvers must not read what lies above it.
     L.triangularView<Eigen::StrictlyUpper>() = Eigen::MatrixXd::Constant(nm, nm, 1e3);
-    modal.factor[static_cast<std::size_t>(b)] = factors[static_cast<std::size_t>(b)].data();
+    modal.factor[static_cast<std::size_t>(b)] = L.data();
   }
   double worst = 0.0, effect = 0.0;
-  const auto difference = [](const Solution& a, const Solution& b) {
-    const double ex = (a.x - b.x).norm() / b.x.norm();
-    return SceneT::nc > 0 ? std::max(ex, (a.lambda - b.lambda).norm() / b.lambda.norm()) : ex;
-  };
   for (int t = 0; t < 2; ++t) {
     const system::State s = test::random_state(scene, 500 + t);
     REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
     const Solution reference = solve_with(conventional, scene, data, &shift, &modal);
     const Solution plain = solve_with(conventional, scene, data, &shift);
-    effect = std::max(effect, difference(plain, reference));
+    effect = std::max(effect, relative_difference<SceneT>(plain, reference));
     for (int k = 0; k < 3; ++k) {
       INFO("trial " << t << ", pass " << k);
       const solvers::ModalFactors<SceneT>* m = k == 1 ? nullptr : &modal;
       const Solution& ref = k == 1 ? plain : reference;
       for (const Solution& c : {solve_with(sd, scene, data, &shift, m), solve_with(sg, scene, data, &shift, m),
                                 solve_with(dd, scene, data, &shift, m), solve_with(dg, scene, data, &shift, m)})
-        worst = std::max(worst, difference(c, ref));
+        worst = std::max(worst, relative_difference<SceneT>(c, ref));
     }
   }
   MESSAGE("full modal blocks: largest relative difference to the conventional solve " << worst

@@ -286,60 +286,60 @@ TEST_CASE("projection: held_once reuses the position correction's factorisation 
   auto s0 = scenes::chain_initial_state(scene, 1.0, -M_PI / 6);
   for (int b = 0; b < SceneT::num_bodies; ++b) s0.v[SceneT::v_offset(b) + 5] = 0.5 * (b + 1);
   make_consistent(scene, s0, 2);
-  struct Case {
-    ProjectionMasses masses;
-    double push;
-    int factorizations;  ///< expected
+  struct Projected {
+    int factorizations = 0, kinematic_evaluations = 0;
+    double violation = 0.0, velocity_residual = 0.0;
   };
-  // held: one per position correction and one for the velocities; held_once: the velocities reuse
-  // the last correction's after a small one (1e-9 push), not after a large one (1e-4: its first
-  // correction is about as large); iteration_matrix: none.
-  for (const Case c : {Case{ProjectionMasses::held, 1e-9, 2}, Case{ProjectionMasses::held_once, 1e-9, 1},
-                       Case{ProjectionMasses::iteration_matrix, 1e-9, 0}}) {
-    CAPTURE(static_cast<int>(c.masses));
+  // s0 pushed by `push` in every tangent direction (and its velocities by velocity_push times it),
+  // projected with `masses`; the solver is factored first, at the pushed state, as the iteration
+  // matrix iteration_matrix reuses.
+  const auto projected = [&](ProjectionMasses masses, double push, double velocity_push) {
     test::StateOf<SceneT> s = s0;
-    Eigen::VectorXd push(SceneT::nv);
-    for (int i = 0; i < SceneT::nv; ++i) push[i] = c.push * std::sin(1.0 + 7.0 * i);
-    system::retract<SceneT>(s.q, push);
-    s.v += 1e3 * push;  // off the velocity constraints too
+    Eigen::VectorXd dq(SceneT::nv);
+    for (int i = 0; i < SceneT::nv; ++i) dq[i] = push * std::sin(1.0 + 7.0 * i);
+    system::retract<SceneT>(s.q, dq);
+    s.v += velocity_push * dq;
     system::SceneData<SceneT> data(scene);
     solvers::CondensedStructured<SceneT> solver(scene);
     REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-    REQUIRE(solver.factor(scene, data) == Status::ok);  // the "iteration matrix" iteration_matrix reuses
+    REQUIRE(solver.factor(scene, data) == Status::ok);
     stabilization::ProjectionWorkspace<SceneT> ws;
-    double violation = 0.0;
-    REQUIRE(stabilization::project(scene, data, solver, ws, s.q, s.v, violation, {}, c.masses) == Status::ok);
+    Projected r;
+    REQUIRE(stabilization::project(scene, data, solver, ws, s.q, s.v, r.violation, {}, masses) == Status::ok);
     Eigen::VectorXd rate(SceneT::nc);
     system::constraint_rate(data, s.v, rate);  // data: the kinematics at the projected q
-    MESSAGE("push " << c.push << ": " << ws.factorizations << " factorisations, " << ws.kinematic_evaluations
-                    << " kinematic evaluations, violation " << violation << " m, velocity residual "
-                    << rate.cwiseAbs().maxCoeff() << " m/s");
-    CHECK(ws.factorizations == c.factorizations);
-    CHECK(violation <= 1e-12);
-    CHECK(rate.cwiseAbs().maxCoeff() <= 1e-12);
+    r.factorizations = ws.factorizations;
+    r.kinematic_evaluations = ws.kinematic_evaluations;
+    r.velocity_residual = rate.cwiseAbs().maxCoeff();
+    MESSAGE("push " << push << ", metric " << static_cast<int>(masses) << ": " << r.factorizations << " factorisations, "
+                    << r.kinematic_evaluations << " kinematic evaluations, violation " << r.violation
+                    << " m, velocity residual " << r.velocity_residual << " m/s");
+    return r;
+  };
+  struct Case {
+    ProjectionMasses masses;
+    int factorizations;  ///< expected
+  };
+  // A small push (1e-9, velocities 1e-6): held takes one factorisation for its position correction
+  // and one for the velocities; held_once reuses the first for the velocities; iteration_matrix
+  // takes none.
+  for (const Case c : {Case{ProjectionMasses::held, 2}, Case{ProjectionMasses::held_once, 1},
+                       Case{ProjectionMasses::iteration_matrix, 0}}) {
+    CAPTURE(static_cast<int>(c.masses));
+    const Projected r = projected(c.masses, 1e-9, 1e3);
+    CHECK(r.factorizations == c.factorizations);
+    CHECK(r.violation <= 1e-12);
+    CHECK(r.velocity_residual <= 1e-12);
   }
-  // A large push: several position corrections; after the last (small) one held_once reuses its
+  // A large push (1e-4): several position corrections; after the last (small) one held_once reuses its
   // factorisation for the velocities and, the residual that leaves being above velocity_tolerance
   // (1e-10; measured 3.9e-9 m/s), refactors at the projected state and corrects again: as many
   // factorisations as held in all (4), the same residual (4e-15 m/s).
   for (const ProjectionMasses m : {ProjectionMasses::held, ProjectionMasses::held_once}) {
-    test::StateOf<SceneT> s = s0;
-    Eigen::VectorXd push(SceneT::nv);
-    for (int i = 0; i < SceneT::nv; ++i) push[i] = 1e-4 * std::sin(1.0 + 7.0 * i);
-    system::retract<SceneT>(s.q, push);
-    system::SceneData<SceneT> data(scene);
-    solvers::CondensedStructured<SceneT> solver(scene);
-    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
-    stabilization::ProjectionWorkspace<SceneT> ws;
-    double violation = 0.0;
-    REQUIRE(stabilization::project(scene, data, solver, ws, s.q, s.v, violation, {}, m) == Status::ok);
-    Eigen::VectorXd rate(SceneT::nc);
-    system::constraint_rate(data, s.v, rate);
-    MESSAGE("push 1e-4, " << std::string(m == ProjectionMasses::held ? "held" : "held_once") << ": " << ws.factorizations
-                          << " factorisations, " << ws.kinematic_evaluations << " kinematic evaluations, velocity residual "
-                          << rate.cwiseAbs().maxCoeff() << " m/s");
-    CHECK(ws.factorizations == ws.kinematic_evaluations);  // held: each correction and the velocities
-    CHECK(rate.cwiseAbs().maxCoeff() <= 1e-12);
+    CAPTURE(static_cast<int>(m));
+    const Projected r = projected(m, 1e-4, 0.0);
+    CHECK(r.factorizations == r.kinematic_evaluations);  // held: each correction and the velocities
+    CHECK(r.velocity_residual <= 1e-12);
   }
 }
 

@@ -211,24 +211,19 @@ void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource
     if (formed(mr.current)) return;
   }
   auto& g = mr.slots[mr.current];
-  Eigen::Matrix<S, NM, 3> M_ua_st;
-  if (full) {
+  for (int m = 0; m < Rows::count; ++m) {
+    const body::AttachmentNode<NM, S>& node = *src.nodes[static_cast<std::size_t>(m)];
+    g.modes_t.template middleCols<3>(6 * m) = node.Phi.transpose();
+    g.modes_t.template middleCols<3>(6 * m + 3) = node.Psi.transpose();
+  }
+  Eigen::Matrix<S, NM, 3> M_ua_st = src.M_ua->transpose();
+  if (full) {  // S^T X -> L^-1 X, column by column
     const Eigen::Map<const Eigen::Matrix<S, NM, NM>> L(c.modal_L);
-    for (int m = 0; m < Rows::count; ++m) {
-      const body::AttachmentNode<NM, S>& node = *src.nodes[static_cast<std::size_t>(m)];
-      g.modes_t.template middleCols<3>(6 * m) = node.Phi.transpose();
-      g.modes_t.template middleCols<3>(6 * m + 3) = node.Psi.transpose();
-    }
     for (int k = 0; k < 6 * Rows::count; ++k) detail::forward_substitute<NM>(L, g.modes_t.col(k));
-    M_ua_st = src.M_ua->transpose();
     for (int k = 0; k < 3; ++k) detail::forward_substitute<NM>(L, M_ua_st.col(k));
   } else {
-    for (int m = 0; m < Rows::count; ++m) {
-      const body::AttachmentNode<NM, S>& node = *src.nodes[static_cast<std::size_t>(m)];
-      g.modes_t.template middleCols<3>(6 * m) = c.scale.asDiagonal() * node.Phi.transpose();
-      g.modes_t.template middleCols<3>(6 * m + 3) = c.scale.asDiagonal() * node.Psi.transpose();
-    }
-    M_ua_st = c.scale.asDiagonal() * src.M_ua->transpose();
+    g.modes_t = c.scale.asDiagonal() * g.modes_t;
+    M_ua_st = c.scale.asDiagonal() * M_ua_st;
   }
   g.gram.noalias() = g.modes_t.transpose().lazyProduct(g.modes_t);
   g.gram_u.noalias() = g.modes_t.transpose().lazyProduct(M_ua_st);

@@ -19,8 +19,7 @@ void put_body_mass(MatrixX<S>& m, int o, const body::FlexibleBodyData<NM, S>& d,
   m.template block<6, NM>(o, o + 6) = d.M_ya;
   m.template block<NM, 6>(o + 6, o) = d.M_ya.transpose();
   if (modal_L) {
-    const Eigen::Matrix<S, NM, NM> L = Eigen::Map<const Eigen::Matrix<S, NM, NM>>(modal_L).template triangularView<Eigen::Lower>();
-    m.template block<NM, NM>(o + 6, o + 6).noalias() = L * L.transpose();
+    m.template block<NM, NM>(o + 6, o + 6) = modal_block<NM>(modal_L);
     return;
   }
   m.template block<NM, NM>(o + 6, o + 6).setIdentity();

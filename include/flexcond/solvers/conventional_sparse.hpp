@@ -58,10 +58,7 @@ class ConventionalSparse : public SolverBase<SceneT, ConventionalSparse<SceneT>>
       put(o, o + 6, d.M_ya);
       put(o + 6, o, d.M_ya.transpose());
       if (modal && modal->factor[b]) {  // a full modal block L L^T (ModalFactors)
-        const Eigen::Matrix<Scalar, NM, NM> L =
-            Eigen::Map<const Eigen::Matrix<Scalar, NM, NM>>(modal->factor[b]).template triangularView<Eigen::Lower>();
-        const Eigen::Matrix<Scalar, NM, NM> D = L * L.transpose();
-        put(o + 6, o + 6, D);
+        put(o + 6, o + 6, modal_block<NM>(modal->factor[b]));
       } else {
         for (int i = 0; i < NM; ++i)
           matrix_.coeffRef(o + 6 + i, o + 6 + i) = Scalar(1) + (shift ? (*shift)[o + 6 + i] : Scalar(0));

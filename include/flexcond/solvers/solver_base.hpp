@@ -33,6 +33,14 @@ struct ModalFactors {
   std::array<const typename SceneT::Scalar*, (SceneT::num_bodies > 0 ? SceneT::num_bodies : 1)> factor{};
 };
 
+/// The modal block D = L L^T of a ModalFactors entry (conventional solvers; the condensed ones
+/// work with L itself), reading L's lower triangle only.
+template <int NM, class S>
+Eigen::Matrix<S, NM, NM> modal_block(const S* modal_L) noexcept {
+  const Eigen::Matrix<S, NM, NM> L = Eigen::Map<const Eigen::Matrix<S, NM, NM>>(modal_L).template triangularView<Eigen::Lower>();
+  return L * L.transpose();
+}
+
 /// Generalized forces of the last evaluation in v layout: per body [f_y; f_a].
 template <class SceneT>
 void gather_forces(const system::SceneData<SceneT>& data, Eigen::Ref<VectorX<typename SceneT::Scalar>> f) noexcept {

@@ -115,26 +115,25 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
     }
     const bool reuse = masses == ProjectionMasses::iteration_matrix ||
                        (masses == ProjectionMasses::held_once && last_step <= opt.reuse_step);
-    if (!reuse) {
-      ++ws.factorizations;
-      if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
-    }
+    // One velocity correction from the residual c_dot in ws.rhs_c, refactored at q unless reused.
+    const auto correct_velocities = [&](bool refactor) noexcept {
+      if (refactor) {
+        ++ws.factorizations;
+        if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+      }
+      ws.rhs_c = -ws.rhs_c;
+      if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
+      v += ws.delta;
+      return Status::ok;
+    };
     system::constraint_rate(data, v, ws.rhs_c);
-    ws.rhs_c = -ws.rhs_c;
-    if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
-    v += ws.delta;
+    if (const Status s = correct_velocities(!reuse); s != Status::ok) return s;
     if (masses == ProjectionMasses::held_once && reuse) {
       // The reused factorisation's Phi_q is a correction away from q: the velocity residual after
       // it is about |Phi_q(q) - Phi_q(q_last)| |delta v|. Where that is above the tolerance (a large
       // velocity correction after large position corrections), refactor here and correct again.
       system::constraint_rate(data, v, ws.rhs_c);
-      if (!(ws.rhs_c.cwiseAbs().maxCoeff() <= opt.velocity_tolerance)) {
-        ++ws.factorizations;
-        if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
-        ws.rhs_c = -ws.rhs_c;
-        if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
-        v += ws.delta;
-      }
+      if (!(ws.rhs_c.cwiseAbs().maxCoeff() <= opt.velocity_tolerance)) return correct_velocities(true);
     }
     return Status::ok;
   }
