@@ -1,6 +1,6 @@
 // The accuracy-versus-time study (docs/results.md): normal modes, CB and ECB x kept modes
-// {1, 2, 4, 8, 16} x integrator (generalized-alpha, RK4 at fixed steps; Dormand-Prince by
-// tolerance) on the single and the ten-link pendulum, each against a converged reference (ECB 32
+// {1, 2, 4, 8, 16} x integrator (generalized-alpha, its fixed-cost real-time scheme, RK4 at
+// fixed steps; Dormand-Prince by tolerance) on the single and the ten-link pendulum, each against a converged reference (ECB 32
 // modes, RK4 at 10 us), checked against the unreduced FFR model (all 120 modes per link), a doubled
 // step and a finer mesh. Writes
 //   results/accuracy_vs_time.csv     one line per configuration (advisor.hpp's format)
@@ -146,6 +146,7 @@ void study_scene(const SceneSetup& sc, const Options& opt, std::ofstream& csv, s
         std::fflush(stdout);
       };
       for (double h : ga_steps) one(Integrator::generalized_alpha, h);
+      for (double h : ga_steps) one(Integrator::real_time, h);
       for (double h : rk4_steps) one(Integrator::rk4, h);
       for (double tol : dp_tols) one(Integrator::dopri5, tol);
     }

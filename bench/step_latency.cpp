@@ -2,9 +2,11 @@
 // its own (steady_clock), then the median, p99, p99.9 and the worst. Scenes: the ten-link pendulum
 // (8 modes) released 30 degrees below the horizontal, and horizontally, whose whip from t = 4.35 s
 // makes Newton slow and then diverge; the closed-loop arm (scenes/closed_loop_arm.hpp, kp 2000).
-// Two configurations: the default (substeps when Newton does not converge) and the real-time
-// contract (accept_iteration_limit, max_halvings = 0, max_iterations = --cap), whose work per step
-// is bounded by construction. A run stops at a failed step (printed).
+// Three configurations: the default (substeps when Newton does not converge), the capped one
+// (accept_iteration_limit, max_halvings = 0, max_iterations = --cap), whose work per step is
+// bounded, and the real-time scheme (GeneralizedAlpha::real_time(): two iterations and one
+// projection correction), whose work is the same in every step. A run stops at a failed step
+// (printed).
 //
 //   step_latency [--steps 100000] [--default-steps 10000] [--cap 8]
 //
@@ -43,10 +45,15 @@ void print(const char* scene, const char* config, const Stats& s) {
               s.status == Status::ok ? "" : std::string(to_string(s.status)).c_str());
 }
 
+enum class Config { standard, capped, scheme };
+const char* name(Config c) { return c == Config::standard ? "default" : c == Config::capped ? "capped" : "real-time"; }
+
 template <class SceneT>
-typename integrators::GeneralizedAlpha<SceneT>::Options options(bool real_time, int cap) {
-  typename integrators::GeneralizedAlpha<SceneT>::Options o;
-  if (real_time) {
+typename integrators::GeneralizedAlpha<SceneT>::Options options(Config c, int cap) {
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  if (c == Config::scheme) return GA::real_time();
+  typename GA::Options o;
+  if (c == Config::capped) {
     o.accept_iteration_limit = true;
     o.max_halvings = 0;
     o.max_iterations = cap;
@@ -90,8 +97,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("generalized-alpha at 1 ms, rho_inf 0.8, one thread; times per step in microseconds; real-time: cap %d "
-              "iterations, no substeps\n",
+  std::printf("generalized-alpha at 1 ms, rho_inf 0.8, one thread; times per step in microseconds; capped: cap %d "
+              "iterations, no substeps; real-time: GeneralizedAlpha::real_time()\n",
               cap);
 
   const auto chain = scenes::make_pendulum_chain<10, 8>(scenes::default_link<8>());
@@ -99,30 +106,30 @@ int main(int argc, char** argv) {
   // Released 30 degrees below the horizontal (no whip: --steps steps), and horizontally (the whip
   // from t = 4.35 s: --default-steps steps).
   for (const double angle : {-std::numbers::pi / 6, 0.0}) {
-    for (const bool real_time : {false, true}) {
-      integrators::GeneralizedAlpha<Chain> ga(chain, options<Chain>(real_time, cap));
+    for (const Config config : {Config::standard, Config::capped, Config::scheme}) {
+      integrators::GeneralizedAlpha<Chain> ga(chain, options<Chain>(config, cap));
       system::SceneData<Chain> data(chain);
       system::State<Chain> s = scenes::chain_initial_state(chain, 1.0, angle);
       Stats st;
       st.us.reserve(static_cast<std::size_t>(steps));
-      const long n = angle < 0 ? steps : std::min(steps, default_steps);
+      const long n = angle < 0 || config != Config::standard ? steps : std::min(steps, default_steps);
       for (long k = 0; k < n && timed_step(ga, chain, data, s, st); ++k) {
       }
-      print(angle < 0 ? "pendulum -30 deg" : "pendulum horizontal", real_time ? "real-time" : "default", st);
+      print(angle < 0 ? "pendulum -30 deg" : "pendulum horizontal", name(config), st);
     }
   }
 
   const scenes::ClosedLoopArm arm = scenes::make_closed_loop_arm();
   scenes::ArmController c;
   c.hold = scenes::arm_hold(arm);
-  for (const bool real_time : {false, true}) {
-    integrators::GeneralizedAlpha<scenes::ClosedLoopArm> ga(arm, options<scenes::ClosedLoopArm>(real_time, cap));
+  for (const Config config : {Config::standard, Config::capped, Config::scheme}) {
+    integrators::GeneralizedAlpha<scenes::ClosedLoopArm> ga(arm, options<scenes::ClosedLoopArm>(config, cap));
     Stats st;
     st.us.reserve(static_cast<std::size_t>(steps));
     scenes::run_closed_loop_arm(arm, c, static_cast<int>(steps), [&](auto& data, auto& s, int&, int&) {
       return timed_step(ga, arm, data, s, st) ? Status::ok : st.status;
     });
-    print("closed-loop arm kp 2000", real_time ? "real-time" : "default", st);
+    print("closed-loop arm kp 2000", name(config), st);
   }
   return 0;
 }

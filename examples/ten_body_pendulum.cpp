@@ -5,11 +5,13 @@
 // difference and the wall time of each.
 //
 //   ten_body_pendulum [--modes 0|2|4|8|16] [--t-end 2] [--step 2e-4] [--every 10]
-//                     [--integrator rk4|dopri5|genalpha] [--rtol 1e-8] [--rho 0.8] [--angle 0]
+//                     [--integrator rk4|dopri5|genalpha|realtime] [--rtol 1e-8] [--rho 0.8] [--angle 0]
 // rk4: fixed step --step with constraint projection every step (refused with step_unstable
 // beyond its stability limit). dopri5: adaptive, --step is the output interval and the first
 // trial step, --rtol the relative tolerance (atol = rtol / 100). genalpha: implicit, fixed step
 // --step (1e-3 is its design point) with projection, --rho the spectral radius rho_inf.
+// realtime: generalized-alpha's fixed-cost scheme (GeneralizedAlpha::real_time(): two Newton
+// iterations and one projection correction, the same work every step), --step and --rho as genalpha.
 // --angle: release angle in degrees from the horizontal (0, the seed's; -30: 30 deg below it).
 //
 // The link models are the bodies flexcond-reduce shipped at build time (flexcond::default_links,
@@ -40,7 +42,7 @@ struct Options {
   int modes = 8;
   double t_end = 2.0, step = 2e-4;
   int every = 10;
-  enum class Integrator { rk4, dopri5, genalpha } integrator = Integrator::rk4;
+  enum class Integrator { rk4, dopri5, genalpha, realtime } integrator = Integrator::rk4;
   double rtol = 1e-8, rho = 0.8, angle_deg = 0.0;
 };
 
@@ -49,6 +51,7 @@ const char* describe(const Options& o) {
     case Options::Integrator::rk4: return "RK4 + projection";
     case Options::Integrator::dopri5: return "adaptive Dormand-Prince 5(4)";
     case Options::Integrator::genalpha: return "generalized-alpha + projection";
+    case Options::Integrator::realtime: return "generalized-alpha, fixed-cost real-time scheme";
   }
   return "?";
 }
@@ -81,7 +84,8 @@ Run simulate(const SceneT& scene, const Options& opt) {
   typename integrators::DormandPrince45<SceneT, Solver>::Options po;
   po.rtol = opt.rtol;
   po.atol = opt.rtol / 100;
-  typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
+  using GA = integrators::GeneralizedAlpha<SceneT, Solver>;
+  typename GA::Options go = opt.integrator == Options::Integrator::realtime ? GA::real_time() : typename GA::Options{};
   go.rho_inf = opt.rho;
   // Integrators hold their solver's workspace: build only the one that runs.
   std::optional<integrators::RK4<SceneT, Solver>> rk4;
@@ -190,8 +194,9 @@ int main(int argc, char** argv) {
       if (name == "rk4") opt.integrator = Options::Integrator::rk4;
       else if (name == "dopri5") opt.integrator = Options::Integrator::dopri5;
       else if (name == "genalpha") opt.integrator = Options::Integrator::genalpha;
+      else if (name == "realtime") opt.integrator = Options::Integrator::realtime;
       else {
-        std::fprintf(stderr, "--integrator must be rk4, dopri5 or genalpha (got %s)\n", argv[i + 1]);
+        std::fprintf(stderr, "--integrator must be rk4, dopri5, genalpha or realtime (got %s)\n", argv[i + 1]);
         return 2;
       }
     }

@@ -282,6 +282,43 @@ TEST_CASE("closed loop: the real-time contract caps a step's work and keeps the 
   CHECK(scenes::worst_payload_gap(plain, with_option) == 0.0);
 }
 
+TEST_CASE("closed loop: the real-time scheme does the same work in every frame and stays near the reference") {
+  // GeneralizedAlpha::real_time(2) on the kp 2000 loop: the inputs change every frame, so every
+  // step moves the carried accelerations to them (follow_input_jumps: one evaluation and one
+  // factorisation) and then does the scheme's fixed work: 2 + 1 full evaluations, 2 + 1
+  // factorisations, 2 kinematic evaluations, in every frame after the first. The payload must stay
+  // within the converged loop's bound of the RK4 reference (2.5e-3 m).
+  const ClosedLoopArm scene = scenes::make_closed_loop_arm();
+  const scenes::ArmController c = controller(scene, 2000, 60);
+  using GA = integrators::GeneralizedAlpha<ClosedLoopArm>;
+  GA ga(scene, GA::real_time(2));
+  int frame = 0, lo_ev = 1 << 20, hi_ev = 0, lo_fa = 1 << 20, hi_fa = 0, lo_kin = 1 << 20, hi_kin = 0;
+  const scenes::ArmRun run = scenes::run_closed_loop_arm(scene, c, kFrames, [&](auto& data, auto& s, int& it, int& sub) {
+    const integrators::StepReport rep = ga.step(scene, data, s, kFrame);
+    it = rep.iterations;
+    sub = rep.substeps;
+    if (frame++ > 0) {
+      lo_ev = std::min(lo_ev, rep.evaluations), hi_ev = std::max(hi_ev, rep.evaluations);
+      lo_fa = std::min(lo_fa, rep.factorizations), hi_fa = std::max(hi_fa, rep.factorizations);
+      lo_kin = std::min(lo_kin, rep.kinematic_evaluations), hi_kin = std::max(hi_kin, rep.kinematic_evaluations);
+    }
+    return rep.status;
+  });
+  REQUIRE(run.status == Status::ok);
+  const double gap = scenes::worst_payload_gap(run, rk4_reference(scene, c));
+  const double to_converged = scenes::worst_payload_gap(run, genalpha(scene, c, true));
+  MESSAGE("real_time(2): evaluations " << lo_ev << ".." << hi_ev << ", factorisations " << lo_fa << ".." << hi_fa
+                                       << ", kinematic evaluations " << lo_kin << ".." << hi_kin << " a frame; payload within "
+                                       << gap << " m of the reference, " << to_converged << " m of the converged loop");
+  CHECK(run.iterations.size() == static_cast<std::size_t>(kFrames));
+  CHECK(std::all_of(run.iterations.begin(), run.iterations.end(), [](int n) { return n == 2; }));
+  CHECK(lo_ev == hi_ev);
+  CHECK(lo_fa == hi_fa);
+  CHECK(lo_kin == hi_kin);
+  CHECK(hi_ev <= 3);
+  CHECK(gap <= 2.5e-3);
+}
+
 TEST_CASE("closed loop: the linearised sampled loop tells the unstable loop from the three stable gains") {
   // A loop that the 1 ms sampling and the filter's lag cannot carry grows in its own linearisation,
   // with no integrator but the reference: kp 3000, kd 250, tau 5 ms (RK4 at 50 us reaches body

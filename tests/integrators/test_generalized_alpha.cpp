@@ -425,6 +425,25 @@ TEST_CASE("generalized-alpha substeps where Newton stops contracting: the horizo
   // "generalized-alpha: substeps that succeed before one fails ...".
   WARN(without == Status::not_converged);
   WARN(plain.t > 4.0);
+  // The real-time scheme (two iterations, one projection correction) meets the same limit: it
+  // stops at t = 4.339 s (the projection left 1.4e-8 m, above max_violation). What is required is
+  // the status contract there: a failed step reports it and leaves the state as it was.
+  {
+    system::SceneData<SceneT> data(scene);
+    GA rt(scene, GA::real_time(2));
+    system::State<SceneT> s = scenes::chain_initial_state(scene);
+    integrators::StepReport r;
+    for (int i = 0; i < 5000; ++i) {
+      const system::State<SceneT> before = s;
+      if ((r = rt.step(scene, data, s, h)).status != Status::ok) {
+        test::check_untouched(before, s);
+        break;
+      }
+    }
+    MESSAGE("real_time(2): " << to_string(r.status) << " at t = " << s.t << " s");
+    CHECK(s.t > 4.0);  // the whip, not before
+    WARN(r.status != Status::ok);
+  }
   system::State<SceneT> s = scenes::chain_initial_state(scene);
   REQUIRE(run(GA::Options{}.max_halvings, 5.0, s, substepped, violation) == Status::ok);
   MESSAGE("with substeps: 5 s reached, " << substepped << " steps of 1 ms taken in substeps, max violation "

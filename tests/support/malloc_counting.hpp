@@ -202,7 +202,7 @@ Counted count_dopri(const SceneT& scene, integrators::DormandPrince45<SceneT, So
 }
 
 /// RK4, generalized-alpha (with restarts; projecting with the step's factorisation and with
-/// fresh ones) and Dormand-Prince on one scene and solver policy, with projection and Baumgarte
+/// fresh ones; the real-time scheme) and Dormand-Prince on one scene and solver policy, with projection and Baumgarte
 /// on (every branch of the step taken).
 template <class Solver, class SceneT>
 void check_all_integrators(const SceneT& scene, const test::StateOf<SceneT>& s0, double h_explicit) {
@@ -224,13 +224,14 @@ void check_all_integrators(const SceneT& scene, const test::StateOf<SceneT>& s0,
   other.v *= 0.5;
   other.t = 0.25;
   assembled(other);
-  Counted b[2];  // projection masses held and factored once (default), fresh
-  for (int fresh = 0; fresh < 2; ++fresh) {
-    typename integrators::GeneralizedAlpha<SceneT, Solver>::Options go;
+  Counted b[3];  // projection masses held and factored once (default), fresh; the real-time scheme
+  for (int variant = 0; variant < 3; ++variant) {
+    using GA = integrators::GeneralizedAlpha<SceneT, Solver>;
+    typename GA::Options go = variant == 2 ? GA::real_time() : typename GA::Options{};
     go.baumgarte = {10.0, 10.0};
-    go.projection_masses = fresh == 1 ? stabilization::ProjectionMasses::fresh : stabilization::ProjectionMasses::held_once;
-    integrators::GeneralizedAlpha<SceneT, Solver> ga(scene, go);
-    b[fresh] = count_ga_with_restarts(scene, ga, start, other, 1e-3);
+    if (variant == 1) go.projection_masses = stabilization::ProjectionMasses::fresh;
+    GA ga(scene, go);
+    b[variant] = count_ga_with_restarts(scene, ga, start, other, 1e-3);
   }
 
   typename integrators::DormandPrince45<SceneT, Solver>::Options po;
@@ -241,14 +242,17 @@ void check_all_integrators(const SceneT& scene, const test::StateOf<SceneT>& s0,
 
   MESSAGE(std::string(Solver::name) << ": allocations in 10 steps: RK4 " << a.allocations
                        << ", generalized-alpha (3 restarts) " << b[0].allocations << " (fresh projection "
-                       << b[1].allocations << "), Dormand-Prince " << c.allocations);
+                       << b[1].allocations << ", real-time scheme " << b[2].allocations << "), Dormand-Prince "
+                       << c.allocations);
   CHECK(a.status == Status::ok);
   CHECK(b[0].status == Status::ok);
   CHECK(b[1].status == Status::ok);
+  CHECK(b[2].status == Status::ok);
   CHECK(c.status == Status::ok);
   CHECK(a.allocations == 0);
   CHECK(b[0].allocations == 0);
   CHECK(b[1].allocations == 0);
+  CHECK(b[2].allocations == 0);
   CHECK(c.allocations == 0);
 }
 

@@ -28,6 +28,7 @@
 #include "support/runs.hpp"
 #include "support/placement.hpp"
 #include "support/solver_list.hpp"
+#include "support/check_untouched.hpp"
 #include "support/state_of.hpp"
 #include "support/four_bar.hpp"
 
@@ -625,4 +626,57 @@ TEST_CASE("accuracy: generalized-alpha at 1 ms follows the RK4 0.2 ms reference 
                                                                      << err_old << " m; between them " << between << " m");
   CHECK(err_now <= 1e-4);              // the 1 ms truncation error, measured 5.9e-5 m
   CHECK(between <= 0.01 * err_old);    // the cheaper defaults change the tip by < 1 % of it
+}
+
+TEST_CASE("real-time scheme: the same work in every step and the converged step's tip error at 1 ms") {
+  // GeneralizedAlpha::real_time(k): k Newton iterations, one projection correction. Against the
+  // stored RK4 0.2 ms tip over 2 s of the horizontal release: measured 5.856e-5 m with k = 2 and
+  // 5.858e-5 m with k = 3, the converged default's 5.858e-5 m (the 1 ms truncation error); the
+  // bound is the study's 1e-4 m. After the first step (one start evaluation and factorisation
+  // more) every step must report exactly k full evaluations, two kinematic evaluations and two
+  // factorisations, and ok. One iteration is not enough here: it diverges at t = 1.447 s
+  // (not_converged from the projection, the state left as it was), which is checked too.
+  constexpr int NM = 8;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  namespace ref = test::pendulum_tip_reference;
+  for (const int k : {2, 3}) {
+    CAPTURE(k);
+    system::SceneData<SceneT> data(scene);
+    test::StateOf<SceneT> s = scenes::chain_initial_state(scene);
+    GA ga(scene, GA::real_time(k));
+    double err = 0.0, violation = 0.0;
+    bool same_work = true;
+    for (int n = 1; n < ref::samples; ++n) {
+      for (int i = 0; i < 100; ++i) {
+        const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
+        REQUIRE(r.status == Status::ok);
+        const int start = n == 1 && i == 0 ? 1 : 0;
+        same_work = same_work && r.iterations == k && r.evaluations == k + start &&
+                    r.factorizations == 2 + start && r.kinematic_evaluations == 2 + start && r.substeps == 1;
+        violation = std::max(violation, r.constraint_violation);
+      }
+      const Vector3d p = test::node_position<SceneT::num_bodies - 1>(scene, s, 1);
+      err = std::max(err, (p - Vector3d(ref::tip[n][0], ref::tip[n][1], ref::tip[n][2])).norm());
+    }
+    MESSAGE("real_time(" << k << "): tip within " << err << " m of the RK4 reference over 2 s, max |c| after a step "
+                         << violation << " m");
+    CHECK(same_work);
+    CHECK(err <= 1e-4);
+    CHECK(violation <= 1e-10);  // one Gauss-Newton correction of a 1e-9 m drift: measured 8.4e-12 m
+  }
+  system::SceneData<SceneT> data(scene);
+  test::StateOf<SceneT> s = scenes::chain_initial_state(scene);
+  GA one(scene, GA::real_time(1));
+  integrators::StepReport r;
+  for (int i = 0; i < 2000; ++i) {
+    const test::StateOf<SceneT> before = s;
+    if ((r = one.step(scene, data, s, 1e-3)).status != Status::ok) {
+      CHECK(test::untouched(before, s));
+      break;
+    }
+  }
+  MESSAGE("real_time(1): " << to_string(r.status) << " at t = " << s.t << " s");
+  CHECK(r.status != Status::ok);  // documented limit: one iteration diverges in the first swing
 }

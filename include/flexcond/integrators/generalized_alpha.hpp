@@ -99,6 +99,11 @@ class GeneralizedAlpha {
     /// full evaluations and 2 factorisations (newton_matrix = per_step; the one extra for a start
     /// or an input jump), plus the projection's (docs/stability.md).
     bool accept_iteration_limit = false;
+    /// A step of fixed cost (0: off): exactly this many Newton iterations, no convergence test,
+    /// no substeps (max_halvings is not used); the step returns ok with the last iterate, and
+    /// StepReport::correction still says how far that last correction was from the tolerance.
+    /// real_time() combines it with the fixed-cost projection.
+    int fixed_iterations = 0;
     NewtonMatrix newton_matrix = NewtonMatrix::per_step;
     /// Modal stiffness effects (geometric stiffening) in the iteration matrix: their K_G / beta'
     /// joins the modal block of their body. Off: the matrix has the diagonal K_e only, as for a
@@ -131,6 +136,25 @@ class GeneralizedAlpha {
     BasicAssemblyCheck<Scalar> assembly{};  ///< a state met first must satisfy its constraints
   };
 
+  /// The real-time scheme: `iterations` Newton iterations with the matrix factored once at the
+  /// predictor, then one position and one velocity correction with one factorisation
+  /// (BasicProjectionOptions::fixed_cost). Every step does the same work: `iterations` full
+  /// evaluations, two factorisations and two kinematic evaluations, plus one evaluation and one
+  /// factorisation in the first step and in a step whose inputs changed (follow_input_jumps).
+  /// Measured on the ten-link pendulum, 8 modes, 1 ms, horizontal release (tests/system/
+  /// test_redesign_guards.cpp): two iterations give the converged step's tip error (5.86e-5 m
+  /// against the RK4 reference over 2 s) in 46 us a step against 57 us; one iteration diverges
+  /// at t = 1.45 s. Like the default without substeps, it stops in the whip at t = 4.34 s, where
+  /// the matrix, which omits the rigid-body and gyroscopic terms, contracts at 0.95 a step
+  /// (docs/stability.md); a failed step leaves the state as it was.
+  static Options real_time(int iterations = 2) noexcept {
+    Options o;
+    o.fixed_iterations = iterations;
+    o.max_halvings = 0;
+    o.projection.fixed_cost = true;
+    return o;
+  }
+
   explicit GeneralizedAlpha(const SceneT& scene, Options opt = {})
       : opt_(opt), solver_(scene) {
     if (!(opt.rho_inf >= Scalar(0) && opt.rho_inf <= Scalar(1)))
@@ -138,6 +162,7 @@ class GeneralizedAlpha {
     if (!(opt.newton_rtol >= Scalar(0)) || !(opt.newton_atol > Scalar(0)) || !(opt.newton_noise >= Scalar(0)) ||
         opt.max_iterations < 1)
       setup_error("flexcond: generalized-alpha needs newton_atol > 0, newton_rtol >= 0, newton_noise >= 0, max_iterations >= 1");
+    if (opt.fixed_iterations < 0) setup_error("flexcond: generalized-alpha fixed_iterations must be >= 0");
     if (opt.max_halvings < 0 || opt.max_halvings > 10)
       setup_error("flexcond: generalized-alpha max_halvings must lie in [0, 10]");
     const Scalar r = opt.rho_inf;
@@ -219,7 +244,9 @@ class GeneralizedAlpha {
     }
     bool converged = false;
     Scalar previous = Scalar(0);
-    for (int it = 1; it <= opt_.max_iterations && !converged; ++it) {
+    const bool fixed = opt_.fixed_iterations > 0;
+    const int iterations = fixed ? opt_.fixed_iterations : opt_.max_iterations;
+    for (int it = 1; it <= iterations && (fixed || !converged); ++it) {
       rep.iterations = it;
       position_and_velocity(state, dq_dx, dv_dx);
       ++rep.evaluations;
@@ -249,6 +276,7 @@ class GeneralizedAlpha {
                   (theta < Scalar(0.5) && theta / (Scalar(1) - theta) * rep.correction <= Scalar(1));
       previous = rep.correction;
     }
+    if (fixed) converged = x_k_.allFinite() && lambda_k_.allFinite();  // the scheme's step, whatever the remainder
     if (!converged && !(opt_.accept_iteration_limit && x_k_.allFinite())) {
       rep.status = x_k_.allFinite() ? Status::not_converged : Status::non_finite;
       return rep;
@@ -406,7 +434,7 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
   // Newton failing to converge, or diverging to non-finite values from a finite state, is what
   // a smaller step can cure; a singular matrix is not.
   const auto retry = [](Status st) { return st == Status::not_converged || st == Status::non_finite; };
-  if (!retry(rep.status) || opt_.max_halvings == 0) return rep;
+  if (!retry(rep.status) || opt_.max_halvings == 0 || opt_.fixed_iterations > 0) return rep;
   save_carried();
   for (int k = 1; k <= opt_.max_halvings; ++k) {
     const int n = 1 << k;

@@ -57,6 +57,12 @@ struct BasicProjectionOptions {
   /// ten-link pendulum (2 s, 1 ms): the residuals after a reuse lie between 1e-12 and 1e-10 (2.38
   /// factorisations a step at 1e-10, 2.46 at 1e-11, 2.81 at 1e-12).
   S velocity_tolerance = tolerance_for<S>(1e-10, 1000.0);
+  /// Fixed cost (a real-time step): exactly one position correction and one velocity correction,
+  /// both with the one factorisation at q, and two kinematic evaluations, whatever the violation.
+  /// Gauss-Newton converges quadratically, so a step's drift (1e-9 m) leaves 1e-15 m; what one
+  /// correction leaves is corrected in the next step. `violation` is then the one after the
+  /// correction, and the projection fails (not_converged) only above max_violation.
+  bool fixed_cost = false;
 };
 using ProjectionOptions = BasicProjectionOptions<double>;
 
@@ -89,15 +95,35 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
     return Status::ok;
   } else {
     using S = typename SceneT::Scalar;
-    S last_step = std::numeric_limits<S>::infinity();  // largest entry of the last position correction
-    for (int it = 0; it <= opt.max_iterations; ++it) {
+    const auto evaluate_at = [&]() noexcept {
       if (masses == ProjectionMasses::fresh) {
         ++ws.evaluations;
-        if (const Status s = system::evaluate(scene, data, q, v); s != Status::ok) return s;
-      } else {
-        ++ws.kinematic_evaluations;
-        if (const Status s = system::evaluate_kinematics(scene, data, q, v); s != Status::ok) return s;
+        return system::evaluate(scene, data, q, v);
       }
+      ++ws.kinematic_evaluations;
+      return system::evaluate_kinematics(scene, data, q, v);
+    };
+    if (opt.fixed_cost) {
+      if (const Status s = evaluate_at(); s != Status::ok) return s;
+      if (masses != ProjectionMasses::iteration_matrix) {
+        ++ws.factorizations;
+        if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
+      }
+      ws.rhs_c = -data.value;
+      if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
+      system::retract<SceneT>(q, ws.delta);
+      if (const Status s = evaluate_at(); s != Status::ok) return s;  // c and Phi_q at the corrected q
+      violation = data.value.cwiseAbs().maxCoeff();
+      if (!(violation <= opt.max_violation)) return Status::not_converged;
+      system::constraint_rate(data, v, ws.rhs_c);
+      ws.rhs_c = -ws.rhs_c;  // the same factorisation: Phi_q a drift correction away
+      if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
+      v += ws.delta;
+      return Status::ok;
+    }
+    S last_step = std::numeric_limits<S>::infinity();  // largest entry of the last position correction
+    for (int it = 0; it <= opt.max_iterations; ++it) {
+      if (const Status s = evaluate_at(); s != Status::ok) return s;
       violation = data.value.cwiseAbs().maxCoeff();
       if (violation <= opt.tolerance) break;
       if (it == opt.max_iterations) {

@@ -29,7 +29,7 @@ Vector3d chain_tip(const SceneT& scene, const system::State<SceneT>& s) {
 }
 
 /// Steps the chain from its release over the horizon with the configured integrator, keeping the state at every
-/// sample. Returns the first failure (status, time) or ok. Explicit = false compiles GA only. `wall` is the time
+/// sample. Returns the first failure (status, time) or ok. Explicit = false compiles GA (and GA-RT) only. `wall` is the time
 /// spent stepping (s): the integrator's and the workspace's construction are left out.
 template <bool Explicit, class SceneT>
 Status step_horizon(const SceneT& scene, const RunConfig& c, std::vector<system::State<SceneT>>& samples,
@@ -91,7 +91,8 @@ Status step_horizon(const SceneT& scene, const RunConfig& c, std::vector<system:
       return run_fixed(*rk);
     }
   }
-  auto ga = std::make_unique<integrators::GeneralizedAlpha<SceneT>>(scene);
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  auto ga = std::make_unique<GA>(scene, c.integrator == Integrator::real_time ? GA::real_time() : typename GA::Options{});
   return run_fixed(*ga);
 }
 

@@ -15,13 +15,16 @@
 
 namespace flexcond::study {
 
-enum class Integrator { generalized_alpha, rk4, dopri5 };
+/// real_time: generalized-alpha's fixed-cost scheme (GeneralizedAlpha::real_time(): two Newton
+/// iterations and one projection correction a step).
+enum class Integrator { generalized_alpha, rk4, dopri5, real_time };
 
 inline const char* to_string(Integrator i) {
   switch (i) {
     case Integrator::generalized_alpha: return "GA";
     case Integrator::rk4: return "RK4";
     case Integrator::dopri5: return "DOPRI5";
+    case Integrator::real_time: return "GA-RT";
   }
   return "?";
 }
@@ -36,7 +39,7 @@ struct RunConfig {
   reduction::Method method = reduction::Method::enhanced_craig_bampton;
   int modes = 8;
   Integrator integrator = Integrator::generalized_alpha;
-  /// Fixed step (GA, RK4; must divide sample_interval) or, for DOPRI5, the relative error
+  /// Fixed step (GA, GA-RT, RK4; must divide sample_interval) or, for DOPRI5, the relative error
   /// tolerance (absolute tolerance 1e-2 of it).
   double step = 1e-3;
   double horizon = 1.0;  ///< s, a multiple of sample_interval
