@@ -17,3 +17,7 @@ target_link_libraries(accuracy_vs_time PRIVATE flexcond::default_links flexcond:
 add_executable(step_latency step_latency.cpp $<TARGET_OBJECTS:flexcond_closed_loop_arm>)
 target_compile_definitions(step_latency PRIVATE FLEXCOND_CLOSED_LOOP_ARM_PRECOMPILED)
 target_link_libraries(step_latency PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+
+# The parts of one step (evaluation, kinematics, factorisation, substitution) against whole steps.
+add_executable(step_parts step_parts.cpp)
+target_link_libraries(step_parts PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)

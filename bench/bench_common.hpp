@@ -68,16 +68,20 @@ void evaluate_solve(benchmark::State& bs) { evaluate_solve_scene<SolverT>(bs, ch
 /// restarts from the moving state every second of simulated time, so every repetition times the
 /// same stretch (t = 0.3 ... 1.3 s of the horizontal release), not the excited motion after the
 /// whip at 4.35 s that needs substeps (tests/integrators/test_generalized_alpha.cpp).
+/// RealTime: the fixed-cost scheme GeneralizedAlpha::real_time() (NMX and Masses unused).
 template <integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
-          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, class SceneT>
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, bool RealTime = false,
+          class SceneT>
 void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
   system::SceneData<SceneT> data(scene);
   const system::State s0 = moving_state(scene);
   system::State s = s0;
-  typename integrators::GeneralizedAlpha<SceneT>::Options opt;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  typename GA::Options opt;
   opt.newton_matrix = NMX;
   opt.projection_masses = Masses;
-  integrators::GeneralizedAlpha<SceneT> ga(scene, opt);
+  if constexpr (RealTime) opt = GA::real_time();
+  GA ga(scene, opt);
   long iters = 0, evals = 0, facts = 0, kin = 0, steps = 0, substepped = 0;
   int since_restart = 0;
   for (auto _ : bs) {
@@ -105,5 +109,11 @@ void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
 template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
           stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, class S = double>
 void genalpha_step(benchmark::State& bs) { genalpha_step_scene<NMX, Masses>(bs, chain<N, NM, S>()); }
+
+/// The real-time scheme's step of the N-link chain (GeneralizedAlpha::real_time()).
+template <int N, int NM>
+void realtime_step(benchmark::State& bs) {
+  genalpha_step_scene<integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::held_once, true>(bs, chain<N, NM>());
+}
 
 }  // namespace flexcond::bench

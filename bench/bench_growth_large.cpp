@@ -9,8 +9,12 @@ template <int N, int NM, template <class> class SolverT>
 static void BM_evaluate_solve(benchmark::State& bs) { bench::evaluate_solve<N, NM, SolverT>(bs); }
 template <int N, int NM>
 static void BM_genalpha_step(benchmark::State& bs) { bench::genalpha_step<N, NM>(bs); }
+template <int N, int NM>
+static void BM_realtime_step(benchmark::State& bs) { bench::realtime_step<N, NM>(bs); }
 
 BENCHMARK(BM_evaluate_solve<100, 8, solvers::CondensedStructured>);
 BENCHMARK(BM_genalpha_step<100, 8>);
+BENCHMARK(BM_realtime_step<100, 8>);
 BENCHMARK(BM_evaluate_solve<200, 8, solvers::CondensedStructured>);
 BENCHMARK(BM_genalpha_step<200, 8>);
+BENCHMARK(BM_realtime_step<200, 8>);

@@ -1,5 +1,6 @@
 // One step of each integrator on the ten-link pendulum versus the mode count: generalized-alpha at
-// 1 ms (iterations, evaluations and factorisations per step as counters), RK4 and Dormand-Prince. Part of
+// 1 ms (iterations, evaluations and factorisations per step as counters), its real-time scheme,
+// RK4 and Dormand-Prince. Part of
 // bench_step (bench/CMakeLists.txt).
 #include "bench_common.hpp"
 
@@ -9,6 +10,9 @@ using bench::chain;
 template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
           stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once>
 static void BM_genalpha_step(benchmark::State& bs) { bench::genalpha_step<N, NM, NMX, Masses>(bs); }
+
+template <int N, int NM>
+static void BM_realtime_step(benchmark::State& bs) { bench::realtime_step<N, NM>(bs); }
 
 template <int N, int NM>
 static void BM_rk4_step(benchmark::State& bs) {
@@ -64,6 +68,7 @@ static void BM_dopri5_step(benchmark::State& bs) {
 
 #define FC_NM(NM)                        \
   BENCHMARK(BM_genalpha_step<10, NM>);   \
+  BENCHMARK(BM_realtime_step<10, NM>);   \
   BENCHMARK(BM_rk4_step<10, NM>);        \
   BENCHMARK(BM_dopri5_step<10, NM>);
 FC_NM(0)

@@ -1,0 +1,80 @@
+// What one step of the ten-link pendulum is made of: the median time of each part on a moving
+// state (t = 0.3 s of the horizontal release, 1 ms steps of generalized-alpha up to there) -- one full
+// evaluation (masses, forces, joints), one kinematic evaluation (the joints alone, as the
+// projection evaluates), one factorisation and one substitution of the condensed structured
+// solve with generalized-alpha's modal shift, one residual -- and whole steps of the real-time
+// scheme (GeneralizedAlpha::real_time()) and of the default generalized-alpha, continuing from that
+// state. The sum the real-time scheme's counts predict (2 evaluations, 2 kinematic evaluations,
+// 2 factorisations, 4 substitutions, 2 residuals) is printed next to its measured step: what is
+// left is the integrator's own vector work. 10 links x 8 and 16 modes.
+//
+//   taskset -c 1 build/release/bench/step_parts
+//
+// (no Google Benchmark: 7 rounds of 200 calls each, the median round).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/scenes/default_link.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+
+using namespace flexcond;
+
+namespace {
+template <class F>
+double median_us(F&& f) {
+  std::vector<double> rounds;
+  for (int r = 0; r < 7; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < 200; ++i) f();
+    rounds.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / 200.0);
+  }
+  std::sort(rounds.begin(), rounds.end());
+  return rounds[3];
+}
+
+template <int NM>
+void parts() {
+  using SceneT = scenes::PendulumChain<10, NM>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  const auto scene = std::make_unique<const SceneT>(scenes::make_pendulum_chain<10, NM>(scenes::default_link<NM>()));
+  auto data = std::make_unique<system::SceneData<SceneT>>(*scene);
+  system::State<SceneT> s = scenes::chain_initial_state(*scene);
+  auto rt = std::make_unique<GA>(*scene, GA::real_time());
+  for (int i = 0; i < 300; ++i) rt->step(*scene, *data, s, 1e-3);
+  const system::State<SceneT> s0 = s;
+  auto solver = std::make_unique<solvers::CondensedStructured<SceneT>>(*scene);
+  // The modal shift of a 1 ms generalized-alpha step (dq/dx omega^2 + dv/dx d), as the step factors.
+  const double c_a = (1.0 - rt->alpha_f()) / (1.0 - rt->alpha_m());
+  VectorN<double, SceneT::nv> shift = VectorN<double, SceneT::nv>::Zero(), x, r_v = VectorN<double, SceneT::nv>::Ones();
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value;
+    shift.template segment<NM>(SceneT::v_offset(b) + 6) = 1e-6 * rt->beta() * c_a * system::hana::at_c<b>(scene->bodies).omega2;
+  });
+  VectorN<double, SceneT::nc> lambda, r_c = VectorN<double, SceneT::nc>::Ones();
+  const double ev = median_us([&] { system::evaluate(*scene, *data, s.q, s.v); });
+  const double kin = median_us([&] { system::evaluate_kinematics(*scene, *data, s.q, s.v); });
+  system::evaluate(*scene, *data, s.q, s.v);
+  const double fa = median_us([&] { solver->factor(*scene, *data, &shift); });
+  const double su = median_us([&] { solver->substitute(*scene, r_v, r_c, x, lambda); });
+  const double res = median_us([&] { system::dynamic_residual(*data, x, lambda, r_v, r_c); });
+  const double rt_step = median_us([&] { rt->step(*scene, *data, s, 1e-3); });
+  s = s0;
+  auto ga = std::make_unique<GA>(*scene);
+  ga->step(*scene, *data, s, 1e-3);
+  const double ga_step = median_us([&] { ga->step(*scene, *data, s, 1e-3); });
+  std::printf("10 x %2d: evaluate %6.2f  kinematics %5.2f  factor %5.2f  substitute %5.2f  residual %5.2f | real-time step "
+              "%6.2f (parts %6.2f) | generalized-alpha step %6.2f us\n",
+              NM, ev, kin, fa, su, res, rt_step, 2 * ev + 2 * kin + 2 * fa + 4 * su + 2 * res, ga_step);
+}
+}  // namespace
+
+int main() {
+  std::printf("ten-link pendulum at t = 0.3 s of the horizontal release, one core; medians in microseconds\n");
+  parts<8>();
+  parts<16>();
+  return 0;
+}
