@@ -21,3 +21,7 @@ target_link_libraries(step_latency PRIVATE flexcond::default_links flexcond::set
 # The parts of one step (evaluation, kinematics, factorisation, substitution) against whole steps.
 add_executable(step_parts step_parts.cpp)
 target_link_libraries(step_parts PRIVATE flexcond::default_links flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+
+# The Newton iteration's contraction against the exact Jacobian of the step (docs/stability.md).
+add_executable(newton_contraction newton_contraction.cpp)
+target_link_libraries(newton_contraction PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)

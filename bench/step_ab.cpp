@@ -11,7 +11,9 @@
 //       build/test/libflexcond_setup.a -o results/step_ab_$t; done
 //   for r in 1 2 3; do taskset -c 1 results/step_ab_old; taskset -c 1 results/step_ab_new; done
 // The set-up library comes from the current tree, so both trees must share the body model's layout;
-// -march=native needs the set-up library built with it too (Eigen's alignment differs).
+// -march=native needs the set-up library built with it too (Eigen's alignment differs:
+// build/release/libflexcond_setup.a after scripts/bench.sh). -DSTEP_AB_REAL_TIME times the real-time
+// scheme (GeneralizedAlpha::real_time()) instead of the default options, on a tree that has it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -33,7 +35,11 @@ int main() {
   for (int run = 0; run < 5; ++run) {
     system::SceneData<SceneT> data(scene);
     auto s = scenes::chain_initial_state(scene);
+#ifdef STEP_AB_REAL_TIME
+    GA ga(scene, GA::real_time());
+#else
     GA ga(scene);
+#endif
     for (int k = 1; k < ref::samples; ++k) {
       for (int i = 0; i < 100; ++i) {
         const auto t0 = std::chrono::steady_clock::now();

@@ -48,11 +48,13 @@ void parts() {
   const system::State<SceneT> s0 = s;
   auto solver = std::make_unique<solvers::CondensedStructured<SceneT>>(*scene);
   // The modal shift of a 1 ms generalized-alpha step (dq/dx omega^2 + dv/dx d), as the step factors.
-  const double c_a = (1.0 - rt->alpha_f()) / (1.0 - rt->alpha_m());
+  const double h = 1e-3, c_a = (1.0 - rt->alpha_f()) / (1.0 - rt->alpha_m());
+  const double dq_dx = h * h * rt->beta() * c_a, dv_dx = h * rt->gamma() * c_a;
   VectorN<double, SceneT::nv> shift = VectorN<double, SceneT::nv>::Zero(), x, r_v = VectorN<double, SceneT::nv>::Ones();
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value;
-    shift.template segment<NM>(SceneT::v_offset(b) + 6) = 1e-6 * rt->beta() * c_a * system::hana::at_c<b>(scene->bodies).omega2;
+    const auto& link = system::hana::at_c<b>(scene->bodies);
+    shift.template segment<NM>(SceneT::v_offset(b) + 6) = dq_dx * link.omega2 + dv_dx * link.damping;
   });
   VectorN<double, SceneT::nc> lambda, r_c = VectorN<double, SceneT::nc>::Ones();
   const double ev = median_us([&] { system::evaluate(*scene, *data, s.q, s.v); });

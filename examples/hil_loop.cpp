@@ -5,7 +5,14 @@
 // linked, as on an embedded target: the link model is the default link reduced once at build time
 // by flexcond-reduce and compiled in as data (default_link_8.hpp, flexcond_add_body in CMake).
 //
-//   hil_loop [--t-end 5] [--step 1e-3] [--kp 5000] [--kd 100] [--filter 0.02]
+//   hil_loop [--t-end 5] [--step 1e-3] [--kp 5000] [--kd 100] [--filter 0.02] [--realtime k]
+//
+// --realtime k (k >= 1) steps with generalized-alpha's fixed-cost scheme of k Newton iterations
+// (GeneralizedAlpha::real_time(k): the same work in every frame) instead of Newton to its
+// tolerance; 0 (the default) is Newton to its tolerance. At the default gains the loop is stiff for a
+// 1 ms frame: Newton takes 19 iterations a frame on average and 817 of 5000 frames need substeps, and
+// the scheme's fixed iterations (2 to 4 measured) diverge within 32 frames; at --kp 2000 --kd 60 Newton
+// takes 2.17 and the scheme tracks as well (rms 2.9e-2 rad either way).
 //
 // The derivative acts on the joint rate low-passed with time constant --filter (s): the rate
 // sensor at a flexible link's root sees the link's stiff modes, which a sampled (zero-order
@@ -36,6 +43,7 @@ using namespace flexcond;
 
 int main(int argc, char** argv) {
   double t_end = 5.0, h = 1e-3, kp = 5000.0, kd = 100.0, filter = 0.02;
+  int real_time = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const double value = std::atof(argv[i + 1]);
@@ -44,13 +52,14 @@ int main(int argc, char** argv) {
     else if (key == "--kp") kp = value;
     else if (key == "--kd") kd = value;
     else if (key == "--filter") filter = value;
+    else if (key == "--realtime") real_time = static_cast<int>(value);
     else {
-      std::fprintf(stderr, "unknown option %s (options: --t-end, --step, --kp, --kd, --filter)\n", argv[i]);
+      std::fprintf(stderr, "unknown option %s (options: --t-end, --step, --kp, --kd, --filter, --realtime)\n", argv[i]);
       return 2;
     }
   }
-  if (!(t_end > 0) || !(h > 0) || !(filter >= 0)) {
-    std::fprintf(stderr, "--t-end and --step must be positive, --filter not negative\n");
+  if (!(t_end > 0) || !(h > 0) || !(filter >= 0) || real_time < 0) {
+    std::fprintf(stderr, "--t-end and --step must be positive, --filter and --realtime not negative\n");
     return 2;
   }
   // Scene: gravity (effect 0), an actuator on joint 0, the pivot (effect 1, one input), and 1 %
@@ -61,7 +70,8 @@ int main(int argc, char** argv) {
   using SceneT = std::decay_t<decltype(scene)>;
   system::SceneData<SceneT> data(scene);
   system::State<SceneT> state = scenes::chain_initial_state(scene, 1.0, -std::numbers::pi / 2);  // hanging
-  integrators::GeneralizedAlpha<SceneT> integrator(scene);
+  using Integrator = integrators::GeneralizedAlpha<SceneT>;
+  Integrator integrator(scene, real_time > 0 ? Integrator::real_time(real_time) : typename Integrator::Options{});
 
   // Reference: swing link 1 by 0.4 rad at 0.5 Hz about the hanging position, eased in over 1 s.
   const auto reference = [](double t) {
@@ -75,6 +85,8 @@ int main(int argc, char** argv) {
   std::ofstream csv("results/hil_loop.csv");
   csv << "t,angle,reference,torque,tip_x,tip_y,reaction_x,reaction_y\n";
   double worst_error = 0.0, sum_sq = 0.0, rate_filtered = 0.0;
+  long iterations = 0, substepped = 0;
+  int most_iterations = 0;
   for (int f = 0; f < frames; ++f) {
     const auto start = std::chrono::steady_clock::now();
     // Sensors: the state the last step committed, with that step's accelerations and multipliers.
@@ -95,6 +107,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     frame_us[static_cast<std::size_t>(f)] = std::chrono::duration<double, std::micro>(stop - start).count();
+    iterations += rep.iterations;
+    most_iterations = std::max(most_iterations, rep.iterations);
+    substepped += rep.substeps > 1;
     if (state.t > 1.0) {
       worst_error = std::max(worst_error, std::abs(error));
       sum_sq += error * error;
@@ -107,10 +122,13 @@ int main(int argc, char** argv) {
   std::sort(sorted.begin(), sorted.end());
   const auto at = [&](double p) { return sorted[static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1))]; };
   const int tracked = std::max(1, frames - static_cast<int>(std::lround(1.0 / h)));
-  std::printf("hil loop: ten links x 8 modes, generalized-alpha h = %g s, %d frames, PD kp %g kd %g\n", h, frames, kp,
-              kd);
+  std::printf("hil loop: ten links x 8 modes, generalized-alpha%s h = %g s, %d frames, PD kp %g kd %g\n",
+              real_time > 0 ? (" (fixed-cost real-time scheme, " + std::to_string(real_time) + " iterations)").c_str() : "",
+              h, frames, kp, kd);
   std::printf("frame time (sensors + controller + step): median %.1f us, 99th percentile %.1f us, worst %.1f us\n",
               at(0.5), at(0.99), sorted.back());
+  std::printf("Newton iterations a frame: %.2f on average, %d at most; %ld frames in substeps\n",
+              static_cast<double>(iterations) / frames, most_iterations, substepped);
   std::printf("pivot tracking error after the first second: rms %.3e rad, worst %.3e rad\n",
               std::sqrt(sum_sq / tracked), worst_error);
   std::printf("wrote results/hil_loop.csv\n");

@@ -312,11 +312,16 @@ TEST_CASE("closed loop: the real-time scheme does the same work in every frame a
                                        << gap << " m of the reference, " << to_converged << " m of the converged loop");
   CHECK(run.iterations.size() == static_cast<std::size_t>(kFrames));
   CHECK(std::all_of(run.iterations.begin(), run.iterations.end(), [](int n) { return n == 2; }));
-  CHECK(lo_ev == hi_ev);
-  CHECK(lo_fa == hi_fa);
-  CHECK(lo_kin == hi_kin);
-  CHECK(hi_ev <= 3);
+  CHECK(lo_ev == 3);  // 2 iterations + the input-jump solve, every frame
+  CHECK(hi_ev == 3);
+  CHECK(lo_fa == 3);  // Newton's, the input jump's, the projection's
+  CHECK(hi_fa == 3);
+  CHECK(lo_kin == 2);  // the projection's, before and after its correction
+  CHECK(hi_kin == 2);
   CHECK(gap <= 2.5e-3);
+  // Two iterations against Newton to its tolerance: measured 2.2e-6 m, the bound 50 times that and
+  // still 16 times below the gap to the reference.
+  CHECK(to_converged <= 1e-4);
 }
 
 TEST_CASE("closed loop: the linearised sampled loop tells the unstable loop from the three stable gains") {

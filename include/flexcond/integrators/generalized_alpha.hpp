@@ -143,11 +143,13 @@ class GeneralizedAlpha {
   /// factorisation in the first step and in a step whose inputs changed (follow_input_jumps).
   /// Measured on the ten-link pendulum, 8 modes, 1 ms, horizontal release (tests/system/
   /// test_redesign_guards.cpp): two iterations give the converged step's tip error (5.86e-5 m
-  /// against the RK4 reference over 2 s) in 46 us a step against 57 us; one iteration diverges
-  /// at t = 1.45 s. Like the default without substeps, it stops in the whip at t = 4.34 s, where
-  /// the matrix, which omits the rigid-body and gyroscopic terms, contracts at 0.95 a step
-  /// (docs/stability.md); a failed step leaves the state as it was.
-  static Options real_time(int iterations = 2) noexcept {
+  /// against the RK4 reference over 2 s) in 46 us a step against 56 us (bench/step_ab.cpp); one
+  /// iteration diverges at t = 1.45 s. Like the default without substeps, it stops in the whip at
+  /// t = 4.34 s, where the matrix, which omits the rigid-body and gyroscopic terms, contracts at
+  /// 0.95 per iteration (docs/stability.md); a failed step leaves the state as it was.
+  /// iterations >= 1 (set-up code: an error otherwise).
+  static Options real_time(int iterations = 2) {
+    if (iterations < 1) setup_error("flexcond: GeneralizedAlpha::real_time needs at least one Newton iteration");
     Options o;
     o.fixed_iterations = iterations;
     o.max_halvings = 0;
@@ -276,9 +278,10 @@ class GeneralizedAlpha {
                   (theta < Scalar(0.5) && theta / (Scalar(1) - theta) * rep.correction <= Scalar(1));
       previous = rep.correction;
     }
-    if (fixed) converged = x_k_.allFinite() && lambda_k_.allFinite();  // the scheme's step, whatever the remainder
-    if (!converged && !(opt_.accept_iteration_limit && x_k_.allFinite())) {
-      rep.status = x_k_.allFinite() ? Status::not_converged : Status::non_finite;
+    const bool finite = x_k_.allFinite() && lambda_k_.allFinite();
+    if (fixed) converged = finite;  // the scheme's step, whatever the remainder
+    if (!converged && !(opt_.accept_iteration_limit && finite)) {
+      rep.status = finite ? Status::not_converged : Status::non_finite;
       return rep;
     }
     position_and_velocity(state, dq_dx, dv_dx);

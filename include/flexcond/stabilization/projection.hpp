@@ -59,8 +59,10 @@ struct BasicProjectionOptions {
   S velocity_tolerance = tolerance_for<S>(1e-10, 1000.0);
   /// Fixed cost (a real-time step): exactly one position correction and one velocity correction,
   /// both with the one factorisation at q, and two kinematic evaluations, whatever the violation.
-  /// Gauss-Newton converges quadratically, so a step's drift (1e-9 m) leaves 1e-15 m; what one
-  /// correction leaves is corrected in the next step. `violation` is then the one after the
+  /// Gauss-Newton converges quadratically: after a step's drift of about 1e-9 m one correction
+  /// leaves at most 8.4e-12 m on the ten-link pendulum (tests/system/test_redesign_guards.cpp),
+  /// and what it leaves is corrected in the next step. With ProjectionMasses::fresh the two
+  /// evaluations are full ones; iteration_matrix substitutes with the caller's factorisation. `violation` is then the one after the
   /// correction, and the projection fails (not_converged) only above max_violation.
   bool fixed_cost = false;
 };

@@ -1,0 +1,129 @@
+// How fast generalized-alpha's Newton iteration contracts, against the exact Jacobian of the step's
+// residual: the ten-link pendulum (8 modes) released horizontally and stepped by generalized-alpha
+// capped at two Newton iterations a step (accept_iteration_limit, no substeps; 1 ms) to time t,
+// which runs to t = 4.356 s, a little past where the real-time scheme's projection stops; there, the residual of the next step as a function
+// of (x_dd, lambda) is differentiated by central differences, the step's solution is found by Newton
+// with that Jacobian, and the spectral radius of the iteration I + W^-1 J (W: the matrix the
+// integrator factors, M + K_e with the joints) is printed, with W alone and with parts of W + J
+// (what W leaves out) added: the multipliers' geometric terms, the velocity rows, the body-diagonal
+// blocks. A radius below 1 contracts; 0 is exact Newton. Set-up wing (FE link, eigen-solver); a
+// measuring tool, not a benchmark.
+//
+//   newton_contraction [t = 4.356] ...      (several times: one line block each)
+#include <Eigen/Eigenvalues>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "flexcond/integrators/generalized_alpha.hpp"
+#include "flexcond/scenes/link_spec.hpp"
+#include "flexcond/scenes/pendulum_chain.hpp"
+
+using namespace flexcond;
+
+namespace {
+constexpr int NM = 8, kBodies = 10;
+using MatX = Eigen::MatrixXd;
+using VecX = Eigen::VectorXd;
+
+template <class SceneT>
+void probe(const SceneT& scene, double t_at) {
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  constexpr int nv = SceneT::nv, nc = SceneT::nc, n = nv + nc, nb = 6 + NM;
+  auto data = std::make_unique<system::SceneData<SceneT>>(scene);
+  system::State<SceneT> s = scenes::chain_initial_state(scene);
+  typename GA::Options capped;
+  capped.accept_iteration_limit = true;
+  capped.max_iterations = 2;
+  capped.max_halvings = 0;
+  auto ga = std::make_unique<GA>(scene, capped);
+  while (s.t < t_at - 1e-9)
+    if (const Status st = ga->step(scene, *data, s, 1e-3).status; st != Status::ok && st != Status::iteration_limit) {
+      std::printf("t = %.4f s: the run stopped before the probe\n", s.t);
+      return;
+    }
+  const double h = 1e-3, c_a = (1 - ga->alpha_f()) / (1 - ga->alpha_m());
+  const double dq_dx = h * h * ga->beta() * c_a, dv_dx = h * ga->gamma() * c_a;
+  const VecX x0 = ga->accelerations_at_end(), l0 = ga->multipliers_at_end();
+  // The next step's residual at z = (x_dd, lambda), positions and velocities moving with x_dd as in
+  // the step (sq, sv: 0 freezes them); with_lambda = false drops the multipliers' term.
+  const auto residual = [&](const VecX& z, double sq, double sv, bool with_lambda) {
+    VecX incr = h * s.v + 0.5 * h * h * x0 + sq * dq_dx * (z.head(nv) - x0);
+    VecX q = s.q;
+    system::retract<SceneT>(q, incr);
+    const VecX v = s.v + h * x0 + sv * dv_dx * (z.head(nv) - x0);
+    system::evaluate(scene, *data, q, v);
+    VecX rv(nv), rc(nc);
+    const VecX lambda = with_lambda ? VecX(z.tail(nc)) : VecX::Zero(nc);
+    system::dynamic_residual(*data, z.head(nv), lambda, rv, rc);
+    VecX r(n);
+    r << rv, rc;
+    return r;
+  };
+  const auto jacobian = [&](const VecX& z, double sq, double sv, bool with_lambda) {
+    MatX J(n, n);
+    for (int i = 0; i < n; ++i) {
+      const double e = 1e-4 * std::max(1.0, std::abs(z[i]));
+      VecX zp = z, zm = z;
+      zp[i] += e;
+      zm[i] -= e;
+      J.col(i) = (residual(zp, sq, sv, with_lambda) - residual(zm, sq, sv, with_lambda)) / (2 * e);
+    }
+    return J;
+  };
+  VecX z(n);
+  z << x0, l0;
+  double first_correction = 0;
+  for (int it = 0; it < 30; ++it) {
+    const VecX d = jacobian(z, 1, 1, true).fullPivLu().solve(-residual(z, 1, 1, true));
+    if (it == 0) first_correction = d.cwiseAbs().maxCoeff();
+    z += d;
+    if (d.cwiseAbs().maxCoeff() < 1e-10 * std::max(1.0, z.cwiseAbs().maxCoeff())) break;
+  }
+  // W as the step factors it: at the predictor, with the modal shift K_e.
+  {
+    VecX zz(n);
+    zz << x0, l0;
+    residual(zz, 1, 1, true);
+  }
+  solvers::CondensedStructured<SceneT> solver(scene);
+  VectorN<double, nv> shift = VectorN<double, nv>::Zero();
+  static_for<SceneT::num_bodies>([&](auto bc) {
+    constexpr int b = decltype(bc)::value;
+    const auto& link = system::hana::at_c<b>(scene.bodies);
+    shift.template segment<NM>(SceneT::v_offset(b) + 6) = dq_dx * link.omega2 + dv_dx * link.damping;
+  });
+  solver.factor(scene, *data, &shift);
+  MatX W_inv(n, n);
+  for (int i = 0; i < n; ++i) {
+    VecX e = VecX::Zero(n), dx(nv), dl(nc);
+    e[i] = 1;
+    solver.substitute(scene, e.head(nv), e.tail(nc), dx, dl);
+    W_inv.col(i) << dx, dl;
+  }
+  const MatX W = W_inv.inverse(), J = jacobian(z, 1, 1, true);
+  const auto radius = [&](const MatX& Wm) {
+    const MatX G = MatX::Identity(n, n) + Wm.inverse() * J;
+    return G.eigenvalues().cwiseAbs().maxCoeff();
+  };
+  const MatX E = -J - W;  // what W leaves out
+  MatX E_lambda = MatX::Zero(n, n), E_velocity_rows = E, E_body = MatX::Zero(n, n);
+  E_lambda.leftCols(nv) = -(J - jacobian(z, 1, 1, false)).leftCols(nv);
+  E_velocity_rows.bottomRows(nc).setZero();
+  for (int b = 0; b < kBodies; ++b) E_body.block(b * nb, b * nb, nb, nb) = E.block(b * nb, b * nb, nb, nb);
+  int at = 0;
+  const double x_max = z.head(nv).cwiseAbs().maxCoeff(&at);
+  std::printf("t = %.4f s: max |x_dd| %.3g (body %d, coordinate %d), max |lambda| %.3g, first exact-Newton correction %.3g\n",
+              s.t, x_max, at / nb, at % nb, z.tail(nc).cwiseAbs().maxCoeff(), first_correction);
+  std::printf("  spectral radius: W %.4f | W + multipliers' terms %.4f | W + velocity rows %.4f | W + body-diagonal blocks %.4f\n",
+              radius(W), radius(W + E_lambda), radius(W + E_velocity_rows), radius(W + E_body));
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto link = std::make_unique<const body::FlexibleBodyModel<NM, double>>(scenes::make_link<NM>({}));
+  const auto scene = std::make_unique<const scenes::PendulumChain<kBodies, NM>>(scenes::make_pendulum_chain<kBodies, NM>(*link));
+  if (argc < 2) probe(*scene, 4.356);
+  for (int i = 1; i < argc; ++i) probe(*scene, std::atof(argv[i]));
+  return 0;
+}
