@@ -6,7 +6,8 @@
 #   2. the accuracy-versus-time study (accuracy_vs_time: results/accuracy_*.csv) and, beside it on
 #      the other core, the compile-time benchmark (scripts/compile_bench.sh: results/compile_times.csv);
 #   3. the per-step latency of generalized-alpha (step_latency: median, p99, p99.9, worst of 1e5
-#      steps, default and real-time contract; results/step_latency.txt);
+#      steps, default, capped and real-time scheme; results/step_latency.txt) and a step's parts
+#      (step_parts: results/step_parts.txt);
 #   4. the ten-link pendulum, conventional against condensed (the seed's Fig. 1);
 # and makes the tables (results/results_tables.md) and the PNGs in results/. Benchmarks are pinned
 # to one core when taskset is there. Extra arguments go to bench_step, e.g.
@@ -22,7 +23,7 @@ cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DFLEXCOND_BUILD_TESTS=OF
 targets=()
 [[ $parts == *step* ]] && targets+=(bench_step)
 [[ $parts == *study* ]] && targets+=(accuracy_vs_time)
-[[ $parts == *latency* ]] && targets+=(step_latency)
+[[ $parts == *latency* ]] && targets+=(step_latency step_parts)
 [[ $parts == *fig1* ]] && targets+=(ten_body_pendulum)
 [ ${#targets[@]} -gt 0 ] && cmake --build build/release -j "$FLEXCOND_JOBS" --target "${targets[@]}"
 echo "flexcond: bench build $(( $(date +%s) - t0 )) s"
@@ -59,7 +60,8 @@ fi
 if [[ $parts == *latency* ]]; then
   t=$(date +%s)
   "${pin[@]}" ./build/release/bench/step_latency > results/step_latency.txt
-  echo "flexcond: step latency $(( $(date +%s) - t )) s (results/step_latency.txt)"
+  "${pin[@]}" ./build/release/bench/step_parts > results/step_parts.txt
+  echo "flexcond: step latency and parts $(( $(date +%s) - t )) s (results/step_latency.txt, step_parts.txt)"
 fi
 if [[ $parts == *fig1* ]]; then
   ./build/release/examples/ten_body_pendulum > results/ten_body_pendulum.txt
