@@ -40,9 +40,8 @@ target_compile_definitions(hil_loop PRIVATE FLEXCOND_RUNTIME_ONLY)
 if(FLEXCOND_BUILD_TESTS)
   # The loop must run its frames (controller stable, every step ok) and report its frame times.
   flexcond_example_test(example_hil_loop MATCH "frame time .*median" COMMAND hil_loop --t-end 2)
-  # The real-time scheme at gains a 1 ms frame carries (at the default ones Newton needs substeps).
   flexcond_example_test(example_hil_loop_realtime MATCH "fixed-cost real-time scheme;iterations a frame: 2.00 on average, 2 at most"
-                        COMMAND hil_loop --t-end 2 --kp 2000 --kd 60 --realtime 2)
+                        COMMAND hil_loop --t-end 2 --realtime 2)
 endif()
 
 # The spin-up beam with and without geometric stiffening (builds its own link: set-up + run).

@@ -5,14 +5,16 @@
 // linked, as on an embedded target: the link model is the default link reduced once at build time
 // by flexcond-reduce and compiled in as data (default_link_8.hpp, flexcond_add_body in CMake).
 //
-//   hil_loop [--t-end 5] [--step 1e-3] [--kp 5000] [--kd 100] [--filter 0.02] [--realtime k]
+//   hil_loop [--t-end 5] [--step 1e-3] [--kp 2000] [--kd 60] [--filter 0.02] [--realtime k]
 //
 // --realtime k (k >= 1) steps with generalized-alpha's fixed-cost scheme of k Newton iterations
 // (GeneralizedAlpha::real_time(k): the same work in every frame) instead of Newton to its
-// tolerance; 0 (the default) is Newton to its tolerance. At the default gains the loop is stiff for a
-// 1 ms frame: Newton takes 19 iterations a frame on average and 817 of 5000 frames need substeps, and
-// the scheme's fixed iterations (2 to 4 measured) diverge within 32 frames; at --kp 2000 --kd 60 Newton
-// takes 2.17 and the scheme tracks as well (rms 2.9e-2 rad either way).
+// tolerance; 0 (the default) is Newton to its tolerance. The default gains keep the loop within what a
+// 1 ms frame carries: Newton takes 2.17 iterations a frame and the scheme tracks as well (rms 2.9e-2 rad
+// either way). Stiffer gains track closer and cost the frame budget: at --kp 5000 --kd 100 the rms
+// error halves (1.3e-2 rad), but Newton takes 19 iterations a frame on average, 817 of 5000 frames need
+// substeps (frames past 1 ms), and the scheme's fixed iterations (2 to 4 measured) diverge within 32
+// frames. The frame loop prints its iteration counts to check a loop for this.
 //
 // The derivative acts on the joint rate low-passed with time constant --filter (s): the rate
 // sensor at a flexible link's root sees the link's stiff modes, which a sampled (zero-order
@@ -42,7 +44,7 @@
 using namespace flexcond;
 
 int main(int argc, char** argv) {
-  double t_end = 5.0, h = 1e-3, kp = 5000.0, kd = 100.0, filter = 0.02;
+  double t_end = 5.0, h = 1e-3, kp = 2000.0, kd = 60.0, filter = 0.02;
   int real_time = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
