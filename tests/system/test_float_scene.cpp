@@ -205,6 +205,21 @@ TEST_CASE("float scene: generalized-alpha runs the ten-link pendulum 10 s at 1 m
   // 3.8e-6 m: what grows is the trajectory's own sensitivity to the rounding, the swing's phase).
   // Bound about 5x.
   CHECK(with_floor.max_gap < 2.5e-4);
+  // The real-time scheme in float (fixed iterations, one projection correction: no tolerance for
+  // float's noise to meet), against double's converged run. Three iterations must run the 10 s
+  // within the same bound. Two, which carry double, are not enough in float: measured, the step
+  // at t = 4.187 s leaves 1.1e-3 m that one projection correction cannot remove (not_converged,
+  // the state untouched); with the iterated projection, or three iterations, the run completes.
+  const PairRun three = run_pair(integrators::GeneralizedAlpha<FloatChain>::real_time(3));
+  const PairRun two = run_pair(integrators::GeneralizedAlpha<FloatChain>::real_time(2));
+  MESSAGE("float real-time scheme 10 s from -30 deg: 3 iterations failed at step " << three.failed << " (0: none), max |tip(float) - "
+                                                                      << "tip(double)| " << three.max_gap << " m; 2 iterations failed at step "
+                                                                      << two.failed);
+  CHECK(three.failed == 0);
+  // Measured 1.7e-4 m, against the converged float run's 6e-5 m: the fixed iterations' remainder
+  // (float corrections of up to 1e3 tolerances) adds to the rounding's phase drift. Bound 3x.
+  CHECK(three.max_gap < 5e-4);
+  WARN(two.failed > 0);  // the documented limit; a better Newton matrix may lift it
   typename integrators::GeneralizedAlpha<FloatChain>::Options no_floor;
   no_floor.newton_noise = 0.0f;
   const PairRun without = run_pair(no_floor);
