@@ -61,9 +61,10 @@ struct BasicProjectionOptions {
   /// both with the one factorisation at q, and two kinematic evaluations, whatever the violation.
   /// Gauss-Newton converges quadratically: after a step's drift of about 1e-9 m one correction
   /// leaves at most 8.4e-12 m on the ten-link pendulum (tests/system/test_redesign_guards.cpp),
-  /// and what it leaves is corrected in the next step. With ProjectionMasses::fresh the two
-  /// evaluations are full ones; iteration_matrix substitutes with the caller's factorisation. `violation` is then the one after the
-  /// correction, and the projection fails (not_converged) only above max_violation.
+  /// and what it leaves is corrected in the next step. `violation` is then the one after the
+  /// correction, and the projection fails (not_converged) only above max_violation. With
+  /// ProjectionMasses::fresh the two evaluations are full ones; iteration_matrix substitutes with
+  /// the caller's factorisation.
   bool fixed_cost = false;
 };
 using ProjectionOptions = BasicProjectionOptions<double>;
@@ -105,33 +106,10 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       ++ws.kinematic_evaluations;
       return system::evaluate_kinematics(scene, data, q, v);
     };
-    if (opt.fixed_cost) {
-      if (const Status s = evaluate_at(); s != Status::ok) return s;
-      if (masses != ProjectionMasses::iteration_matrix) {
-        ++ws.factorizations;
-        if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
-      }
-      ws.rhs_c = -data.value;
-      if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
-      system::retract<SceneT>(q, ws.delta);
-      if (const Status s = evaluate_at(); s != Status::ok) return s;  // c and Phi_q at the corrected q
-      violation = data.value.cwiseAbs().maxCoeff();
-      if (!(violation <= opt.max_violation)) return Status::not_converged;
-      system::constraint_rate(data, v, ws.rhs_c);
-      ws.rhs_c = -ws.rhs_c;  // the same factorisation: Phi_q a drift correction away
-      if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
-      v += ws.delta;
-      return Status::ok;
-    }
     S last_step = std::numeric_limits<S>::infinity();  // largest entry of the last position correction
-    for (int it = 0; it <= opt.max_iterations; ++it) {
-      if (const Status s = evaluate_at(); s != Status::ok) return s;
-      violation = data.value.cwiseAbs().maxCoeff();
-      if (violation <= opt.tolerance) break;
-      if (it == opt.max_iterations) {
-        if (violation > opt.max_violation) return Status::not_converged;
-        break;
-      }
+    // One Gauss-Newton correction of q from the c(q) and Phi_q in data, factored there unless the
+    // metric is the caller's factorisation.
+    const auto correct_positions = [&]() noexcept {
       if (masses != ProjectionMasses::iteration_matrix) {
         ++ws.factorizations;
         if (const Status s = solver.factor(scene, data); s != Status::ok) return s;
@@ -140,9 +118,8 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       if (const Status s = solver.substitute(scene, ws.zero_v, ws.rhs_c, ws.delta, ws.mu); s != Status::ok) return s;
       last_step = ws.delta.cwiseAbs().maxCoeff();
       system::retract<SceneT>(q, ws.delta);
-    }
-    const bool reuse = masses == ProjectionMasses::iteration_matrix ||
-                       (masses == ProjectionMasses::held_once && last_step <= opt.reuse_step);
+      return Status::ok;
+    };
     // One velocity correction from the residual c_dot in ws.rhs_c, refactored at q unless reused.
     const auto correct_velocities = [&](bool refactor) noexcept {
       if (refactor) {
@@ -154,6 +131,27 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       v += ws.delta;
       return Status::ok;
     };
+    if (opt.fixed_cost) {
+      if (const Status s = evaluate_at(); s != Status::ok) return s;
+      if (const Status s = correct_positions(); s != Status::ok) return s;
+      if (const Status s = evaluate_at(); s != Status::ok) return s;  // c and Phi_q at the corrected q
+      violation = data.value.cwiseAbs().maxCoeff();
+      if (!(violation <= opt.max_violation)) return Status::not_converged;
+      system::constraint_rate(data, v, ws.rhs_c);
+      return correct_velocities(false);  // the same factorisation: Phi_q a drift correction away
+    }
+    for (int it = 0; it <= opt.max_iterations; ++it) {
+      if (const Status s = evaluate_at(); s != Status::ok) return s;
+      violation = data.value.cwiseAbs().maxCoeff();
+      if (violation <= opt.tolerance) break;
+      if (it == opt.max_iterations) {
+        if (violation > opt.max_violation) return Status::not_converged;
+        break;
+      }
+      if (const Status s = correct_positions(); s != Status::ok) return s;
+    }
+    const bool reuse = masses == ProjectionMasses::iteration_matrix ||
+                       (masses == ProjectionMasses::held_once && last_step <= opt.reuse_step);
     system::constraint_rate(data, v, ws.rhs_c);
     if (const Status s = correct_velocities(!reuse); s != Status::ok) return s;
     if (masses == ProjectionMasses::held_once && reuse) {
