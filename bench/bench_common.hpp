@@ -17,6 +17,13 @@ namespace flexcond::bench {
 template <int N, int NM, class S = double>
 auto chain() { return scenes::make_pendulum_chain<N, NM, S>(scenes::default_link<NM>()); }
 
+/// The same chain with its own copy of the link model in every link instead of one shared model
+/// (scenes::make_pendulum_chain_of): what sharing saves, side by side (docs/performance.md).
+template <int N, int NM>
+auto chain_of_copies() {
+  return scenes::make_pendulum_chain_of<N>(scenes::default_link<NM>(), boost::hana::make_tuple(effects::Gravity{}));
+}
+
 /// A state in motion: the chain after 0.3 s of free fall from horizontal.
 template <class SceneT>
 system::State<SceneT> moving_state(const SceneT& scene) {
@@ -114,6 +121,13 @@ void genalpha_step(benchmark::State& bs) { genalpha_step_scene<NMX, Masses>(bs, 
 template <int N, int NM>
 void realtime_step(benchmark::State& bs) {
   genalpha_step_scene<integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::held_once, true>(bs, chain<N, NM>());
+}
+
+/// The real-time scheme's step of the N-link chain of copied link models.
+template <int N, int NM>
+void realtime_step_copies(benchmark::State& bs) {
+  genalpha_step_scene<integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::held_once, true>(
+      bs, chain_of_copies<N, NM>());
 }
 
 }  // namespace flexcond::bench

@@ -13,6 +13,8 @@ static void BM_genalpha_step(benchmark::State& bs) { bench::genalpha_step<N, NM,
 
 template <int N, int NM>
 static void BM_realtime_step(benchmark::State& bs) { bench::realtime_step<N, NM>(bs); }
+template <int N, int NM>
+static void BM_realtime_step_copies(benchmark::State& bs) { bench::realtime_step_copies<N, NM>(bs); }
 
 template <int N, int NM>
 static void BM_rk4_step(benchmark::State& bs) {
@@ -76,6 +78,8 @@ FC_NM(4)
 FC_NM(8)
 FC_NM(16)
 FC_NM(32)
+// The ten links' model shared (above, the default) against a copy in every link.
+BENCHMARK(BM_realtime_step_copies<10, 8>);
 // Against the defaults above (Newton matrix once per step, projection with held masses factored
 // once): the Newton matrix refactored every iteration, the projection refactored at every
 // correction, and the fresh projection.

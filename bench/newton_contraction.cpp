@@ -6,36 +6,55 @@
 // with that Jacobian, and the spectral radius of the iteration I + W^-1 J (W: the matrix the
 // integrator factors, M + K_e with the joints) is printed, with W alone and with parts of W + J
 // (what W leaves out) added: the multipliers' geometric terms, the velocity rows, the body-diagonal
-// blocks. A radius below 1 contracts; 0 is exact Newton. Set-up wing (FE link, eigen-solver); a
-// measuring tool, not a benchmark.
+// blocks, the joints' constraint rows. A radius below 1 contracts; 0 is exact Newton. With
+// --vibrating, the same at times t of the 4-mode chain whose links vibrate (h omega = 0.64), stepped
+// by the converged default. Set-up wing (FE link, eigen-solver); a measuring tool, not a benchmark.
 //
-//   newton_contraction [t = 4.356] ...      (several times: one line block each)
+//   newton_contraction [t = 4.356] ...              (several times: one line block each)
+//   newton_contraction --vibrating [t = 0.005] ...
 #include <Eigen/Eigenvalues>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
+#include <string>
 #include <memory>
 
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/scenes/link_spec.hpp"
 #include "flexcond/scenes/pendulum_chain.hpp"
+#include "flexcond/solvers/condensed_structured.hpp"
+#include "flexcond/stabilization/projection.hpp"
 
 using namespace flexcond;
 
 namespace {
-constexpr int NM = 8, kBodies = 10;
+constexpr int kBodies = 10;
 using MatX = Eigen::MatrixXd;
 using VecX = Eigen::VectorXd;
 
+/// vibrating: the 4-mode chain released 30 deg below the horizontal with every link's modes 3-4
+/// vibrating at +-0.3 (tests/system/test_redesign_guards.cpp, vibrating_start), stepped by the
+/// converged default; otherwise the 8-mode horizontal release, stepped with two capped iterations.
 template <class SceneT>
-void probe(const SceneT& scene, double t_at) {
+void probe(const SceneT& scene, double t_at, bool vibrating) {
   using GA = integrators::GeneralizedAlpha<SceneT>;
+  constexpr int NM = SceneT::nm[0];
   constexpr int nv = SceneT::nv, nc = SceneT::nc, n = nv + nc, nb = 6 + NM;
   auto data = std::make_unique<system::SceneData<SceneT>>(scene);
-  system::State<SceneT> s = scenes::chain_initial_state(scene);
+  system::State<SceneT> s = scenes::chain_initial_state(scene, 1.0, vibrating ? -M_PI / 6 : 0.0);
   typename GA::Options capped;
   capped.accept_iteration_limit = true;
   capped.max_iterations = 2;
   capped.max_halvings = 0;
+  if (vibrating) {
+    for (int b = 0; b < SceneT::num_bodies; ++b)
+      for (int j = 2; j < NM; ++j) s.v[SceneT::v_offset(b) + 6 + j] = (b + j) % 2 ? 0.3 : -0.3;
+    solvers::CondensedStructured<SceneT> projector(scene);
+    stabilization::ProjectionWorkspace<SceneT> ws;
+    double violation = 0;
+    stabilization::project(scene, *data, projector, ws, s.q, s.v, violation);
+    capped = typename GA::Options{};
+  }
   auto ga = std::make_unique<GA>(scene, capped);
   while (s.t < t_at - 1e-9)
     if (const Status st = ga->step(scene, *data, s, 1e-3).status; st != Status::ok && st != Status::iteration_limit) {
@@ -90,7 +109,7 @@ void probe(const SceneT& scene, double t_at) {
   VectorN<double, nv> shift = VectorN<double, nv>::Zero();
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value;
-    const auto& link = system::hana::at_c<b>(scene.bodies);
+    const auto& link = body::model_of(system::hana::at_c<b>(scene.bodies));
     shift.template segment<NM>(SceneT::v_offset(b) + 6) = dq_dx * link.omega2 + dv_dx * link.damping;
   });
   solver.factor(scene, *data, &shift);
@@ -111,19 +130,30 @@ void probe(const SceneT& scene, double t_at) {
   E_lambda.leftCols(nv) = -(J - jacobian(z, 1, 1, false)).leftCols(nv);
   E_velocity_rows.bottomRows(nc).setZero();
   for (int b = 0; b < kBodies; ++b) E_body.block(b * nb, b * nb, nb, nb) = E.block(b * nb, b * nb, nb, nb);
+  MatX E_constraint_rows = MatX::Zero(n, n);  // the joints' rows: d(Phi_q x - gamma)/dx beyond Phi_q
+  E_constraint_rows.bottomRows(nc) = E.bottomRows(nc);
   int at = 0;
   const double x_max = z.head(nv).cwiseAbs().maxCoeff(&at);
   std::printf("t = %.4f s: max |x_dd| %.3g (body %d, coordinate %d), max |lambda| %.3g, first exact-Newton correction %.3g\n",
               s.t, x_max, at / nb, at % nb, z.tail(nc).cwiseAbs().maxCoeff(), first_correction);
-  std::printf("  spectral radius: W %.4f | W + multipliers' terms %.4f | W + velocity rows %.4f | W + body-diagonal blocks %.4f\n",
-              radius(W), radius(W + E_lambda), radius(W + E_velocity_rows), radius(W + E_body));
+  std::printf("  spectral radius: W %.4f | W + multipliers' terms %.4f | W + velocity rows %.4f | W + body-diagonal blocks %.4f"
+              " | W + constraint rows %.4f\n",
+              radius(W), radius(W + E_lambda), radius(W + E_velocity_rows), radius(W + E_body), radius(W + E_constraint_rows));
+}
+/// The chain of NM-mode links, probed at the times given (argv[first...]) or at t_default.
+template <int NM>
+void probe_chain(int argc, char** argv, int first, bool vibrating, double t_default) {
+  const auto link = std::make_unique<const body::FlexibleBodyModel<NM, double>>(scenes::make_link<NM>({}));
+  const auto scene = std::make_unique<const scenes::PendulumChain<kBodies, NM>>(scenes::make_pendulum_chain<kBodies, NM>(*link));
+  if (argc <= first) probe(*scene, t_default, vibrating);
+  for (int i = first; i < argc; ++i) probe(*scene, std::atof(argv[i]), vibrating);
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto link = std::make_unique<const body::FlexibleBodyModel<NM, double>>(scenes::make_link<NM>({}));
-  const auto scene = std::make_unique<const scenes::PendulumChain<kBodies, NM>>(scenes::make_pendulum_chain<kBodies, NM>(*link));
-  if (argc < 2) probe(*scene, 4.356);
-  for (int i = 1; i < argc; ++i) probe(*scene, std::atof(argv[i]));
+  if (argc > 1 && std::string(argv[1]) == "--vibrating")
+    probe_chain<4>(argc, argv, 2, true, 0.005);
+  else
+    probe_chain<8>(argc, argv, 1, false, 4.356);
   return 0;
 }

@@ -13,7 +13,9 @@
 // The set-up library comes from the current tree, so both trees must share the body model's layout;
 // -march=native needs the set-up library built with it too (Eigen's alignment differs:
 // build/release/libflexcond_setup.a after scripts/bench.sh). -DSTEP_AB_REAL_TIME times the real-time
-// scheme (GeneralizedAlpha::real_time()) instead of the default options, on a tree that has it.
+// scheme (GeneralizedAlpha::real_time()) instead of the default options, on a tree that has it;
+// -DSTEP_AB_PROJECTION=iteration_matrix (or fresh, held, held_once) sets Options::projection_masses,
+// -DSTEP_AB_NEWTON_MATRIX=per_iteration Options::newton_matrix.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -36,10 +38,17 @@ int main() {
     system::SceneData<SceneT> data(scene);
     auto s = scenes::chain_initial_state(scene);
 #ifdef STEP_AB_REAL_TIME
-    GA ga(scene, GA::real_time());
+    typename GA::Options opt = GA::real_time();
 #else
-    GA ga(scene);
+    typename GA::Options opt;
 #endif
+#ifdef STEP_AB_NEWTON_MATRIX
+    opt.newton_matrix = integrators::NewtonMatrix::STEP_AB_NEWTON_MATRIX;
+#endif
+#ifdef STEP_AB_PROJECTION
+    opt.projection_masses = stabilization::ProjectionMasses::STEP_AB_PROJECTION;
+#endif
+    GA ga(scene, opt);
     for (int k = 1; k < ref::samples; ++k) {
       for (int i = 0; i < 100; ++i) {
         const auto t0 = std::chrono::steady_clock::now();

@@ -67,7 +67,7 @@ struct Run {
 template <class SceneT, int NM, class QVector>
 Vector3d tip_position(const SceneT& scene, const QVector& q) {
   constexpr int b = kBodies - 1;
-  const body::FlexibleBodyModel<NM, double>& link = boost::hana::at_c<b>(scene.bodies);
+  const body::FlexibleBodyModel<NM, double>& link = body::model_of(boost::hana::at_c<b>(scene.bodies));
   const int o = SceneT::q_offset(b);
   const Eigen::Matrix<double, NM, 1> a = q.template segment<NM>(o + 7);
   const Matrix3d A = body::rotation_from_quaternion(q.template segment<4>(o + 3));

@@ -94,7 +94,7 @@ Frequencies spinning_frequencies(const SceneT& scene, double omega) {
   }
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
   REQUIRE(es.info() == Eigen::Success);
-  const auto& node = hana::at_c<0>(scene.bodies).nodes[1];
+  const auto& node = body::model_of(hana::at_c<0>(scene.bodies)).nodes[1];
   Frequencies out;
   double lowest_flap = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 2 * NM; ++i) {
@@ -349,7 +349,7 @@ TEST_CASE("geometric stiffening in time: RK4 and Dormand-Prince ring the flap mo
       hana::make_tuple(joints::make_driven<joints::JointKind::revolute, joints::ground, 0>(ConstantSpin{Omega}, 0, 0)),
       hana::make_tuple(effects::make_geometric_stiffening<0>(kg)));
   using SceneT = std::decay_t<decltype(scene)>;
-  const Eigen::Matrix<double, 1, NM> tip_z = hana::at_c<0>(scene.bodies).nodes[1].Phi.row(2);
+  const Eigen::Matrix<double, 1, NM> tip_z = body::model_of(hana::at_c<0>(scene.bodies)).nodes[1].Phi.row(2);
   system::State<SceneT> start = system::initial_state(scene);
   start.angular_velocity(0) = Vector3d(0, 0, Omega);
   start.modes<0>() = 1e-3 / tip_z.dot(lin.first_flap_shape) * lin.first_flap_shape;

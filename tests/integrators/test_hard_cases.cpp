@@ -298,7 +298,11 @@ TEST_CASE("singular_matrix through the explicit integrators: dependent joints, a
   const auto scene = scenes::make_pendulum_chain<3, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
   auto bad = scene;
-  hana::at_c<1>(bad.bodies).mass = -hana::at_c<1>(bad.bodies).mass;
+  {
+    auto negative = body::model_of(hana::at_c<1>(bad.bodies));  // the chain's links share one model: give link 1 its own
+    negative.mass = -negative.mass;
+    hana::at_c<1>(bad.bodies) = body::share(negative);
+  }
   system::SceneData<SceneT> data(scene);
   const system::State<SceneT> s0 = scenes::chain_initial_state(scene);
   integrators::RK4<SceneT> rk4(scene);

@@ -19,7 +19,7 @@ template <int b, class SceneT>
 Vector3d node_position(const SceneT& scene, const StateOf<SceneT>& s, int node) {
   using S = typename SceneT::Scalar;
   constexpr int NM = SceneT::nm[b], o = SceneT::q_offset(b);
-  const auto& nd = boost::hana::at_c<b>(scene.bodies).nodes[node];
+  const auto& nd = body::model_of(boost::hana::at_c<b>(scene.bodies)).nodes[node];
   const Eigen::Quaternion<S> p(s.q[o + 3], s.q[o + 4], s.q[o + 5], s.q[o + 6]);
   const Eigen::Matrix<S, NM, 1> a = s.q.template segment<NM>(o + 7);
   const Vector3<S> x = s.q.template segment<3>(o) + p.normalized().toRotationMatrix() * (nd.s + nd.Phi * a);

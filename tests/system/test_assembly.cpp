@@ -272,7 +272,7 @@ TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are re
   // The ground pivots carry the whole out-of-plane weight (the motion is planar: no acceleration
   // along z), from either set of multipliers. reaction<0>: the wrench on link 0 (side j);
   // reaction<3>: the wrench on the ground (side j is the ground).
-  const double weight_z = 3 * boost::hana::at_c<0>(scene.bodies).mass * -4.0;
+  const double weight_z = 3 * body::model_of(boost::hana::at_c<0>(scene.bodies)).mass * -4.0;
   for (const auto* r : {&per_frame, &per_frame_other}) {
     const system::Wrench<double> w0 = r->reaction<0>(), w3 = r->reaction<3>();
     CHECK((w0.force - w3.force).z() == doctest::Approx(-weight_z).epsilon(1e-9));

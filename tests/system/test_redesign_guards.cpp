@@ -105,7 +105,7 @@ Vector3d invariant_linear_momentum(const SceneT& scene, const test::StateOf<Scen
   Vector3d P = Vector3d::Zero(), rot_sum = Vector3d::Zero(), modal_sum = Vector3d::Zero();
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], oq = SceneT::q_offset(b), ov = SceneT::v_offset(b);
-    const auto& m = hana::at_c<b>(scene.bodies);
+    const auto& m = body::model_of(hana::at_c<b>(scene.bodies));
     const Eigen::Matrix<double, NM, 1> a = s.q.template segment<NM>(oq + 7), ad = s.v.template segment<NM>(ov + 6);
     const Vector3d w = s.v.template segment<3>(ov + 3), sa = m.first_moment + m.M_ua * a;
     const Matrix3d A = rotation_of(s, oq);
@@ -246,6 +246,17 @@ struct SignedEnergy {
   double kin_max = 0.0;     ///< peak kinetic energy (J)
 };
 
+/// The 30 deg release with every link's second bending pair (modes 3-4 of 4, 644 rad/s, h omega =
+/// 0.64 at 1 ms) set vibrating at +-0.3, made consistent by the library's projection.
+template <class SceneT>
+test::StateOf<SceneT> vibrating_start(const SceneT& scene) {
+  test::StateOf<SceneT> s0 = scenes::chain_initial_state(scene, 1.0, -M_PI / 6);
+  for (int b = 0; b < SceneT::num_bodies; ++b)
+    for (int j = 2; j < SceneT::nm[b]; ++j) s0.v[SceneT::v_offset(b) + 6 + j] = (b + j) % 2 ? 0.3 : -0.3;
+  make_consistent(scene, s0);
+  return s0;
+}
+
 /// Generalized-alpha with the default options (projection on, with the masses held from the last
 /// Newton evaluation unless `masses` says fresh) from s; E - E0 every 5 steps.
 template <class SceneT>
@@ -379,10 +390,7 @@ TEST_CASE("energy, signed: with the links vibrating, rho_inf = 0.8 loses clearly
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
-  auto s0 = scenes::chain_initial_state(scene, 1.0, -M_PI / 6);
-  for (int b = 0; b < SceneT::num_bodies; ++b)
-    for (int j = 2; j < NM; ++j) s0.v[SceneT::v_offset(b) + 6 + j] = (b + j) % 2 ? 0.3 : -0.3;
-  make_consistent(scene, s0);
+  const test::StateOf<SceneT> s0 = vibrating_start(scene);
   system::SceneData<SceneT> data(scene);
   double t0 = 0.0;
   test::total_energy(scene, data, s0, &t0);
@@ -679,4 +687,71 @@ TEST_CASE("real-time scheme: the same work in every step and the converged step'
   }
   MESSAGE("real_time(1): " << to_string(r.status) << " at t = " << s.t << " s");
   CHECK(r.status != Status::ok);  // documented limit: one iteration diverges in the first swing
+}
+
+TEST_CASE("real-time scheme on vibrating links: the matrix frozen at the predictor diverges, refactored per iteration it runs") {
+  // The ten links' second bending pair vibrating (vibrating_start, h omega = 0.64 at 1 ms): Newton to
+  // its tolerance needs 5.8 iterations a step over 3 s (7 to 15 in the first 40 ms, at most 16) with
+  // the matrix frozen at the predictor, 4 to 7 in the first steps refactored every iteration.
+  // Measured (build/release/bench/newton_contraction --vibrating 0.005): the frozen matrix contracts
+  // at 0.12 per iteration at t = 5 ms, against a first correction of 6.1e3 on accelerations up to
+  // 6.3e3 rad/s^2, so two iterations leave about 1e2 and the one projection correction cannot reach
+  // 1e-8 m: real_time(2) and real_time(3) stop within 4 ms (not_converged, the state untouched). real_time(k, per_iteration) refactors at every iterate: measured, its tip
+  // stays within 9.3e-5 m (k = 2) and 5.1e-6 m (k = 3) of the converged default run over 3 s, with
+  // k full evaluations, k + 1 factorisations and two kinematic evaluations in every step.
+  // Bounds: 2e-4 m and 2e-5 m (about twice the measured values, both far below the 2 mm the links
+  // move about their rigid motion); the converged run is the reference (its own 1 ms error aside).
+  constexpr int NM = 4;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  const test::StateOf<SceneT> s0 = vibrating_start(scene);
+  constexpr int steps = 3000, every = 10;
+  std::vector<Vector3d> converged;
+  {
+    system::SceneData<SceneT> data(scene);
+    test::StateOf<SceneT> s = s0;
+    GA ga(scene);
+    for (int i = 1; i <= steps; ++i) {
+      REQUIRE(ga.step(scene, data, s, 1e-3).status == Status::ok);
+      if (i % every == 0) converged.push_back(test::tip_position(scene, s));
+    }
+  }
+  for (const int k : {2, 3}) {
+    CAPTURE(k);
+    {  // frozen: the documented limit
+      system::SceneData<SceneT> data(scene);
+      test::StateOf<SceneT> s = s0;
+      GA frozen(scene, GA::real_time(k));
+      integrators::StepReport r;
+      int i = 0;
+      for (; i < 100; ++i) {
+        const test::StateOf<SceneT> before = s;
+        if ((r = frozen.step(scene, data, s, 1e-3)).status != Status::ok) {
+          CHECK(test::untouched(before, s));
+          break;
+        }
+      }
+      MESSAGE("real_time(" << k << ", per_step) on vibrating links: " << to_string(r.status) << " at t = " << s.t << " s");
+      CHECK(r.status == Status::not_converged);
+    }
+    system::SceneData<SceneT> data(scene);
+    test::StateOf<SceneT> s = s0;
+    GA ga(scene, GA::real_time(k, integrators::NewtonMatrix::per_iteration));
+    double err = 0.0;
+    bool same_work = true;
+    for (int i = 1; i <= steps; ++i) {
+      const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
+      REQUIRE(r.status == Status::ok);
+      const int start = i == 1 ? 1 : 0;
+      same_work = same_work && r.iterations == k && r.evaluations == k + start && r.factorizations == k + 1 + start &&
+                  r.kinematic_evaluations == 2 + start && r.substeps == 1;
+      if (i % every == 0)
+        err = std::max(err, (test::tip_position(scene, s) - converged[static_cast<std::size_t>(i / every - 1)]).norm());
+    }
+    MESSAGE("real_time(" << k << ", per_iteration) on vibrating links: tip within " << err
+                         << " m of the converged run over 3 s");
+    CHECK(same_work);
+    CHECK(err <= (k == 2 ? 2e-4 : 2e-5));
+  }
 }

@@ -69,7 +69,7 @@ concept ModalDampingEffect =
 /// Body B's whole modal damping diagonal: the model's own plus every damping effect's.
 template <int B, class SceneT>
 auto total_modal_damping(const SceneT& scene) noexcept {
-  const auto& m = boost::hana::at_c<B>(scene.bodies);
+  const auto& m = body::model_of(boost::hana::at_c<B>(scene.bodies));
   using Model = std::decay_t<decltype(m)>;
   typename Model::ModalVector d = m.damping;
   static_for<SceneT::num_effects>([&](auto ec) {

@@ -25,6 +25,7 @@
 #include <type_traits>
 
 #include "flexcond/body/flexible_body_data.hpp"
+#include "flexcond/body/shared_model.hpp"
 
 namespace flexcond::effects {
 

@@ -71,13 +71,13 @@ namespace detail {
 template <int b, class SceneT, class DataT, class S>
 void add_side_wrench(const SceneT& scene, DataT& data, int node, const Vector3<S>& F, const Vector3<S>& T) noexcept {
   if constexpr (b >= 0)
-    add_node_wrench(boost::hana::at_c<b>(scene.bodies).nodes[static_cast<std::size_t>(node)],
+    add_node_wrench(body::model_of(boost::hana::at_c<b>(scene.bodies)).nodes[static_cast<std::size_t>(node)],
                     boost::hana::at_c<b>(data.bodies), F, T);
 }
 template <int b, class SceneT, class DataT, class Anchor>
 auto side_point(const SceneT& scene, const DataT& data, int node, const Anchor& anchor) noexcept {
   if constexpr (b >= 0)
-    return joints::node_point(boost::hana::at_c<b>(scene.bodies).nodes[static_cast<std::size_t>(node)],
+    return joints::node_point(body::model_of(boost::hana::at_c<b>(scene.bodies)).nodes[static_cast<std::size_t>(node)],
                               boost::hana::at_c<b>(data.bodies));
   else
     return joints::ground_point(anchor);
@@ -102,7 +102,7 @@ struct JointActuator {
                   "flexcond: JointActuator drives a revolute or a prismatic joint");
     Vector3<S> axis;
     if constexpr (bi >= 0) {
-      const auto& node = boost::hana::at_c<bi>(scene.bodies).nodes[static_cast<std::size_t>(joint.node_i)];
+      const auto& node = body::model_of(boost::hana::at_c<bi>(scene.bodies)).nodes[static_cast<std::size_t>(joint.node_i)];
       const auto& d = boost::hana::at_c<bi>(data.bodies);
       const Vector3<S> psi_a = modal_product(node.Psi, d.a), zero = Vector3<S>::Zero();
       axis = joints::node_direction(node, d, psi_a, zero, Vector3<S>(joint.frame_i.col(2))).value;

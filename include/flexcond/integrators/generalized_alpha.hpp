@@ -147,11 +147,16 @@ class GeneralizedAlpha {
   /// iteration diverges at t = 1.45 s. Like the default without substeps, it stops in the whip at
   /// t = 4.34 s, where the matrix, which omits the rigid-body and gyroscopic terms, contracts at
   /// 0.95 per iteration (docs/stability.md); a failed step leaves the state as it was.
+  /// `matrix` = NewtonMatrix::per_iteration refactors the Newton matrix at every iterate
+  /// (`iterations` + 1 factorisations a step): links vibrating at h omega = 0.64 need it, where the
+  /// frozen matrix contracts at 0.12 and two or three iterations diverge within 4 ms; refactored,
+  /// two iterations stay within 9.3e-5 m of the converged run (same test file).
   /// iterations >= 1 (set-up code: an error otherwise).
-  static Options real_time(int iterations = 2) {
+  static Options real_time(int iterations = 2, NewtonMatrix matrix = NewtonMatrix::per_step) {
     if (iterations < 1) setup_error("flexcond: GeneralizedAlpha::real_time needs at least one Newton iteration");
     Options o;
     o.fixed_iterations = iterations;
+    o.newton_matrix = matrix;
     o.max_halvings = 0;
     o.projection.fixed_cost = true;
     return o;
@@ -174,7 +179,7 @@ class GeneralizedAlpha {
     beta_ = Scalar(0.25) * (gamma_ + Scalar(0.5)) * (gamma_ + Scalar(0.5));
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b) + 6;
-      const auto& m = system::hana::at_c<b>(scene.bodies);
+      const auto& m = body::model_of(system::hana::at_c<b>(scene.bodies));
       stiff_.template segment<NM>(o) = m.omega2;
       damp_.template segment<NM>(o) = effects::total_modal_damping<b>(scene);  // model + damping effects
     });

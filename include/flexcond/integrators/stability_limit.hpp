@@ -83,18 +83,18 @@ void tighten_by_ground_joint(const Model& m, const JointT& joint, const ModalRat
 /// and the scene's damping effects, effects/damping.hpp). {0, 0} for a rigid body.
 template <int B, class SceneT>
 std::pair<double, double> elastic_rate_bounds(const SceneT& scene) {
-  const auto& body = system::hana::at_c<B>(scene.bodies);
-  using Model = std::decay_t<decltype(body)>;
+  const auto& model = body::model_of(system::hana::at_c<B>(scene.bodies));
+  using Model = std::decay_t<decltype(model)>;
   if constexpr (Model::nm == 0) {
     return {0.0, 0.0};
   } else {
-    const ModalRateInput<double> in = detail::modal_rate_input(body, effects::total_modal_damping<B>(scene));
+    const ModalRateInput<double> in = detail::modal_rate_input(model, effects::total_modal_damping<B>(scene));
     const std::pair<double, double> free_bounds = held_rate_bounds<double>(in, FrameHold::free, HoldPoint<double>());
     double w2 = free_bounds.first, mu = free_bounds.second;
     static_for<SceneT::num_joints>([&](auto jc) {
-      detail::tighten_by_ground_joint<B>(body, system::hana::at_c<decltype(jc)::value>(scene.joints), in, w2, mu);
+      detail::tighten_by_ground_joint<B>(model, system::hana::at_c<decltype(jc)::value>(scene.joints), in, w2, mu);
     });
-    return {std::min(static_cast<double>(body.max_frequency), std::sqrt(w2)), mu};
+    return {std::min(static_cast<double>(model.max_frequency), std::sqrt(w2)), mu};
   }
 }
 

@@ -330,7 +330,7 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
                 std::is_same_v<Blocks, BodyCondensation<SceneT, B, CondensationForm::gram>>);
   auto& mr = c.modal_rows;
   GramSource<S, NM, Blocks::NA> src;
-  const auto& model = system::hana::at_c<B>(scene.bodies);
+  const auto& model = body::model_of(system::hana::at_c<B>(scene.bodies));
   for_each_attached<SceneT, B>([&](auto jc, auto lc, auto is_i) {
     constexpr int j = decltype(jc)::value, L = decltype(lc)::value, R = SceneT::rows[j];
     const auto& jb = system::hana::at_c<j>(data.joints);

@@ -26,7 +26,7 @@ BasicEnergy<typename SceneT::Scalar> energy(const SceneT& scene, const SceneData
   BasicEnergy<typename SceneT::Scalar> e;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];
-    const auto& m = hana::at_c<b>(scene.bodies);
+    const auto& m = body::model_of(hana::at_c<b>(scene.bodies));
     const auto& d = hana::at_c<b>(data.bodies);
     e.kinetic += body::kinetic_energy(d, v.template segment<6 + NM>(SceneT::v_offset(b)));
     e.strain += body::strain_energy(m, q.template segment<7 + NM>(SceneT::q_offset(b)));

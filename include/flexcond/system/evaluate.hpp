@@ -44,7 +44,7 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
       if constexpr (b < 0) {
         return joints::GroundSide<typename SceneT::Scalar>{joint.anchor};
       } else {
-        const auto& model = hana::at_c<b>(scene.bodies);
+        const auto& model = body::model_of(hana::at_c<b>(scene.bodies));
         return joints::BodySide<SceneT::nm[b], typename SceneT::Scalar>{model.nodes[node], hana::at_c<b>(data.bodies)};
       }
     };
@@ -68,7 +68,7 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
     constexpr int b = decltype(bc)::value;
     constexpr int nq_b = 7 + SceneT::nm[b], nv_b = 6 + SceneT::nm[b];
     using S = typename SceneT::Scalar;
-    const auto& model = hana::at_c<b>(scene.bodies);
+    const auto& model = body::model_of(hana::at_c<b>(scene.bodies));
     auto& d = hana::at_c<b>(data.bodies);
     // Maps of the body's segments (q and v are contiguous): the kernel's argument types depend on
     // the mode count only, so the precompiled kernels serve every scene (core/precompiled_kernels.hpp).
@@ -95,7 +95,7 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
     using E = std::decay_t<decltype(effect)>;
     using Inputs = Eigen::Map<const VectorN<typename SceneT::Scalar, SceneT::input_sizes[e]>>;
     const Inputs in(data.inputs.data() + SceneT::input_offset(e));
-    constexpr bool body_effect = effects::BodyEffect<E, effects::BodyTerms<0, std::decay_t<decltype(hana::at_c<0>(scene.bodies))>,
+    constexpr bool body_effect = effects::BodyEffect<E, effects::BodyTerms<0, std::decay_t<decltype(body::model_of(hana::at_c<0>(scene.bodies)))>,
                                                                            std::decay_t<decltype(hana::at_c<0>(data.bodies))>, Inputs>>;
     if constexpr (effects::SceneEffect<E, SceneT, SceneData<SceneT>, Inputs>) {
       effect.apply_scene(scene, data, in);

@@ -51,7 +51,7 @@ int first_inconsistent_joint(const SceneT& scene, const SceneData<SceneT>& data)
     auto check_side = [&](auto body_c, int node, const auto& Ja, const auto& Ca) {
       constexpr int b = decltype(body_c)::value;
       if constexpr (b >= 0 && SceneT::nm[b] > 0) {
-        const auto& m = hana::at_c<b>(scene.bodies);
+        const auto& m = body::model_of(hana::at_c<b>(scene.bodies));
         if (node < 0 || node >= m.num_nodes()) return;  // make_scene names a bad node
         if (!detail::side_factored<S>(Ja, Ca, m.nodes[node].Phi, m.nodes[node].Psi)) found = j;
       }

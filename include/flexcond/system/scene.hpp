@@ -8,7 +8,7 @@
 #include <tuple>
 #include <type_traits>
 
-#include "flexcond/body/flexible_body_model.hpp"
+#include "flexcond/body/shared_model.hpp"
 #include "flexcond/core/instance_id.hpp"
 #include "flexcond/core/setup_error.hpp"
 #include "flexcond/core/static_for.hpp"
@@ -29,6 +29,8 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   static constexpr int num_joints = sizeof...(J);
   static constexpr int num_effects = sizeof...(E);
   static_assert(num_bodies > 0, "flexcond: a scene needs at least one body");
+  static_assert((body::SceneBody<B> && ...),
+                "flexcond: a scene's bodies are body::FlexibleBodyModel values or body::SharedModel handles");
   static_assert((joints::JointType<J> && ...),
                 "flexcond: a scene's joint type lacks what joints::JointType requires (rows 1..6, body_i, body_j, "
                 "Scalar, node_i, node_j, anchor; see joints/joint.hpp)");

@@ -37,7 +37,7 @@ joints::NodeVector<SceneT::nm[B], typename SceneT::Scalar> node_reading(const Sc
                                                                          int node,
                                                                          NodeReading<typename SceneT::Scalar>& out) noexcept {
   using S = typename SceneT::Scalar;
-  const auto& nodes = hana::at_c<B>(scene.bodies).nodes;
+  const auto& nodes = body::model_of(hana::at_c<B>(scene.bodies)).nodes;
   if (node < 0 || static_cast<std::size_t>(node) >= nodes.size()) {  // no such node: every reading NaN
     constexpr S nan = std::numeric_limits<S>::quiet_NaN();
     out.position.setConstant(nan);
@@ -103,7 +103,7 @@ JointMotion<typename SceneT::Scalar> revolute_motion(const SceneT& scene, const 
       omega.setZero();
       return joint.anchor.frame * h0;
     } else {
-      const auto& n = hana::at_c<b>(scene.bodies).nodes[static_cast<std::size_t>(node_index)];
+      const auto& n = body::model_of(hana::at_c<b>(scene.bodies)).nodes[static_cast<std::size_t>(node_index)];
       const auto d = body_kinematics_at<b>(state);
       const Vector3<S> psi_a = modal_product(n.Psi, d.a), psi_adot = modal_product(n.Psi, d.adot);
       omega = d.A * (d.w + psi_adot);
@@ -143,7 +143,7 @@ Wrench<typename SceneT::Scalar> joint_reaction(const SceneT& scene, const SceneD
   const auto& d = hana::at_c<b>(data.bodies);
   const Eigen::Matrix<S, R, 1> l = lambda.template segment<R>(SceneT::row_offset(J));
   const Vector6<S> Q = -((on_j ? jb.Jy_j : jb.Jy_i).transpose() * l);
-  const auto& n = hana::at_c<b>(scene.bodies).nodes[static_cast<std::size_t>(on_j ? joint.node_j : joint.node_i)];
+  const auto& n = body::model_of(hana::at_c<b>(scene.bodies)).nodes[static_cast<std::size_t>(on_j ? joint.node_j : joint.node_i)];
   Wrench<S> w;
   w.point = joints::node_point(n, d).value;
   w.force = Q.template head<3>();
