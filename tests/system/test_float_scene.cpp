@@ -220,6 +220,17 @@ TEST_CASE("float scene: generalized-alpha runs the ten-link pendulum 10 s at 1 m
   // (float corrections of up to 1e3 tolerances) adds to the rounding's phase drift. Bound 3x.
   CHECK(three.max_gap < 5e-4);
   WARN(two.failed > 0);  // the documented limit; a better Newton matrix may lift it
+  // Two iterations with the matrix refactored at every iterate (one factorisation more a step) carry
+  // the 10 s, but measured 4.9e-3 m off double's run at the worst, against 1.7e-4 m with three frozen
+  // iterations: in float the scheme wants three. Bound 1e-2 m (2x): a guard that the run completes and
+  // stays on the trajectory, not an accuracy claim.
+  const PairRun two_refactored = run_pair(
+      integrators::GeneralizedAlpha<FloatChain>::real_time(2, integrators::NewtonMatrix::per_iteration));
+  MESSAGE("float real_time(2, per_iteration) 10 s from -30 deg: failed at step " << two_refactored.failed
+                                                                               << " (0: none), max |tip(float) - tip(double)| "
+                                                                               << two_refactored.max_gap << " m");
+  CHECK(two_refactored.failed == 0);
+  CHECK(two_refactored.max_gap < 1e-2);
   typename integrators::GeneralizedAlpha<FloatChain>::Options no_floor;
   no_floor.newton_noise = 0.0f;
   const PairRun without = run_pair(no_floor);
