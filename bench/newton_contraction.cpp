@@ -106,12 +106,7 @@ void probe(const SceneT& scene, double t_at, bool vibrating) {
     residual(zz, 1, 1, true);
   }
   solvers::CondensedStructured<SceneT> solver(scene);
-  VectorN<double, nv> shift = VectorN<double, nv>::Zero();
-  static_for<SceneT::num_bodies>([&](auto bc) {
-    constexpr int b = decltype(bc)::value;
-    const auto& link = body::model_of(system::hana::at_c<b>(scene.bodies));
-    shift.template segment<NM>(SceneT::v_offset(b) + 6) = dq_dx * link.omega2 + dv_dx * link.damping;
-  });
+  const VectorN<double, nv> shift = ga->modal_shift(h);
   solver.factor(scene, *data, &shift);
   MatX W_inv(n, n);
   for (int i = 0; i < n; ++i) {

@@ -6,9 +6,9 @@
 // alternately on one core, from the repository root after scripts/test.sh (build/test's set-up
 // library):
 //   git worktree add /tmp/old <commit> && mkdir -p results
-//   for t in old new; do inc=include; [ $t = old ] && inc=/tmp/old/include
-//     clang++-14 -std=c++20 -O3 -DNDEBUG -I$inc -Itests -isystem /usr/include/eigen3 bench/step_ab.cpp \
-//       build/test/libflexcond_setup.a -o results/step_ab_$t; done
+//   for t in old new; do root=.; [ $t = old ] && root=/tmp/old
+//     clang++-14 -std=c++20 -O3 -DNDEBUG -I$root/include -I$root/tests -isystem /usr/include/eigen3 \
+//       $root/bench/step_ab.cpp build/test/libflexcond_setup.a -o results/step_ab_$t; done
 //   for r in 1 2 3; do taskset -c 1 results/step_ab_old; taskset -c 1 results/step_ab_new; done
 // The set-up library comes from the current tree, so both trees must share the body model's layout;
 // -march=native needs the set-up library built with it too (Eigen's alignment differs:

@@ -47,15 +47,9 @@ void parts() {
   for (int i = 0; i < 300; ++i) rt->step(*scene, *data, s, 1e-3);
   const system::State<SceneT> s0 = s;
   auto solver = std::make_unique<solvers::CondensedStructured<SceneT>>(*scene);
-  // The modal shift of a 1 ms generalized-alpha step (dq/dx omega^2 + dv/dx d), as the step factors.
-  const double h = 1e-3, c_a = (1.0 - rt->alpha_f()) / (1.0 - rt->alpha_m());
-  const double dq_dx = h * h * rt->beta() * c_a, dv_dx = h * rt->gamma() * c_a;
-  VectorN<double, SceneT::nv> shift = VectorN<double, SceneT::nv>::Zero(), x, r_v = VectorN<double, SceneT::nv>::Ones();
-  static_for<SceneT::num_bodies>([&](auto bc) {
-    constexpr int b = decltype(bc)::value;
-    const auto& link = system::hana::at_c<b>(scene->bodies);
-    shift.template segment<NM>(SceneT::v_offset(b) + 6) = dq_dx * link.omega2 + dv_dx * link.damping;
-  });
+  // The modal shift of a 1 ms generalized-alpha step, as the step factors.
+  const VectorN<double, SceneT::nv> shift = rt->modal_shift(1e-3);
+  VectorN<double, SceneT::nv> x, r_v = VectorN<double, SceneT::nv>::Ones();
   VectorN<double, SceneT::nc> lambda, r_c = VectorN<double, SceneT::nc>::Ones();
   const double ev = median_us([&] { system::evaluate(*scene, *data, s.q, s.v); });
   const double kin = median_us([&] { system::evaluate_kinematics(*scene, *data, s.q, s.v); });

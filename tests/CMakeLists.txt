@@ -207,6 +207,7 @@ set_tests_properties(failtest_joint_missing_body PROPERTIES LABELS failtest
 # The scene's other static_asserts a user can trigger, one file each: the test passes only when
 # the compiler prints that assert's message (PASS_REGULAR_EXPRESSION; no WILL_FAIL).
 foreach(case_and_message
+        "scene_body_type|a scene's bodies are body::FlexibleBodyModel values or body::SharedModel handles"
         "mixed_scalars|all bodies of a scene must share one scalar type"
         "joint_scalar_mismatch|every joint must use the scalar of the scene's bodies"
         "joint_too_many_rows|joint blocks are at most 6 rows|rows 1\\.\\.6"  # clang stops at the JointType concept first

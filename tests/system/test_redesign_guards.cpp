@@ -699,8 +699,10 @@ TEST_CASE("real-time scheme on vibrating links: the matrix frozen at the predict
   // 1e-8 m: real_time(2) and real_time(3) stop within 4 ms (not_converged, the state untouched). real_time(k, per_iteration) refactors at every iterate: measured, its tip
   // stays within 9.3e-5 m (k = 2) and 5.1e-6 m (k = 3) of the converged default run over 3 s, with
   // k full evaluations, k + 1 factorisations and two kinematic evaluations in every step.
-  // Bounds: 2e-4 m and 2e-5 m (about twice the measured values, both far below the 2 mm the links
+  // Bounds: 2e-4 m and 2e-5 m (2x and 4x the measured values, both far below the 2 mm the links
   // move about their rigid motion); the converged run is the reference (its own 1 ms error aside).
+  // The frozen runs are the documented limit (the failure within the first 5 ms is checked): a
+  // Newton matrix that carries them must update this test and docs/stability.md.
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
@@ -734,6 +736,7 @@ TEST_CASE("real-time scheme on vibrating links: the matrix frozen at the predict
       }
       MESSAGE("real_time(" << k << ", per_step) on vibrating links: " << to_string(r.status) << " at t = " << s.t << " s");
       CHECK(r.status == Status::not_converged);
+      CHECK(s.t <= 0.005);
     }
     system::SceneData<SceneT> data(scene);
     test::StateOf<SceneT> s = s0;

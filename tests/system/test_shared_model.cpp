@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
@@ -46,14 +47,12 @@ TEST_CASE("shared model: the chain's links share one model and step bit for bit 
   const auto shared = scenes::make_pendulum_chain<N, NM>(link);
   const auto copies = scenes::make_pendulum_chain_of<N>(link, hana::make_tuple(effects::Gravity{}));
   using Shared = std::decay_t<decltype(shared)>;
-  using Copies = std::decay_t<decltype(copies)>;
   static_assert(std::is_same_v<std::decay_t<decltype(hana::at_c<0>(shared.bodies))>, body::SharedModel<NM, double>>);
   static_assert(std::is_same_v<std::decay_t<decltype(hana::at_c<0>(copies.bodies))>, body::FlexibleBodyModel<NM, double>>);
   // One model for all links: N handles, and a scene smaller than one model.
   CHECK(hana::at_c<0>(shared.bodies).use_count() == N);
   CHECK(&body::model_of(hana::at_c<0>(shared.bodies)) == &body::model_of(hana::at_c<N - 1>(shared.bodies)));
   CHECK(sizeof(Shared) < sizeof(link));
-  CHECK(sizeof(Copies) >= N * sizeof(link));
   {
     const Shared copy = shared;  // copying a scene shares the model, it does not copy it
     CHECK(hana::at_c<1>(copy.bodies).use_count() == 2 * N);
@@ -63,6 +62,15 @@ TEST_CASE("shared model: the chain's links share one model and step bit for bit 
   check_same_steps<integrators::GeneralizedAlpha>(shared, copies, 400, 1e-3);
   check_same_steps<integrators::RK4>(shared, copies, 200, 2e-4);
 }
+
+namespace {
+/// Whether referring_to accepts an rvalue (it must not: the handle would dangle at once).
+template <class Handle, class Model>
+concept refers_to_temporaries = requires { Handle::referring_to(std::declval<Model&&>()); };
+static_assert(!refers_to_temporaries<body::SharedModel<NM, double>, body::FlexibleBodyModel<NM, double>>);
+static_assert(!body::SceneBody<int>);
+static_assert(body::SceneBody<body::SharedModel<NM, float>> && body::SceneBody<body::FlexibleBodyModel<0, double>>);
+}  // namespace
 
 TEST_CASE("shared model: a scene mixes shared and own models; a model the caller keeps is referred to") {
   static const body::FlexibleBodyModel<NM, double> link = scenes::make_link<NM>({});

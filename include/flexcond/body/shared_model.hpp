@@ -6,6 +6,7 @@
 // step does not walk through (measured: 3-5 % off the real-time step at 10 and 200 links,
 // docs/performance.md). A scene's bodies are FlexibleBodyModel values, SharedModel handles, or both;
 // the run-time wing reads either through body::model_of.
+#include <concepts>
 #include <memory>
 #include <utility>
 
@@ -27,11 +28,13 @@ class SharedModel {
   explicit SharedModel(std::shared_ptr<const Model> model) : model_(std::move(model)) {
     if (!model_) setup_error("flexcond: SharedModel needs a model (null pointer)");
   }
-  /// Refers to a model the caller keeps alive for as long as the scene (a static or global model,
-  /// e.g. one compiled in from an exported body header): nothing is allocated or owned.
+  /// Refers to a model the caller keeps alive, unchanged, for as long as the scene (a static or
+  /// global model, e.g. `static const auto link = flexcond_bodies::arm_link();` from a generated body
+  /// header): nothing is allocated or owned. A temporary is refused at compile time.
   static SharedModel referring_to(const Model& model) noexcept {
     return SharedModel(std::shared_ptr<const Model>(std::shared_ptr<const Model>{}, &model), Unchecked{});
   }
+  static SharedModel referring_to(const Model&&) = delete;
 
   const Model& model() const noexcept { return *model_; }
   int num_nodes() const noexcept { return model_->num_nodes(); }
@@ -44,10 +47,11 @@ class SharedModel {
   std::shared_ptr<const Model> model_;
 };
 
-/// One copy of `model` on the heap, for the bodies that share it (set-up code).
+/// One copy of `model` on the heap, for the bodies that share it (set-up code). Scenes copied from
+/// one another share it too: the model must not change while a scene uses it.
 template <int NM, class S>
-SharedModel<NM, S> share(FlexibleBodyModel<NM, S> model) {
-  return SharedModel<NM, S>(std::make_shared<const FlexibleBodyModel<NM, S>>(std::move(model)));
+SharedModel<NM, S> share(const FlexibleBodyModel<NM, S>& model) {
+  return SharedModel<NM, S>(std::make_shared<const FlexibleBodyModel<NM, S>>(model));
 }
 
 /// The model a body of a scene stands for: the body itself, or the model it shares.
@@ -60,8 +64,14 @@ const FlexibleBodyModel<NM, S>& model_of(const SharedModel<NM, S>& body) noexcep
   return body.model();
 }
 
-/// What a scene takes as a body: a model, or a handle to one (model_of reads either).
+/// What a scene takes as a body: a model, or a handle to one (model_of reads either), with the
+/// mode count and scalar the scene's sizes are computed from.
 template <class B>
-concept SceneBody = requires(const B& b) { model_of(b); };
+concept SceneBody = requires(const B& b) {
+  typename B::Scalar;
+  { B::nm } -> std::convertible_to<int>;
+  { b.num_nodes() } -> std::convertible_to<int>;
+  { model_of(b) } -> std::same_as<const FlexibleBodyModel<B::nm, typename B::Scalar>&>;
+};
 
 }  // namespace flexcond::body

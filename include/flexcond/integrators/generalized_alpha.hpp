@@ -139,7 +139,8 @@ class GeneralizedAlpha {
   /// The real-time scheme: `iterations` Newton iterations with the matrix factored once at the
   /// predictor, then one position and one velocity correction with one factorisation
   /// (BasicProjectionOptions::fixed_cost). Every step does the same work: `iterations` full
-  /// evaluations, two factorisations and two kinematic evaluations, plus one evaluation and one
+  /// evaluations, two factorisations (`iterations` + 1 with per_iteration, below) and two kinematic
+  /// evaluations, plus one evaluation and one
   /// factorisation in the first step and in a step whose inputs changed (follow_input_jumps).
   /// Measured on the ten-link pendulum, 8 modes, 1 ms, horizontal release (tests/system/
   /// test_redesign_guards.cpp): two iterations give the converged step's tip error (5.86e-5 m
@@ -149,7 +150,8 @@ class GeneralizedAlpha {
   /// 0.95 per iteration (docs/stability.md); a failed step leaves the state as it was.
   /// `matrix` = NewtonMatrix::per_iteration refactors the Newton matrix at every iterate
   /// (`iterations` + 1 factorisations a step): links vibrating at h omega = 0.64 need it, where the
-  /// frozen matrix contracts at 0.12 and two or three iterations diverge within 4 ms; refactored,
+  /// frozen matrix contracts at only 0.12, two or three iterations leave more than the one
+  /// projection correction removes, and the step fails (not_converged) within 4 ms; refactored,
   /// two iterations stay within 9.3e-5 m of the converged run (same test file).
   /// iterations >= 1 (set-up code: an error otherwise).
   static Options real_time(int iterations = 2, NewtonMatrix matrix = NewtonMatrix::per_step) {
@@ -191,6 +193,13 @@ class GeneralizedAlpha {
   Scalar alpha_f() const noexcept { return alpha_f_; }
   Scalar gamma() const noexcept { return gamma_; }
   Scalar beta() const noexcept { return beta_; }
+  /// The modal shift K_e = (dq/dx) omega^2 + (dv/dx) d that a step of size h adds to the iteration
+  /// matrix's modal diagonal (v layout, zero on the reference coordinates; d includes the scene's
+  /// damping effects): what a measuring tool passes to the solver to factor the step's own matrix.
+  VelocityVector modal_shift(Scalar h) const noexcept {
+    const Scalar c_a = (Scalar(1) - alpha_f_) / (Scalar(1) - alpha_m_);
+    return (h * h * beta_ * c_a) * stiff_ + (h * gamma_ * c_a) * damp_;
+  }
 
   /// Forget the accelerations carried between steps; the next step restarts from a solve at
   /// its state. Done automatically when the state passed in is not the one this object left.
@@ -241,7 +250,7 @@ class GeneralizedAlpha {
     v_base_ = state.v;
     v_base_.noalias() += (h * (Scalar(1) - gamma_) - h * gamma_ * alpha_m_ / (Scalar(1) - alpha_m_)) * acc_;
     v_base_.noalias() += (h * gamma_ * alpha_f_ / (Scalar(1) - alpha_m_)) * x_dd_;
-    k_e_ = dq_dx * stiff_ + dv_dx * damp_;
+    k_e_ = modal_shift(h);
 
     x_k_ = x_dd_;
     lambda_k_ = lambda_last_;

@@ -106,8 +106,8 @@ struct ArmController {
 /// The static shoulder torque of the level arm with the link and cube hanging at its tip.
 inline double arm_hold(const ClosedLoopArm& scene) {
   namespace hana = boost::hana;
-  return 9.81 * (hana::at_c<0>(scene.bodies).first_moment.x() +
-                 (hana::at_c<1>(scene.bodies).mass + hana::at_c<2>(scene.bodies).mass) * 0.8);
+  return 9.81 * (body::model_of(hana::at_c<0>(scene.bodies)).first_moment.x() +
+                 (body::model_of(hana::at_c<1>(scene.bodies)).mass + body::model_of(hana::at_c<2>(scene.bodies)).mass) * 0.8);
 }
 
 /// One run of `frames` frames: per frame the controller's torque is set and held while

@@ -33,7 +33,7 @@ auto chain_joints(std::index_sequence<I...>) {
 /// joint k (k >= 1) pins link k to link k - 1. Gravity along -y is kept unless the tuple names an
 /// effects::Gravity of its own (Gravity{Vector3d::Zero()} for none): it is appended after the
 /// effects given, so their input indices stay as written.
-template <int N, class Body, class... E>
+template <int N, body::SceneBody Body, class... E>
 auto make_pendulum_chain_of(const Body& link, boost::hana::tuple<E...> fx) {
   static_assert(N >= 1, "flexcond: a chain needs at least one link");
   if constexpr (!(std::is_same_v<E, effects::Gravity> || ...)) {

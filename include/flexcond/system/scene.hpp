@@ -137,7 +137,8 @@ struct Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>> {
   hana::tuple<E...> effects;
   /// Unique per scene object (a copy gets its own): solver caches formed from the scene key on
   /// it. A scene's bodies and joints are set-up data: changing them in place after a solver has
-  /// run on the scene needs a fresh solver (or a copy of the scene).
+  /// run on the scene needs a fresh solver (or a copy of the scene). A copy shares the models its
+  /// SharedModel bodies refer to, which are immutable: a body is changed by giving it another handle.
   InstanceId instance_id;
 
   Scene(hana::tuple<B...> b, hana::tuple<J...> j, hana::tuple<E...> e)
