@@ -61,8 +61,9 @@ void probe(const SceneT& scene, double t_at, bool vibrating) {
       std::printf("t = %.4f s: the run stopped before the probe\n", s.t);
       return;
     }
-  const double h = 1e-3, c_a = (1 - ga->alpha_f()) / (1 - ga->alpha_m());
-  const double dq_dx = h * h * ga->beta() * c_a, dv_dx = h * ga->gamma() * c_a;
+  const double h = 1e-3;
+  const typename GA::Sensitivities sens = ga->sensitivities(h);
+  const double dq_dx = sens.dq_dx, dv_dx = sens.dv_dx;
   const VecX x0 = ga->accelerations_at_end(), l0 = ga->multipliers_at_end();
   // The next step's residual at z = (x_dd, lambda), positions and velocities moving with x_dd as in
   // the step (sq, sv: 0 freezes them); with_lambda = false drops the multipliers' term.

@@ -20,6 +20,7 @@
 #include "flexcond/system/sensors.hpp"
 #include "support/check_untouched.hpp"
 #include "support/elliptic.hpp"
+#include "support/negative_mass.hpp"
 
 using namespace flexcond;
 namespace hana = boost::hana;
@@ -297,12 +298,7 @@ TEST_CASE("generalized-alpha status contract: failures leave the state untouched
   s = before;
   // A mass that is not positive (link 1's made negative): the condensation's Cholesky fails,
   // singular_matrix, not retried in substeps; the state untouched.
-  auto bad = scene;
-  {
-    auto negative = body::model_of(hana::at_c<1>(bad.bodies));  // the chain's links share one model: give link 1 its own
-    negative.mass = -negative.mass;
-    hana::at_c<1>(bad.bodies) = body::share(negative);
-  }
+  const auto bad = test::with_negative_mass<1>(scene);
   const integrators::StepReport rep_s = ga.step(bad, data, s, 1e-3);
   CHECK(rep_s.status == Status::singular_matrix);
   CHECK(rep_s.substeps == 1);

@@ -16,6 +16,7 @@
 #include "support/energy.hpp"
 #include "support/runs.hpp"
 #include "support/solver_list.hpp"
+#include "support/negative_mass.hpp"
 
 using namespace flexcond;
 
@@ -297,12 +298,7 @@ TEST_CASE("singular_matrix through the explicit integrators: dependent joints, a
   constexpr int NM = 4;
   const auto scene = scenes::make_pendulum_chain<3, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
-  auto bad = scene;
-  {
-    auto negative = body::model_of(hana::at_c<1>(bad.bodies));  // the chain's links share one model: give link 1 its own
-    negative.mass = -negative.mass;
-    hana::at_c<1>(bad.bodies) = body::share(negative);
-  }
+  const auto bad = test::with_negative_mass<1>(scene);
   system::SceneData<SceneT> data(scene);
   const system::State<SceneT> s0 = scenes::chain_initial_state(scene);
   integrators::RK4<SceneT> rk4(scene);

@@ -193,12 +193,22 @@ class GeneralizedAlpha {
   Scalar alpha_f() const noexcept { return alpha_f_; }
   Scalar gamma() const noexcept { return gamma_; }
   Scalar beta() const noexcept { return beta_; }
+  /// How a step of size h moves the end positions and velocities with the Newton unknown x_dd_{n+1}:
+  /// a_{n+1} = c_a x_dd_{n+1} + (alpha_f x_dd_n - alpha_m a_n) / (1 - alpha_m), c_a = (1 - alpha_f) /
+  /// (1 - alpha_m), so dq/dx = h^2 beta c_a (1/beta') and dv/dx = h gamma c_a (gamma'/beta').
+  struct Sensitivities {
+    Scalar dq_dx, dv_dx;
+  };
+  Sensitivities sensitivities(Scalar h) const noexcept {
+    const Scalar c_a = (Scalar(1) - alpha_f_) / (Scalar(1) - alpha_m_);
+    return {h * h * beta_ * c_a, h * gamma_ * c_a};
+  }
   /// The modal shift K_e = (dq/dx) omega^2 + (dv/dx) d that a step of size h adds to the iteration
   /// matrix's modal diagonal (v layout, zero on the reference coordinates; d includes the scene's
   /// damping effects): what a measuring tool passes to the solver to factor the step's own matrix.
   VelocityVector modal_shift(Scalar h) const noexcept {
-    const Scalar c_a = (Scalar(1) - alpha_f_) / (Scalar(1) - alpha_m_);
-    return (h * h * beta_ * c_a) * stiff_ + (h * gamma_ * c_a) * damp_;
+    const Sensitivities d = sensitivities(h);
+    return d.dq_dx * stiff_ + d.dv_dx * damp_;
   }
 
   /// Forget the accelerations carried between steps; the next step restarts from a solve at
@@ -241,9 +251,8 @@ class GeneralizedAlpha {
         lambda_prev_ += dlambda_;
       }
     }
-    // a_{n+1} = c_a x_dd_{n+1} + (alpha_f x_dd_n - alpha_m a_n) / (1 - alpha_m)
-    const Scalar c_a = (Scalar(1) - alpha_f_) / (Scalar(1) - alpha_m_);
-    const Scalar dq_dx = h * h * beta_ * c_a, dv_dx = h * gamma_ * c_a;  // 1/beta', gamma'/beta'
+    const Sensitivities sens = sensitivities(h);
+    const Scalar dq_dx = sens.dq_dx, dv_dx = sens.dv_dx;
     incr_ = h * state.v;
     incr_.noalias() += (h * h * (Scalar(0.5) - beta_) - h * h * beta_ * alpha_m_ / (Scalar(1) - alpha_m_)) * acc_;
     incr_.noalias() += (h * h * beta_ * alpha_f_ / (Scalar(1) - alpha_m_)) * x_dd_;
