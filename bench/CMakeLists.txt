@@ -25,3 +25,7 @@ target_link_libraries(step_parts PRIVATE flexcond::default_links flexcond::setup
 # The Newton iteration's contraction against the exact Jacobian of the step (docs/stability.md).
 add_executable(newton_contraction newton_contraction.cpp)
 target_link_libraries(newton_contraction PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)
+
+# How far a generalized-alpha configuration carries the ten-link pendulum (docs/stability.md).
+add_executable(real_time_reach real_time_reach.cpp)
+target_link_libraries(real_time_reach PRIVATE flexcond::setup flexcond::kernels flexcond::flexcond flexcond_warnings)

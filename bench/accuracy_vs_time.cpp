@@ -147,6 +147,7 @@ void study_scene(const SceneSetup& sc, const Options& opt, std::ofstream& csv, s
       };
       for (double h : ga_steps) one(Integrator::generalized_alpha, h);
       for (double h : ga_steps) one(Integrator::real_time, h);
+      for (double h : ga_steps) one(Integrator::real_time_one, h);
       for (double h : rk4_steps) one(Integrator::rk4, h);
       for (double tol : dp_tols) one(Integrator::dopri5, tol);
     }

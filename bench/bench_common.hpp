@@ -75,9 +75,10 @@ void evaluate_solve(benchmark::State& bs) { evaluate_solve_scene<SolverT>(bs, ch
 /// restarts from the moving state every second of simulated time, so every repetition times the
 /// same stretch (t = 0.3 ... 1.3 s of the horizontal release), not the excited motion after the
 /// whip at 4.35 s that needs substeps (tests/integrators/test_generalized_alpha.cpp).
-/// RealTime: the fixed-cost scheme GeneralizedAlpha::real_time() (NMX and Masses unused).
+/// RealTime = k > 0: the fixed-cost scheme GeneralizedAlpha::real_time(k) (NMX unused), its
+/// projection with Masses.
 template <integrators::NewtonMatrix NMX = integrators::NewtonMatrix::per_step,
-          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, bool RealTime = false,
+          stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, int RealTime = 0,
           class SceneT>
 void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
   system::SceneData<SceneT> data(scene);
@@ -87,7 +88,10 @@ void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
   typename GA::Options opt;
   opt.newton_matrix = NMX;
   opt.projection_masses = Masses;
-  if constexpr (RealTime) opt = GA::real_time();
+  if constexpr (RealTime > 0) {
+    opt = GA::real_time(RealTime);
+    opt.projection_masses = Masses;
+  }
   GA ga(scene, opt);
   long iters = 0, evals = 0, facts = 0, kin = 0, steps = 0, substepped = 0;
   int since_restart = 0;
@@ -117,16 +121,17 @@ template <int N, int NM, integrators::NewtonMatrix NMX = integrators::NewtonMatr
           stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once, class S = double>
 void genalpha_step(benchmark::State& bs) { genalpha_step_scene<NMX, Masses>(bs, chain<N, NM, S>()); }
 
-/// The real-time scheme's step of the N-link chain (GeneralizedAlpha::real_time()).
-template <int N, int NM>
+/// The real-time scheme's step of the N-link chain (GeneralizedAlpha::real_time(K), its projection
+/// with Masses).
+template <int N, int NM, int K = 2, stabilization::ProjectionMasses Masses = stabilization::ProjectionMasses::held_once>
 void realtime_step(benchmark::State& bs) {
-  genalpha_step_scene<integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::held_once, true>(bs, chain<N, NM>());
+  genalpha_step_scene<integrators::NewtonMatrix::per_step, Masses, K>(bs, chain<N, NM>());
 }
 
 /// The real-time scheme's step of the N-link chain of copied link models.
 template <int N, int NM>
 void realtime_step_copies(benchmark::State& bs) {
-  genalpha_step_scene<integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::held_once, true>(
+  genalpha_step_scene<integrators::NewtonMatrix::per_step, stabilization::ProjectionMasses::held_once, 2>(
       bs, chain_of_copies<N, NM>());
 }
 

@@ -15,6 +15,14 @@ template <int N, int NM>
 static void BM_realtime_step(benchmark::State& bs) { bench::realtime_step<N, NM>(bs); }
 template <int N, int NM>
 static void BM_realtime_step_copies(benchmark::State& bs) { bench::realtime_step_copies<N, NM>(bs); }
+/// One Newton iteration (GeneralizedAlpha::real_time(1), rho_inf 0.7).
+template <int N, int NM>
+static void BM_realtime_step_one(benchmark::State& bs) { bench::realtime_step<N, NM, 1>(bs); }
+/// One iteration, the projection in the Newton matrix's metric: one factorisation a step.
+template <int N, int NM>
+static void BM_realtime_step_one_factorisation(benchmark::State& bs) {
+  bench::realtime_step<N, NM, 1, stabilization::ProjectionMasses::iteration_matrix>(bs);
+}
 
 template <int N, int NM>
 static void BM_rk4_step(benchmark::State& bs) {
@@ -71,6 +79,8 @@ static void BM_dopri5_step(benchmark::State& bs) {
 #define FC_NM(NM)                        \
   BENCHMARK(BM_genalpha_step<10, NM>);   \
   BENCHMARK(BM_realtime_step<10, NM>);   \
+  BENCHMARK(BM_realtime_step_one<10, NM>); \
+  BENCHMARK(BM_realtime_step_one_factorisation<10, NM>); \
   BENCHMARK(BM_rk4_step<10, NM>);        \
   BENCHMARK(BM_dopri5_step<10, NM>);
 FC_NM(0)

@@ -6,7 +6,8 @@
 // with that Jacobian, and the spectral radius of the iteration I + W^-1 J (W: the matrix the
 // integrator factors, M + K_e with the joints) is printed, with W alone and with parts of W + J
 // (what W leaves out) added: the multipliers' geometric terms, the velocity rows, the body-diagonal
-// blocks, the joints' constraint rows. A radius below 1 contracts; 0 is exact Newton. With
+// blocks, the joints' constraint rows; and the same with W factored at the solution instead of the
+// predictor (the limit of refactoring every iterate). A radius below 1 contracts; 0 is exact Newton. With
 // --vibrating, the same at times t of the 4-mode chain whose links vibrate (h omega = 0.64), stepped
 // by the converged default. Set-up wing (FE link, eigen-solver); a measuring tool, not a benchmark.
 //
@@ -100,41 +101,61 @@ void probe(const SceneT& scene, double t_at, bool vibrating) {
     z += d;
     if (d.cwiseAbs().maxCoeff() < 1e-10 * std::max(1.0, z.cwiseAbs().maxCoeff())) break;
   }
-  // W as the step factors it: at the predictor, with the modal shift K_e.
-  {
-    VecX zz(n);
-    zz << x0, l0;
-    residual(zz, 1, 1, true);
-  }
-  solvers::CondensedStructured<SceneT> solver(scene);
+  const MatX J = jacobian(z, 1, 1, true);
   const VectorN<double, nv> shift = ga->modal_shift(h);
-  solver.factor(scene, *data, &shift);
-  MatX W_inv(n, n);
-  for (int i = 0; i < n; ++i) {
-    VecX e = VecX::Zero(n), dx(nv), dl(nc);
-    e[i] = 1;
-    solver.substitute(scene, e.head(nv), e.tail(nc), dx, dl);
-    W_inv.col(i) << dx, dl;
-  }
-  const MatX W = W_inv.inverse(), J = jacobian(z, 1, 1, true);
+  // W as the step factors it, with the modal shift K_e, at the state of iterate zz: the inverse of
+  // the solver's substitution, column by column.
+  const auto factored = [&](const VecX& zz) {
+    residual(zz, 1, 1, true);
+    solvers::CondensedStructured<SceneT> solver(scene);
+    solver.factor(scene, *data, &shift);
+    MatX W_inv(n, n);
+    for (int i = 0; i < n; ++i) {
+      VecX e = VecX::Zero(n), dx(nv), dl(nc);
+      e[i] = 1;
+      solver.substitute(scene, e.head(nv), e.tail(nc), dx, dl);
+      W_inv.col(i) << dx, dl;
+    }
+    return MatX(W_inv.inverse());
+  };
   const auto radius = [&](const MatX& Wm) {
     const MatX G = MatX::Identity(n, n) + Wm.inverse() * J;
     return G.eigenvalues().cwiseAbs().maxCoeff();
   };
-  const MatX E = -J - W;  // what W leaves out
-  MatX E_lambda = MatX::Zero(n, n), E_velocity_rows = E, E_body = MatX::Zero(n, n);
+  // Parts of what a matrix W leaves out, E = -J - W: the velocity rows (all columns), their
+  // body-diagonal blocks, the joints' rows (d(Phi_q x - gamma)/dx beyond Phi_q).
+  struct Parts {
+    MatX velocity_rows, body, constraint_rows;
+  };
+  const auto parts = [&](const MatX& W) {
+    const MatX E = -J - W;
+    Parts p{E, MatX::Zero(n, n), MatX::Zero(n, n)};
+    p.velocity_rows.bottomRows(nc).setZero();
+    for (int b = 0; b < kBodies; ++b) p.body.block(b * nb, b * nb, nb, nb) = E.block(b * nb, b * nb, nb, nb);
+    p.constraint_rows.bottomRows(nc) = E.bottomRows(nc);
+    return p;
+  };
+  VecX predictor(n);
+  predictor << x0, l0;
+  const MatX W = factored(predictor);
+  const Parts E = parts(W);
+  MatX E_lambda = MatX::Zero(n, n);  // the multipliers' geometric terms
   E_lambda.leftCols(nv) = -(J - jacobian(z, 1, 1, false)).leftCols(nv);
-  E_velocity_rows.bottomRows(nc).setZero();
-  for (int b = 0; b < kBodies; ++b) E_body.block(b * nb, b * nb, nb, nb) = E.block(b * nb, b * nb, nb, nb);
-  MatX E_constraint_rows = MatX::Zero(n, n);  // the joints' rows: d(Phi_q x - gamma)/dx beyond Phi_q
-  E_constraint_rows.bottomRows(nc) = E.bottomRows(nc);
   int at = 0;
   const double x_max = z.head(nv).cwiseAbs().maxCoeff(&at);
   std::printf("t = %.4f s: max |x_dd| %.3g (body %d, coordinate %d), max |lambda| %.3g, first exact-Newton correction %.3g\n",
               s.t, x_max, at / nb, at % nb, z.tail(nc).cwiseAbs().maxCoeff(), first_correction);
   std::printf("  spectral radius: W %.4f | W + multipliers' terms %.4f | W + velocity rows %.4f | W + body-diagonal blocks %.4f"
               " | W + constraint rows %.4f\n",
-              radius(W), radius(W + E_lambda), radius(W + E_velocity_rows), radius(W + E_body), radius(W + E_constraint_rows));
+              radius(W), radius(W + E_lambda), radius(W + E.velocity_rows), radius(W + E.body),
+              radius(W + E.constraint_rows));
+  // Factored at the solution instead (what refactoring converges to), and what that matrix omits.
+  const MatX Ws = factored(z);
+  const Parts Es = parts(Ws);
+  std::printf("  factored at the solution: W* %.4f | W* + velocity rows %.4f | W* + body-diagonal blocks %.4f"
+              " | W* + constraint rows %.4f | W* + body-diagonal blocks + constraint rows %.4f\n",
+              radius(Ws), radius(Ws + Es.velocity_rows), radius(Ws + Es.body), radius(Ws + Es.constraint_rows),
+              radius(Ws + Es.body + Es.constraint_rows));
 }
 /// The chain of NM-mode links, probed at the times given (argv[first...]) or at t_default.
 template <int NM>

@@ -15,7 +15,9 @@
 // build/release/libflexcond_setup.a after scripts/bench.sh). -DSTEP_AB_REAL_TIME times the real-time
 // scheme (GeneralizedAlpha::real_time()) instead of the default options, on a tree that has it;
 // -DSTEP_AB_PROJECTION=iteration_matrix (or fresh, held, held_once) sets Options::projection_masses,
-// -DSTEP_AB_NEWTON_MATRIX=per_iteration Options::newton_matrix.
+// -DSTEP_AB_NEWTON_MATRIX=per_iteration Options::newton_matrix, -DSTEP_AB_ITERATIONS=k the real-time
+// scheme's iterations (GeneralizedAlpha::real_time(k)), -DSTEP_AB_RHO=r Options::rho_inf,
+// -DSTEP_AB_EXTRAPOLATE=0 the constant-acceleration predictor. A run that fails prints "failed".
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,13 +39,21 @@ int main() {
   for (int run = 0; run < 5; ++run) {
     system::SceneData<SceneT> data(scene);
     auto s = scenes::chain_initial_state(scene);
-#ifdef STEP_AB_REAL_TIME
+#if defined(STEP_AB_REAL_TIME) && defined(STEP_AB_ITERATIONS)
+    typename GA::Options opt = GA::real_time(STEP_AB_ITERATIONS);
+#elif defined(STEP_AB_REAL_TIME)
     typename GA::Options opt = GA::real_time();
 #else
     typename GA::Options opt;
 #endif
 #ifdef STEP_AB_NEWTON_MATRIX
     opt.newton_matrix = integrators::NewtonMatrix::STEP_AB_NEWTON_MATRIX;
+#endif
+#ifdef STEP_AB_RHO
+    opt.rho_inf = STEP_AB_RHO;
+#endif
+#ifdef STEP_AB_EXTRAPOLATE
+    opt.extrapolate = STEP_AB_EXTRAPOLATE;
 #endif
 #ifdef STEP_AB_PROJECTION
     opt.projection_masses = stabilization::ProjectionMasses::STEP_AB_PROJECTION;

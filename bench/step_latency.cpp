@@ -2,10 +2,11 @@
 // its own (steady_clock), then the median, p99, p99.9 and the worst. Scenes: the ten-link pendulum
 // (8 modes) released 30 degrees below the horizontal, and horizontally, whose whip from t = 4.35 s
 // makes Newton slow and then diverge; the closed-loop arm (scenes/closed_loop_arm.hpp, kp 2000).
-// Three configurations: the default (substeps when Newton does not converge), the capped one
+// Four configurations: the default (substeps when Newton does not converge), the capped one
 // (accept_iteration_limit, max_halvings = 0, max_iterations = --cap), whose work per step is
 // bounded, and the real-time scheme (GeneralizedAlpha::real_time(): two iterations and one
-// projection correction), whose work is the same in every step. A run stops at a failed step
+// projection correction; real_time(1): one iteration, rho_inf 0.7), whose work is the same in
+// every step. A run stops at a failed step
 // (printed).
 //
 //   step_latency [--steps 100000] [--default-steps 10000] [--cap 8]
@@ -45,13 +46,23 @@ void print(const char* scene, const char* config, const Stats& s) {
               s.status == Status::ok ? "" : std::string(to_string(s.status)).c_str());
 }
 
-enum class Config { standard, capped, scheme };
-const char* name(Config c) { return c == Config::standard ? "default" : c == Config::capped ? "capped" : "real-time"; }
+enum class Config { standard, capped, scheme, scheme_one };
+const char* name(Config c) {
+  switch (c) {
+    case Config::standard: return "default";
+    case Config::capped: return "capped";
+    case Config::scheme: return "real-time";
+    case Config::scheme_one: return "real-time1";
+  }
+  return "?";
+}
+constexpr Config configs[] = {Config::standard, Config::capped, Config::scheme, Config::scheme_one};
 
 template <class SceneT>
 typename integrators::GeneralizedAlpha<SceneT>::Options options(Config c, int cap) {
   using GA = integrators::GeneralizedAlpha<SceneT>;
   if (c == Config::scheme) return GA::real_time();
+  if (c == Config::scheme_one) return GA::real_time(1);
   typename GA::Options o;
   if (c == Config::capped) {
     o.accept_iteration_limit = true;
@@ -98,7 +109,7 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("generalized-alpha at 1 ms, rho_inf 0.8, one thread; times per step in microseconds; capped: cap %d "
-              "iterations, no substeps; real-time: GeneralizedAlpha::real_time()\n",
+              "iterations, no substeps; real-time: GeneralizedAlpha::real_time(); real-time1: real_time(1), rho_inf 0.7\n",
               cap);
 
   const auto chain = scenes::make_pendulum_chain<10, 8>(scenes::default_link<8>());
@@ -106,7 +117,7 @@ int main(int argc, char** argv) {
   // Released 30 degrees below the horizontal (no whip: --steps steps), and horizontally (the whip
   // from t = 4.35 s: --default-steps steps).
   for (const double angle : {-std::numbers::pi / 6, 0.0}) {
-    for (const Config config : {Config::standard, Config::capped, Config::scheme}) {
+    for (const Config config : configs) {
       integrators::GeneralizedAlpha<Chain> ga(chain, options<Chain>(config, cap));
       system::SceneData<Chain> data(chain);
       system::State<Chain> s = scenes::chain_initial_state(chain, 1.0, angle);
@@ -122,7 +133,7 @@ int main(int argc, char** argv) {
   const scenes::ClosedLoopArm arm = scenes::make_closed_loop_arm();
   scenes::ArmController c;
   c.hold = scenes::arm_hold(arm);
-  for (const Config config : {Config::standard, Config::capped, Config::scheme}) {
+  for (const Config config : configs) {
     integrators::GeneralizedAlpha<scenes::ClosedLoopArm> ga(arm, options<scenes::ClosedLoopArm>(config, cap));
     Stats st;
     st.us.reserve(static_cast<std::size_t>(steps));

@@ -5,8 +5,9 @@
 // solve with generalized-alpha's modal shift, one residual -- and whole steps of the real-time
 // scheme (GeneralizedAlpha::real_time()) and of the default generalized-alpha, continuing from that
 // state. The sum the real-time scheme's counts predict (2 evaluations, 2 kinematic evaluations,
-// 2 factorisations, 4 substitutions, 2 residuals) is printed next to its measured step: what is
-// left is the integrator's own vector work. 10 links x 8 and 16 modes.
+// 2 factorisations, 4 substitutions, 2 residuals; one iteration, real_time(1): 1, 2, 2, 3, 1) is
+// printed next to its measured step: what is left is the integrator's own vector work. 10 links x 8
+// and 16 modes.
 //
 //   taskset -c 1 build/release/bench/step_parts
 //
@@ -59,12 +60,17 @@ void parts() {
   const double res = median_us([&] { system::dynamic_residual(*data, x, lambda, r_v, r_c); });
   const double rt_step = median_us([&] { rt->step(*scene, *data, s, 1e-3); });
   s = s0;
+  auto rt1 = std::make_unique<GA>(*scene, GA::real_time(1));
+  rt1->step(*scene, *data, s, 1e-3);
+  const double rt1_step = median_us([&] { rt1->step(*scene, *data, s, 1e-3); });
+  s = s0;
   auto ga = std::make_unique<GA>(*scene);
   ga->step(*scene, *data, s, 1e-3);
   const double ga_step = median_us([&] { ga->step(*scene, *data, s, 1e-3); });
   std::printf("10 x %2d: evaluate %6.2f  kinematics %5.2f  factor %5.2f  substitute %5.2f  residual %5.2f | real-time step "
-              "%6.2f (parts %6.2f) | generalized-alpha step %6.2f us\n",
-              NM, ev, kin, fa, su, res, rt_step, 2 * ev + 2 * kin + 2 * fa + 4 * su + 2 * res, ga_step);
+              "%6.2f (parts %6.2f) | one iteration %6.2f (parts %6.2f) | generalized-alpha step %6.2f us\n",
+              NM, ev, kin, fa, su, res, rt_step, 2 * ev + 2 * kin + 2 * fa + 4 * su + 2 * res, rt1_step,
+              ev + 2 * kin + 2 * fa + 3 * su + res, ga_step);
 }
 }  // namespace
 

@@ -75,6 +75,10 @@ if(FLEXCOND_BUILD_TESTS)
   flexcond_example_test(example_ten_body_pendulum
                         MATCH "condensed_structured +[0-9.]+ +[0-9.]+x +[0-9.]+e-(09|1[0-9])"
                         COMMAND ten_body_pendulum --modes 4 --t-end 0.05)
+  # The one-iteration real-time scheme through the same three solves (its rho_inf 0.7 by default).
+  flexcond_example_test(example_ten_body_pendulum_realtime1
+                        MATCH "one iteration" "condensed_structured +[0-9.]+ +[0-9.]+x +[0-9.]+e-(09|1[0-9])"
+                        COMMAND ten_body_pendulum --modes 4 --t-end 0.05 --step 1e-3 --integrator realtime1)
   flexcond_example_test(example_single_pendulum MATCH "max \\|tip deflection\\| = [0-9.]+e-0[2-4] m"
                         COMMAND single_pendulum --modes 4 --t-end 0.2)
   flexcond_example_test(example_reduction_accuracy MATCH "Reference: all [0-9]+ modes" COMMAND reduction_accuracy)

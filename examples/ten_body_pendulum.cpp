@@ -5,13 +5,15 @@
 // difference and the wall time of each.
 //
 //   ten_body_pendulum [--modes 0|2|4|8|16] [--t-end 2] [--step 2e-4] [--every 10]
-//                     [--integrator rk4|dopri5|genalpha|realtime] [--rtol 1e-8] [--rho 0.8] [--angle 0]
+//                     [--integrator rk4|dopri5|genalpha|realtime|realtime1] [--rtol 1e-8] [--rho 0.8] [--angle 0]
 // rk4: fixed step --step with constraint projection every step (refused with step_unstable
 // beyond its stability limit). dopri5: adaptive, --step is the output interval and the first
 // trial step, --rtol the relative tolerance (atol = rtol / 100). genalpha: implicit, fixed step
 // --step (1e-3 is its design point) with projection, --rho the spectral radius rho_inf.
 // realtime: generalized-alpha's fixed-cost scheme (GeneralizedAlpha::real_time(): two Newton
 // iterations and one projection correction, the same work every step), --step and --rho as genalpha.
+// realtime1: the same scheme with one Newton iteration (GeneralizedAlpha::real_time(1)), whose
+// rho_inf is 0.7 unless --rho says otherwise.
 // --angle: release angle in degrees from the horizontal (0, the seed's; -30: 30 deg below it).
 //
 // The link models are the bodies flexcond-reduce shipped at build time (flexcond::default_links,
@@ -42,8 +44,9 @@ struct Options {
   int modes = 8;
   double t_end = 2.0, step = 2e-4;
   int every = 10;
-  enum class Integrator { rk4, dopri5, genalpha, realtime } integrator = Integrator::rk4;
-  double rtol = 1e-8, rho = 0.8, angle_deg = 0.0;
+  enum class Integrator { rk4, dopri5, genalpha, realtime, realtime1 } integrator = Integrator::rk4;
+  double rtol = 1e-8, angle_deg = 0.0;
+  double rho = -1.0;  ///< < 0: the scheme's own (0.8; realtime1 0.7)
 };
 
 const char* describe(const Options& o) {
@@ -52,6 +55,7 @@ const char* describe(const Options& o) {
     case Options::Integrator::dopri5: return "adaptive Dormand-Prince 5(4)";
     case Options::Integrator::genalpha: return "generalized-alpha + projection";
     case Options::Integrator::realtime: return "generalized-alpha, fixed-cost real-time scheme";
+    case Options::Integrator::realtime1: return "generalized-alpha, fixed-cost real-time scheme, one iteration";
   }
   return "?";
 }
@@ -85,8 +89,10 @@ Run simulate(const SceneT& scene, const Options& opt) {
   po.rtol = opt.rtol;
   po.atol = opt.rtol / 100;
   using GA = integrators::GeneralizedAlpha<SceneT, Solver>;
-  typename GA::Options go = opt.integrator == Options::Integrator::realtime ? GA::real_time() : typename GA::Options{};
-  go.rho_inf = opt.rho;
+  typename GA::Options go = opt.integrator == Options::Integrator::realtime    ? GA::real_time()
+                            : opt.integrator == Options::Integrator::realtime1 ? GA::real_time(1)
+                                                                               : typename GA::Options{};
+  if (opt.rho >= 0.0) go.rho_inf = opt.rho;
   // Integrators hold their solver's workspace: build only the one that runs.
   std::optional<integrators::RK4<SceneT, Solver>> rk4;
   std::optional<integrators::DormandPrince45<SceneT, Solver>> dp;
@@ -195,13 +201,20 @@ int main(int argc, char** argv) {
       else if (name == "dopri5") opt.integrator = Options::Integrator::dopri5;
       else if (name == "genalpha") opt.integrator = Options::Integrator::genalpha;
       else if (name == "realtime") opt.integrator = Options::Integrator::realtime;
+      else if (name == "realtime1") opt.integrator = Options::Integrator::realtime1;
       else {
-        std::fprintf(stderr, "--integrator must be rk4, dopri5, genalpha or realtime (got %s)\n", argv[i + 1]);
+        std::fprintf(stderr, "--integrator must be rk4, dopri5, genalpha, realtime or realtime1 (got %s)\n", argv[i + 1]);
         return 2;
       }
     }
     else if (key == "--rtol") opt.rtol = std::atof(argv[i + 1]);
-    else if (key == "--rho") opt.rho = std::atof(argv[i + 1]);
+    else if (key == "--rho") {
+      opt.rho = std::atof(argv[i + 1]);
+      if (!(opt.rho >= 0.0 && opt.rho <= 1.0)) {
+        std::fprintf(stderr, "--rho must lie in [0, 1]\n");
+        return 2;
+      }
+    }
     else if (key == "--angle") opt.angle_deg = std::atof(argv[i + 1]);
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
@@ -210,10 +223,6 @@ int main(int argc, char** argv) {
   }
   if (!(opt.step > 0.0) || !(opt.t_end > 0.0)) {
     std::fprintf(stderr, "--step and --t-end must be > 0\n");
-    return 2;
-  }
-  if (!(opt.rho >= 0.0 && opt.rho <= 1.0)) {
-    std::fprintf(stderr, "--rho must lie in [0, 1]\n");
     return 2;
   }
   // The mode count is a template parameter: each supported value is compiled in once.

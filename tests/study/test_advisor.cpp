@@ -134,6 +134,13 @@ TEST_CASE("advisor: the study CSV is checked line by line") {
   std::istringstream bad_method(std::string(study_header) + "\nsingle,XYZ,8,GA,0.001,ok,1,1,1,1,1,0\n");
   CHECK_THROWS_WITH_AS(read_study(bad_method), doctest::Contains("unknown reduction method 'XYZ'"), std::invalid_argument);
   // Written and read back, a point is unchanged (6 significant digits).
+  const auto round_trip = [](const StudyPoint& p) {
+    std::ostringstream os;
+    os << study_header << '\n';
+    write_point(os, p);
+    std::istringstream is(os.str());
+    return read_study(is);
+  };
   StudyPoint p;
   p.scene = "single";
   p.modes = 4;
@@ -141,13 +148,17 @@ TEST_CASE("advisor: the study CSV is checked line by line") {
   p.step = 5e-5;
   p.tip_error = 1.25e-4;
   p.cost = 0.0123;
-  std::ostringstream os;
-  os << study_header << '\n';
-  write_point(os, p);
-  std::istringstream is(os.str());
-  const std::vector<StudyPoint> back = read_study(is);
+  const std::vector<StudyPoint> back = round_trip(p);
   REQUIRE(back.size() == 1);
   CHECK(back[0].integrator == Integrator::rk4);
   CHECK(back[0].step == 5e-5);
   CHECK(back[0].tip_error == 1.25e-4);
+  // Every integrator's label reads back as that integrator.
+  for (const Integrator i : {Integrator::generalized_alpha, Integrator::rk4, Integrator::dopri5, Integrator::real_time,
+                             Integrator::real_time_one}) {
+    p.integrator = i;
+    const std::vector<StudyPoint> again = round_trip(p);
+    REQUIRE(again.size() == 1);
+    CHECK(again[0].integrator == i);
+  }
 }

@@ -639,21 +639,33 @@ TEST_CASE("accuracy: generalized-alpha at 1 ms follows the RK4 0.2 ms reference 
 TEST_CASE("real-time scheme: the same work in every step and the converged step's tip error at 1 ms") {
   // GeneralizedAlpha::real_time(k): k Newton iterations, one projection correction. Against the
   // stored RK4 0.2 ms tip over 2 s of the horizontal release: measured 5.856e-5 m with k = 2 and
-  // 5.858e-5 m with k = 3, the converged default's 5.858e-5 m (the 1 ms truncation error); the
-  // bound is the study's 1e-4 m. After the first step (one start evaluation and factorisation
-  // more) every step must report exactly k full evaluations, two kinematic evaluations and two
-  // factorisations, and ok. One iteration is not enough here: it diverges at t = 1.447 s
+  // 5.858e-5 m with k = 3, the converged default's 5.858e-5 m (the 1 ms truncation error), and
+  // 6.308e-5 m with k = 1 (real_time(1): rho_inf 0.7); with k = 1 and the projection in the Newton
+  // matrix's metric (one factorisation a step) 6.239e-5 m. The bound is the study's 1e-4 m. After
+  // the first step (one start evaluation and factorisation more) every step must report exactly k
+  // full evaluations, two kinematic evaluations and two factorisations (one with the Newton
+  // metric), and ok. One iteration at the default rho_inf 0.8 diverges at t = 1.447 s
   // (not_converged from the projection, the state left as it was), which is checked too.
   constexpr int NM = 8;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
   using GA = integrators::GeneralizedAlpha<SceneT>;
   namespace ref = test::pendulum_tip_reference;
-  for (const int k : {2, 3}) {
+  struct Variant {
+    int k;
+    bool newton_metric;
+  };
+  for (const Variant var : {Variant{1, false}, Variant{1, true}, Variant{2, false}, Variant{3, false}}) {
+    const int k = var.k;
     CAPTURE(k);
+    CAPTURE(var.newton_metric);
     system::SceneData<SceneT> data(scene);
     test::StateOf<SceneT> s = scenes::chain_initial_state(scene);
-    GA ga(scene, GA::real_time(k));
+    typename GA::Options o = GA::real_time(k);
+    if (var.newton_metric) o.projection_masses = stabilization::ProjectionMasses::iteration_matrix;
+    GA ga(scene, o);
+    CHECK(ga.options().rho_inf == (k == 1 ? integrators::real_time_one_iteration_rho : 0.8));
+    const int factorizations = var.newton_metric ? 1 : 2;
     double err = 0.0, violation = 0.0;
     bool same_work = true;
     for (int n = 1; n < ref::samples; ++n) {
@@ -662,21 +674,23 @@ TEST_CASE("real-time scheme: the same work in every step and the converged step'
         REQUIRE(r.status == Status::ok);
         const int start = n == 1 && i == 0 ? 1 : 0;
         same_work = same_work && r.iterations == k && r.evaluations == k + start &&
-                    r.factorizations == 2 + start && r.kinematic_evaluations == 2 + start && r.substeps == 1;
+                    r.factorizations == factorizations + start && r.kinematic_evaluations == 2 + start && r.substeps == 1;
         violation = std::max(violation, r.constraint_violation);
       }
       const Vector3d p = test::node_position<SceneT::num_bodies - 1>(scene, s, 1);
       err = std::max(err, (p - Vector3d(ref::tip[n][0], ref::tip[n][1], ref::tip[n][2])).norm());
     }
-    MESSAGE("real_time(" << k << "): tip within " << err << " m of the RK4 reference over 2 s, max |c| after a step "
-                         << violation << " m");
+    MESSAGE("real_time(" << k << ")" << std::string(var.newton_metric ? ", Newton metric" : "") << ": tip within " << err
+                         << " m of the RK4 reference over 2 s, max |c| after a step " << violation << " m");
     CHECK(same_work);
     CHECK(err <= 1e-4);
     CHECK(violation <= 1e-10);  // one Gauss-Newton correction of a 1e-9 m drift: measured 8.4e-12 m
   }
   system::SceneData<SceneT> data(scene);
   test::StateOf<SceneT> s = scenes::chain_initial_state(scene);
-  GA one(scene, GA::real_time(1));
+  typename GA::Options undamped = GA::real_time(1);
+  undamped.rho_inf = 0.8;
+  GA one(scene, undamped);
   integrators::StepReport r;
   for (int i = 0; i < 2000; ++i) {
     const test::StateOf<SceneT> before = s;
@@ -685,8 +699,30 @@ TEST_CASE("real-time scheme: the same work in every step and the converged step'
       break;
     }
   }
-  MESSAGE("real_time(1): " << to_string(r.status) << " at t = " << s.t << " s");
-  CHECK(r.status != Status::ok);  // documented limit: one iteration diverges in the first swing
+  MESSAGE("real_time(1) at rho_inf 0.8: " << to_string(r.status) << " at t = " << s.t << " s");
+  CHECK(r.status != Status::ok);  // documented limit: one iteration needs rho_inf <= 0.75 here
+}
+
+TEST_CASE("real-time scheme, one iteration: the release 30 deg below the horizontal over 10 s") {
+  // real_time(1) (rho_inf 0.7) beside the converged default (rho_inf 0.8, Newton to its
+  // tolerance) from the same start, 1 ms: every step ok, the tips at most 3.71e-5 m apart over the
+  // 10 s (measured; build/release/bench/real_time_reach --iterations 1 --angle -30 --beside-default
+  // prints the same). The bound is the study's 1e-4 m.
+  constexpr int NM = 8;
+  const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
+  using SceneT = std::decay_t<decltype(scene)>;
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  system::SceneData<SceneT> data_one(scene), data_default(scene);
+  test::StateOf<SceneT> one = scenes::chain_initial_state(scene, 1.0, -M_PI / 6), converged = one;
+  GA ga_one(scene, GA::real_time(1)), ga_default(scene);
+  double apart = 0.0;
+  for (int n = 0; n < 10000; ++n) {
+    REQUIRE(ga_one.step(scene, data_one, one, 1e-3).status == Status::ok);
+    REQUIRE(ga_default.step(scene, data_default, converged, 1e-3).status == Status::ok);
+    apart = std::max(apart, (test::tip_position(scene, one) - test::tip_position(scene, converged)).norm());
+  }
+  MESSAGE("real_time(1), -30 deg release: tips at most " << apart << " m from the converged run's over 10 s");
+  CHECK(apart <= 1e-4);
 }
 
 TEST_CASE("real-time scheme on vibrating links: the matrix frozen at the predictor diverges, refactored per iteration it runs") {

@@ -54,6 +54,10 @@ namespace flexcond::integrators {
 
 enum class NewtonMatrix { per_step, per_iteration };
 
+/// rho_inf of GeneralizedAlpha::real_time(1): below the 0.75-0.78 where one Newton iteration with
+/// the extrapolated predictor stops being stable on the ten-link pendulum (measured, see real_time).
+inline constexpr double real_time_one_iteration_rho = 0.7;
+
 template <class SceneT, class Solver = DefaultSolver<SceneT>>
 class GeneralizedAlpha {
  public:
@@ -144,19 +148,31 @@ class GeneralizedAlpha {
   /// factorisation in the first step and in a step whose inputs changed (follow_input_jumps).
   /// Measured on the ten-link pendulum, 8 modes, 1 ms, horizontal release (tests/system/
   /// test_redesign_guards.cpp): two iterations give the converged step's tip error (5.86e-5 m
-  /// against the RK4 reference over 2 s) in 46 us a step against 56 us (bench/step_ab.cpp); one
-  /// iteration diverges at t = 1.45 s. Like the default without substeps, it stops in the whip at
-  /// t = 4.34 s, where the matrix, which omits the rigid-body and gyroscopic terms, contracts at
-  /// 0.95 per iteration (docs/stability.md); a failed step leaves the state as it was.
+  /// against the RK4 reference over 2 s) in 46 us a step against 56 us (bench/step_ab.cpp). Like
+  /// the default without substeps, it stops in the whip at t = 4.34 s: no fixed number of iterations
+  /// carries that step at 1 ms (twelve, refactored at every iterate, stop there too;
+  /// docs/stability.md); a failed step leaves the state as it was.
   /// `matrix` = NewtonMatrix::per_iteration refactors the Newton matrix at every iterate
   /// (`iterations` + 1 factorisations a step): links vibrating at h omega = 0.64 need it, where the
   /// frozen matrix contracts at only 0.12, two or three iterations leave more than the one
   /// projection correction removes, and the step fails (not_converged) within 4 ms; refactored,
   /// two iterations stay within 9.3e-5 m of the converged run (same test file).
+  /// One iteration (`real_time(1)`, a linearly implicit step: one evaluation, one solve) also sets
+  /// rho_inf = real_time_one_iteration_rho (0.7): with the extrapolated predictor, what one iteration
+  /// leaves of the predictor's error enters the next predictor three-fold (2 x_n - x_{n-1} of an
+  /// oscillation that alternates), so the high-frequency modes need numerical damping to spare.
+  /// Measured on the horizontal release (tests/system/test_redesign_guards.cpp): at rho_inf 0.8 and
+  /// 0.78 one iteration diverges (t = 1.447 s, 1.638 s, the correction growing by about 5 % a step
+  /// over 70 steps first), at 0.75 and below it runs, at 0.7 with the tip 6.31e-5 m from the RK4
+  /// reference over 2 s (two iterations: 5.86e-5 m) in 34 us a step against 44 us. One iteration
+  /// is for smooth motion: vibrating links (above) need two refactored iterations, and the stiff
+  /// sampled loop of the closed-loop arm (kp 2000, tests/integrators/test_closed_loop.cpp) fails
+  /// in its first frame, where two iterations run it.
   /// iterations >= 1 (set-up code: an error otherwise).
   static Options real_time(int iterations = 2, NewtonMatrix matrix = NewtonMatrix::per_step) {
     if (iterations < 1) setup_error("flexcond: GeneralizedAlpha::real_time needs at least one Newton iteration");
     Options o;
+    if (iterations == 1) o.rho_inf = Scalar(real_time_one_iteration_rho);
     o.fixed_iterations = iterations;
     o.newton_matrix = matrix;
     o.max_halvings = 0;

@@ -81,7 +81,8 @@ inline reduction::Method parse_method(const std::string& s) {
   throw std::invalid_argument("flexcond::study: unknown reduction method '" + s + "' in the study CSV");
 }
 inline Integrator parse_integrator(const std::string& s) {
-  for (Integrator i : {Integrator::generalized_alpha, Integrator::rk4, Integrator::dopri5, Integrator::real_time})
+  for (Integrator i : {Integrator::generalized_alpha, Integrator::rk4, Integrator::dopri5, Integrator::real_time,
+                       Integrator::real_time_one})
     if (s == to_string(i)) return i;
   throw std::invalid_argument("flexcond::study: unknown integrator '" + s + "' in the study CSV");
 }

@@ -92,7 +92,9 @@ Status step_horizon(const SceneT& scene, const RunConfig& c, std::vector<system:
     }
   }
   using GA = integrators::GeneralizedAlpha<SceneT>;
-  auto ga = std::make_unique<GA>(scene, c.integrator == Integrator::real_time ? GA::real_time() : typename GA::Options{});
+  auto ga = std::make_unique<GA>(scene, c.integrator == Integrator::real_time       ? GA::real_time()
+                                        : c.integrator == Integrator::real_time_one ? GA::real_time(1)
+                                                                                    : typename GA::Options{});
   return run_fixed(*ga);
 }
 

@@ -16,8 +16,9 @@
 namespace flexcond::study {
 
 /// real_time: generalized-alpha's fixed-cost scheme (GeneralizedAlpha::real_time(): two Newton
-/// iterations and one projection correction a step).
-enum class Integrator { generalized_alpha, rk4, dopri5, real_time };
+/// iterations and one projection correction a step); real_time_one: the same with one iteration
+/// (GeneralizedAlpha::real_time(1), rho_inf 0.7).
+enum class Integrator { generalized_alpha, rk4, dopri5, real_time, real_time_one };
 
 inline const char* to_string(Integrator i) {
   switch (i) {
@@ -25,6 +26,7 @@ inline const char* to_string(Integrator i) {
     case Integrator::rk4: return "RK4";
     case Integrator::dopri5: return "DOPRI5";
     case Integrator::real_time: return "GA-RT";
+    case Integrator::real_time_one: return "GA-RT1";
   }
   return "?";
 }
