@@ -17,9 +17,10 @@
 // -DSTEP_AB_PROJECTION=iteration_matrix (or fresh, held, held_once) sets Options::projection_masses,
 // -DSTEP_AB_NEWTON_MATRIX=per_iteration Options::newton_matrix, -DSTEP_AB_ITERATIONS=k the real-time
 // scheme's iterations (GeneralizedAlpha::real_time(k)), -DSTEP_AB_RHO=r Options::rho_inf,
-// -DSTEP_AB_EXTRAPOLATE=0 the constant-acceleration predictor. A run that fails prints "failed".
+// -DSTEP_AB_EXTRAPOLATE=0 the constant-acceleration predictor. A run that fails prints where.
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <cstdio>
 #include <vector>
 #include "flexcond/integrators/generalized_alpha.hpp"
@@ -64,7 +65,10 @@ int main() {
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = ga.step(scene, data, s, 1e-3);
         us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-        if (r.status != Status::ok) { std::printf("failed\n"); return 1; }
+        if (r.status != Status::ok) {
+          std::printf("failed at t = %.3f s (%s)\n", s.t, std::string(to_string(r.status)).c_str());
+          return 1;
+        }
         fa += r.factorizations; kin += r.kinematic_evaluations; ev += r.evaluations;
       }
       const Vector3d p = test::node_position<SceneT::num_bodies - 1>(scene, s, 1);

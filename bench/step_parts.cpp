@@ -72,11 +72,21 @@ void parts() {
               NM, ev, kin, fa, su, res, rt_step, 2 * ev + 2 * kin + 2 * fa + 4 * su + 2 * res, rt1_step,
               ev + 2 * kin + 2 * fa + 3 * su + res, ga_step);
 }
+
+/// The per-run workspace of an N-link chain's step (its SceneData and GeneralizedAlpha, the
+/// solver's blocks inside the latter), in kB: what the step reads and writes besides the one model.
+template <int N>
+double workspace_kB() {
+  using SceneT = scenes::PendulumChain<N, 8>;
+  return double(sizeof(system::SceneData<SceneT>) + sizeof(integrators::GeneralizedAlpha<SceneT>)) / 1024.0;
+}
 }  // namespace
 
 int main() {
   std::printf("ten-link pendulum at t = 0.3 s of the horizontal release, one core; medians in microseconds\n");
   parts<8>();
   parts<16>();
+  std::printf("workspace of the 8-mode chain's step (SceneData + GeneralizedAlpha): 10 links %.0f kB, 200 links %.0f kB\n",
+              workspace_kB<10>(), workspace_kB<200>());
   return 0;
 }

@@ -3,7 +3,7 @@
 # configuration (colour: reduction method; shape: integrator; GA-RT, GA-RT1: generalized-alpha's fixed-cost scheme with two and one Newton iterations), the Pareto front drawn and labelled.
 # Usage: gnuplot scripts/plot_accuracy.gp   (reads results/accuracy_vs_time.csv, written by
 # build/release/bench/accuracy_vs_time; writes results/accuracy_vs_time.png)
-if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1400,620 font ",10" } else { set terminal png size 1400,620 }
+if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1400,760 font ",10" } else { set terminal png size 1400,760 }
 set output "results/accuracy_vs_time.png"
 set datafile separator ","
 set logscale xy
@@ -12,7 +12,7 @@ set format y "10^{%T}"
 set xlabel "wall time per simulated second [s]"
 set ylabel "max tip error over the horizon [m]"
 set grid
-set key bottom left font ",9" spacing 0.9
+set key outside below center horizontal maxrows 4 font ",9" spacing 0.9 width -2
 f = "results/accuracy_vs_time.csv"
 # rows of one scene, method and integrator that ran (status ok)
 sel(scene, m, i) = sprintf("< awk -F, '$1==\"%s\" && $2==\"%s\" && $4==\"%s\" && $6==\"ok\"' %s", scene, m, i, f)

@@ -220,6 +220,10 @@ TEST_CASE("float scene: generalized-alpha runs the ten-link pendulum 10 s at 1 m
   // (float corrections of up to 1e3 tolerances) adds to the rounding's phase drift. Bound 3x.
   CHECK(three.max_gap < 5e-4);
   WARN(two.failed > 0);  // the documented limit; a better Newton matrix may lift it
+  // One iteration (real_time(1), rho_inf 0.7) stops sooner: measured at t = 1.605 s.
+  const PairRun one = run_pair(integrators::GeneralizedAlpha<FloatChain>::real_time(1));
+  MESSAGE("float real_time(1) 10 s from -30 deg: failed at step " << one.failed << " (0: none)");
+  WARN(one.failed > 0);  // the documented limit
   // Two iterations with the matrix refactored at every iterate (one factorisation more a step) carry
   // the 10 s, but measured 4.9e-3 m off double's run at the worst, against 1.7e-4 m with three frozen
   // iterations: in float the scheme wants three. Bound 1e-2 m (2x): a guard that the run completes and
