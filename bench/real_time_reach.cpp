@@ -37,7 +37,7 @@ struct Options {
 };
 
 template <class SceneT>
-int reach(const SceneT& scene, Options opt) {
+int reach(const SceneT& scene, const Options& opt) {
   using GA = integrators::GeneralizedAlpha<SceneT>;
   typename GA::Options o = opt.iterations > 0 ? GA::real_time(opt.iterations) : typename GA::Options{};
   if (opt.per_iteration) o.newton_matrix = integrators::NewtonMatrix::per_iteration;
@@ -49,7 +49,8 @@ int reach(const SceneT& scene, Options opt) {
   auto data_default = std::make_unique<system::SceneData<SceneT>>(scene);
   auto ga_default = std::make_unique<GA>(scene);
   system::State<SceneT> s_default = s;
-  double distance = 0.0;  // of the last tips, with --beside-default
+  double distance = 0.0;                      // of the last tips, with --beside-default
+  bool default_running = opt.beside_default;  // until the default run stops
   const auto tip = [&](const system::State<SceneT>& st) {  // node 1 of the last link
     return system::read_node<SceneT::num_bodies - 1>(scene, st, 1).position;
   };
@@ -67,10 +68,10 @@ int reach(const SceneT& scene, Options opt) {
       report_distance();
       return 0;
     }
-    if (opt.beside_default) {
+    if (default_running) {
       if (const Status st = ga_default->step(scene, *data_default, s_default, opt.step).status; st != Status::ok) {
         std::printf("the default run stops at t = %.4f s (%s)\n", s_default.t, std::string(to_string(st)).c_str());
-        opt.beside_default = false;
+        default_running = false;
       } else {
         distance = std::max(distance, (tip(s) - tip(s_default)).norm());
       }
@@ -112,8 +113,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (opt.iterations < 0 || !(opt.step > 0.0) || !(opt.t_end > 0.0) || opt.rho > 1.0 || !(opt.max_violation > 0.0)) {
-    std::fprintf(stderr, "--iterations must be >= 0, --step, --t-end and --max-violation > 0, --rho <= 1\n");
+  if (opt.iterations < 0 || !(opt.step > 0.0) || !(opt.t_end > 0.0) || !(opt.max_violation > 0.0) ||
+      (opt.rho != -1.0 && !(opt.rho >= 0.0 && opt.rho <= 1.0))) {
+    std::fprintf(stderr, "--iterations must be >= 0, --step, --t-end and --max-violation > 0, --rho in [0, 1]\n");
     return 2;
   }
   const scenes::LinkSpec spec{};

@@ -40,7 +40,9 @@ int main() {
   for (int run = 0; run < 5; ++run) {
     system::SceneData<SceneT> data(scene);
     auto s = scenes::chain_initial_state(scene);
-#if defined(STEP_AB_REAL_TIME) && defined(STEP_AB_ITERATIONS)
+#if defined(STEP_AB_ITERATIONS) && !defined(STEP_AB_REAL_TIME)
+#error "STEP_AB_ITERATIONS sets the real-time scheme's iterations: define STEP_AB_REAL_TIME too"
+#elif defined(STEP_AB_REAL_TIME) && defined(STEP_AB_ITERATIONS)
     typename GA::Options opt = GA::real_time(STEP_AB_ITERATIONS);
 #elif defined(STEP_AB_REAL_TIME)
     typename GA::Options opt = GA::real_time();

@@ -2,10 +2,10 @@
 // its own (steady_clock), then the median, p99, p99.9 and the worst. Scenes: the ten-link pendulum
 // (8 modes) released 30 degrees below the horizontal, and horizontally, whose whip from t = 4.35 s
 // makes Newton slow and then diverge; the closed-loop arm (scenes/closed_loop_arm.hpp, kp 2000).
-// Four configurations: the default (substeps when Newton does not converge), the capped one
+// Four configurations: the default (substeps when Newton does not converge); the capped one
 // (accept_iteration_limit, max_halvings = 0, max_iterations = --cap), whose work per step is
-// bounded, and the real-time scheme (GeneralizedAlpha::real_time(): two iterations and one
-// projection correction; real_time(1): one iteration, rho_inf 0.7), whose work is the same in
+// bounded; and the real-time scheme with two iterations (GeneralizedAlpha::real_time(), one
+// projection correction) and with one (real_time(1), rho_inf 0.7), whose work is the same in
 // every step. A run stops at a failed step
 // (printed).
 //
@@ -38,6 +38,10 @@ struct Stats {
 };
 
 void print(const char* scene, const char* config, const Stats& s) {
+  if (s.us.empty()) {  // stopped in its first step: no times to quote
+    std::printf("%-24s %-10s       0 steps  stopped: %s\n", scene, config, std::string(to_string(s.status)).c_str());
+    return;
+  }
   std::printf("%-24s %-10s %7zu steps  median %7.1f  p99 %7.1f  p99.9 %7.1f  worst %8.1f us  iterations %.2f "
               "(most %d, evaluations most %d)  capped %ld  substeps %ld%s%s\n",
               scene, config, s.us.size(), output::quantile(s.us, 0.5), output::quantile(s.us, 0.99),

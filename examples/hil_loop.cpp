@@ -14,7 +14,9 @@
 // either way). Stiffer gains track closer and cost the frame budget: at --kp 5000 --kd 100 the rms
 // error halves (1.3e-2 rad), but Newton takes 19 iterations a frame on average, 817 of 5000 frames need
 // substeps (frames past 1 ms), and the scheme's fixed iterations (2 to 4 measured) diverge within 32
-// frames. The frame loop prints its iteration counts to check a loop for this.
+// frames. The frame loop prints its iteration counts to check a loop for this. One iteration
+// (--realtime 1, which also sets rho_inf 0.7) does not carry even the default gains: measured, the
+// step of frame 46 fails (not_converged).
 //
 // The derivative acts on the joint rate low-passed with time constant --filter (s): the rate
 // sensor at a flexible link's root sees the link's stiff modes, which a sampled (zero-order

@@ -5,11 +5,12 @@
 // difference and the wall time of each.
 //
 //   ten_body_pendulum [--modes 0|2|4|8|16] [--t-end 2] [--step 2e-4] [--every 10]
-//                     [--integrator rk4|dopri5|genalpha|realtime|realtime1] [--rtol 1e-8] [--rho 0.8] [--angle 0]
+//                     [--integrator rk4|dopri5|genalpha|realtime|realtime1] [--rtol 1e-8] [--rho r] [--angle 0]
 // rk4: fixed step --step with constraint projection every step (refused with step_unstable
 // beyond its stability limit). dopri5: adaptive, --step is the output interval and the first
 // trial step, --rtol the relative tolerance (atol = rtol / 100). genalpha: implicit, fixed step
-// --step (1e-3 is its design point) with projection, --rho the spectral radius rho_inf.
+// --step (1e-3 is its design point) with projection, --rho the spectral radius rho_inf (0.8 unless
+// given).
 // realtime: generalized-alpha's fixed-cost scheme (GeneralizedAlpha::real_time(): two Newton
 // iterations and one projection correction, the same work every step), --step and --rho as genalpha.
 // realtime1: the same scheme with one Newton iteration (GeneralizedAlpha::real_time(1)), whose
@@ -165,6 +166,13 @@ int run(const Options& opt) {
   std::printf("ten-body flexible pendulum: %d modes per link, %s, %s = %g s, %g s simulated\n", NM, describe(opt),
               adaptive ? "output every" : "h", opt.step, opt.t_end);
   if (opt.angle_deg != 0.0) std::printf("  released at rest %g deg from the horizontal\n", opt.angle_deg);
+  if (opt.integrator != Options::Integrator::rk4 && !adaptive) {
+    using GA = integrators::GeneralizedAlpha<SceneT>;
+    const double rho = opt.rho >= 0.0                                     ? opt.rho
+                       : opt.integrator == Options::Integrator::realtime1 ? GA::real_time(1).rho_inf
+                                                                          : typename GA::Options{}.rho_inf;
+    std::printf("  rho_inf %g\n", rho);
+  }
   std::printf("  final tip of link 10: (%.6f, %.6f, %.6f) m\n", runs[2].tip.back().x(), runs[2].tip.back().y(),
               runs[2].tip.back().z());
   std::printf("  %-22s %10s %14s %16s %16s\n", "method", "wall [s]", "speedup", "max |dtip| [m]", "dtip <= 1 s [m]");

@@ -323,21 +323,26 @@ TEST_CASE("closed loop: the real-time scheme does the same work in every frame a
   // still 16 times below the gap to the reference.
   CHECK(to_converged <= 1e-4);
   // One iteration (real_time(1)) is for smooth motion, not for this loop: measured, the one
-  // projection correction leaves 8.1e-8 m after the first frame (two iterations: 1.5e-10 m), and
-  // with the projection's bound relaxed to 1e-5 m the violation grows to 3.1e-4 m by the fifth
-  // frame. The documented limit: the step fails (not_converged) and the state is left as it was.
+  // projection correction leaves 8.1e-8 m in the first frame, above its 1e-8 m (two iterations:
+  // 1.5e-10 m). The documented limit: the step fails (not_converged) and the state is left as it was.
   GA one(scene, GA::real_time(1));
   bool untouched = true;
+  double violation = 0.0;  // of the failed step
   const scenes::ArmRun failed = scenes::run_closed_loop_arm(scene, c, kFrames, [&](auto& data, auto& s, int& it, int& sub) {
     const auto before = s;
     const integrators::StepReport rep = one.step(scene, data, s, kFrame);
     it = rep.iterations;
     sub = rep.substeps;
-    if (rep.status != Status::ok) untouched = untouched && s.q == before.q && s.v == before.v && s.t == before.t;
+    if (rep.status != Status::ok) {
+      untouched = untouched && s.q == before.q && s.v == before.v && s.t == before.t;
+      violation = rep.constraint_violation;
+    }
     return rep.status;
   });
-  MESSAGE("real_time(1): " << to_string(failed.status) << " at frame " << failed.failed_frame);
+  MESSAGE("real_time(1): " << to_string(failed.status) << " at frame " << failed.failed_frame
+                           << ", the projection leaving " << violation << " m");
   CHECK(failed.status == Status::not_converged);
+  CHECK(failed.failed_frame == 0);  // the first frame
   CHECK(untouched);
 }
 

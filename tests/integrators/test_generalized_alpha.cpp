@@ -419,8 +419,9 @@ TEST_CASE("generalized-alpha substeps where Newton stops contracting: the horizo
   system::State<SceneT> plain = scenes::chain_initial_state(scene);
   const Status without = run(0, 5.0, plain, substepped, violation);
   MESSAGE("without substeps: " << to_string(without) << " at t = " << plain.t << " s");
-  // The limit substeps lift, documented, not required: a better Newton matrix (rigid-body and
-  // gyroscopic terms) would remove it and must not fail this test. The failure path itself
+  // The limit substeps lift, documented, not required: a better predictor, or a model that
+  // carries the whip (geometric stiffening, docs/stability.md), would remove it and must not fail
+  // this test. The failure path itself
   // (status, state and carried accelerations untouched) is provoked deterministically in
   // "generalized-alpha: substeps that succeed before one fails ...".
   WARN(without == Status::not_converged);

@@ -219,7 +219,7 @@ TEST_CASE("float scene: generalized-alpha runs the ten-link pendulum 10 s at 1 m
   // Measured 1.7e-4 m, against the converged float run's 6e-5 m: the fixed iterations' remainder
   // (float corrections of up to 1e3 tolerances) adds to the rounding's phase drift. Bound 3x.
   CHECK(three.max_gap < 5e-4);
-  WARN(two.failed > 0);  // the documented limit; a better Newton matrix may lift it
+  WARN(two.failed > 0);  // the documented limit
   // One iteration (real_time(1), rho_inf 0.7) stops sooner: measured at t = 1.605 s.
   const PairRun one = run_pair(integrators::GeneralizedAlpha<FloatChain>::real_time(1));
   MESSAGE("float real_time(1) 10 s from -30 deg: failed at step " << one.failed << " (0: none)");

@@ -41,8 +41,8 @@
 // projection (tests/system/test_redesign_guards.cpp): a vibrating chain loses 1 % more energy at
 // rho_inf = 1 (0.0500 J against 0.0495 J in 3 s) and the same to 7e-5 at 0.8. The metric must be
 // the masses: the Newton matrix's own (no factorisation at all) damps the vibration as much as
-// rho_inf = 0.8 (0.106 J), and an earlier variant that also froze Phi_q at the predictor lost
-// twice the energy and stalled in the whip of the horizontal release.
+// rho_inf = 0.8 (0.106 J), and a variant that also freezes Phi_q at the predictor loses twice
+// the energy and stalls in the whip of the horizontal release.
 #include <algorithm>
 #include <cmath>
 
@@ -92,8 +92,8 @@ class GeneralizedAlpha {
     /// When Newton does not converge in a step of h, the step is retried as 2, 4, ... 2^k
     /// substeps of h / 2^k, k <= max_halvings, from the same state (0: fail at once). The ten-link
     /// pendulum released horizontally needs them from t = 4.35 s at 1 ms: its last link whips at
-    /// 35 rad/s and its modes are excited ten-fold (RK4 at 0.1 ms shows the same), and the Newton
-    /// matrix, which leaves out the rigid-body and gyroscopic terms, stops contracting. Worst case
+    /// 35 rad/s and its modes are excited ten-fold (RK4 at 0.1 ms shows the same), and the step's
+    /// predictor lies beyond the iteration's reach (docs/stability.md). Worst case
     /// per step: 1 + 2 + ... + 2^k attempts; StepReport::substeps says how many were used.
     int max_halvings = 4;
     /// The real-time contract: true finishes a step whose Newton iteration reaches max_iterations
@@ -105,7 +105,9 @@ class GeneralizedAlpha {
     bool accept_iteration_limit = false;
     /// A step of fixed cost (0: off): exactly this many Newton iterations, no convergence test,
     /// no substeps (max_halvings is not used); the step returns ok with the last iterate, and
-    /// StepReport::correction still says how far that last correction was from the tolerance.
+    /// StepReport::correction still says how far that last correction was from the tolerance. The
+    /// projection after it can still fail (not_converged, the state untouched) when that iterate is
+    /// too far off for it.
     /// real_time() combines it with the fixed-cost projection.
     int fixed_iterations = 0;
     NewtonMatrix newton_matrix = NewtonMatrix::per_step;
@@ -142,32 +144,37 @@ class GeneralizedAlpha {
 
   /// The real-time scheme: `iterations` Newton iterations with the matrix factored once at the
   /// predictor, then one position and one velocity correction with one factorisation
-  /// (BasicProjectionOptions::fixed_cost). Every step does the same work: `iterations` full
-  /// evaluations, two factorisations (`iterations` + 1 with per_iteration, below) and two kinematic
-  /// evaluations, plus one evaluation and one
-  /// factorisation in the first step and in a step whose inputs changed (follow_input_jumps).
+  /// (BasicProjectionOptions::fixed_cost). One iteration (`real_time(1)`) also sets rho_inf to
+  /// real_time_one_iteration_rho (0.7, not the default 0.8; below). Every step does the same work:
+  /// `iterations` full evaluations, two factorisations (`iterations` + 1 with per_iteration, below)
+  /// and two kinematic evaluations, plus one evaluation and one factorisation in the first step and
+  /// in a step whose inputs changed (follow_input_jumps). A step whose projection cannot bring the
+  /// joints below their bound fails (not_converged) and leaves the state as it was.
   /// Measured on the ten-link pendulum, 8 modes, 1 ms, horizontal release (tests/system/
-  /// test_redesign_guards.cpp): two iterations give the converged step's tip error (5.86e-5 m
-  /// against the RK4 reference over 2 s) in 46 us a step against 56 us (bench/step_ab.cpp). Like
-  /// the default without substeps, it stops in the whip at t = 4.34 s: no fixed number of iterations
-  /// carries that step at 1 ms (twelve, refactored at every iterate, stop there too;
-  /// docs/stability.md); a failed step leaves the state as it was.
+  /// test_redesign_guards.cpp; step times from bench/step_ab.cpp, clang-14 -O3, docs/stability.md):
+  /// two iterations give the converged step's tip error (5.86e-5 m against the RK4 reference over
+  /// 2 s) in 44 us a step against the default's 54 us. Like the default without substeps, the scheme
+  /// stops in the whip at t = 4.34 s: no fixed number of iterations carries that step at 1 ms (twelve,
+  /// refactored at every iterate, stop there too), while with geometric stiffening on the links it
+  /// runs past it (docs/stability.md).
   /// `matrix` = NewtonMatrix::per_iteration refactors the Newton matrix at every iterate
-  /// (`iterations` + 1 factorisations a step): links vibrating at h omega = 0.64 need it, where the
-  /// frozen matrix contracts at only 0.12, two or three iterations leave more than the one
-  /// projection correction removes, and the step fails (not_converged) within 4 ms; refactored,
-  /// two iterations stay within 9.3e-5 m of the converged run (same test file).
-  /// One iteration (`real_time(1)`, a linearly implicit step: one evaluation, one solve) also sets
-  /// rho_inf = real_time_one_iteration_rho (0.7): with the extrapolated predictor, what one iteration
-  /// leaves of the predictor's error enters the next predictor three-fold (2 x_n - x_{n-1} of an
-  /// oscillation that alternates), so the high-frequency modes need numerical damping to spare.
-  /// Measured on the horizontal release (tests/system/test_redesign_guards.cpp): at rho_inf 0.8 and
-  /// 0.78 one iteration diverges (t = 1.447 s, 1.638 s, the correction growing by about 5 % a step
-  /// over 70 steps first), at 0.75 and below it runs, at 0.7 with the tip 6.31e-5 m from the RK4
-  /// reference over 2 s (two iterations: 5.86e-5 m) in 34 us a step against 44 us. One iteration
-  /// is for smooth motion: vibrating links (above) need two refactored iterations, and the stiff
-  /// sampled loop of the closed-loop arm (kp 2000, tests/integrators/test_closed_loop.cpp) fails
-  /// in its first frame, where two iterations run it.
+  /// (`iterations` + 1 factorisations a step; with one iteration it changes nothing): links
+  /// vibrating at h omega = 0.64 need it, where the frozen matrix contracts at only 0.12, two or
+  /// three iterations leave more than the one projection correction removes, and the step fails
+  /// within 4 ms; refactored, two iterations stay within 9.3e-5 m of the converged run (same test
+  /// file).
+  /// One iteration is a linearly implicit step: one evaluation and one Newton solve, besides the
+  /// projection's factorisation, kinematic evaluations and substitutions. It needs more numerical
+  /// damping than two. On the horizontal release above it diverges at rho_inf 0.8 and 0.78
+  /// (t = 1.447 s, 1.638 s, the correction growing by about 5 % a step over 70 steps first) and runs
+  /// at 0.75, 0.72, 0.7 and 0.6; the likely reason is that what one iteration leaves enters the
+  /// next extrapolated predictor up to three-fold. This range was measured on that scene only
+  /// (bench/step_ab.cpp -DSTEP_AB_ITERATIONS=1 -DSTEP_AB_RHO=r checks it). At 0.7 the tip is
+  /// 6.31e-5 m from the reference in 34 us a step. One iteration is for smooth motion: vibrating
+  /// links need two refactored iterations, the stiff sampled loop of the closed-loop arm (kp 2000,
+  /// tests/integrators/test_closed_loop.cpp) fails in its first frame where two iterations run it,
+  /// the pendulum's PD loop of examples/hil_loop at frame 46, and a float scene stops at t = 1.605 s
+  /// of the -30 deg release.
   /// iterations >= 1 (set-up code: an error otherwise).
   static Options real_time(int iterations = 2, NewtonMatrix matrix = NewtonMatrix::per_step) {
     if (iterations < 1) setup_error("flexcond: GeneralizedAlpha::real_time needs at least one Newton iteration");
