@@ -85,13 +85,9 @@ void genalpha_step_scene(benchmark::State& bs, const SceneT& scene) {
   const system::State s0 = moving_state(scene);
   system::State s = s0;
   using GA = integrators::GeneralizedAlpha<SceneT>;
-  typename GA::Options opt;
-  opt.newton_matrix = NMX;
+  typename GA::Options opt = RealTime > 0 ? GA::real_time(RealTime) : typename GA::Options{};
+  if constexpr (RealTime == 0) opt.newton_matrix = NMX;
   opt.projection_masses = Masses;
-  if constexpr (RealTime > 0) {
-    opt = GA::real_time(RealTime);
-    opt.projection_masses = Masses;
-  }
   GA ga(scene, opt);
   long iters = 0, evals = 0, facts = 0, kin = 0, steps = 0, substepped = 0;
   int since_restart = 0;

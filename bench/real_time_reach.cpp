@@ -46,8 +46,9 @@ int reach(const SceneT& scene, const Options& opt) {
   auto data = std::make_unique<system::SceneData<SceneT>>(scene);
   auto ga = std::make_unique<GA>(scene, o);
   system::State<SceneT> s = scenes::chain_initial_state(scene, 1.0, opt.angle_deg * M_PI / 180.0);
-  auto data_default = std::make_unique<system::SceneData<SceneT>>(scene);
-  auto ga_default = std::make_unique<GA>(scene);
+  // The default run beside it, only when asked for.
+  auto data_default = opt.beside_default ? std::make_unique<system::SceneData<SceneT>>(scene) : nullptr;
+  auto ga_default = opt.beside_default ? std::make_unique<GA>(scene) : nullptr;
   system::State<SceneT> s_default = s;
   double distance = 0.0;                      // of the last tips, with --beside-default
   bool default_running = opt.beside_default;  // until the default run stops

@@ -15,6 +15,7 @@
 #include "flexcond/integrators/generalized_alpha.hpp"
 #include "flexcond/integrators/rk4.hpp"
 #include "flexcond/scenes/closed_loop_arm.hpp"
+#include "support/check_untouched.hpp"
 
 using namespace flexcond;
 using scenes::ClosedLoopArm;
@@ -334,7 +335,7 @@ TEST_CASE("closed loop: the real-time scheme does the same work in every frame a
     it = rep.iterations;
     sub = rep.substeps;
     if (rep.status != Status::ok) {
-      untouched = untouched && s.q == before.q && s.v == before.v && s.t == before.t;
+      untouched = untouched && test::untouched(before, s);
       violation = rep.constraint_violation;
     }
     return rep.status;
