@@ -172,6 +172,18 @@ void with_side(const GroundConfig& g, F&& f) {
   f(joints::GroundSide<double>{g.anchor});
 }
 
+/// The same side without rates (what system::JointDepth::jacobians evaluates a built-in joint with).
+template <int NM, class F>
+void with_side_without_rates(const BodyConfig<NM>& c, F&& f) {
+  body::FlexibleBodyData<NM, double> data;
+  body::body_dynamics(*c.model, data, c.q, c.v);
+  f(joints::BodySide<NM, double, false>{c.model->nodes[c.node], data});
+}
+template <class F>
+void with_side_without_rates(const GroundConfig& g, F&& f) {
+  f(joints::GroundSide<double>{g.anchor});
+}
+
 template <JointKind K, class CI, class CJ>
 using Blocks = joints::JointBlocks<joints::joint_rows(K), CI::nm, CJ::nm>;
 
@@ -182,7 +194,7 @@ struct JointGeometry {
 };
 JointGeometry joint_geometry;
 
-template <JointKind K, class CI, class CJ>
+template <JointKind K, class CI, class CJ, bool Rates = true>
 Blocks<K, CI, CJ> evaluate(const CI& ci, const CJ& cj) {
   constexpr int BI = CI::is_body ? 0 : joints::ground;
   constexpr int BJ = CJ::is_body ? BI + 1 : joints::ground;
@@ -192,9 +204,15 @@ Blocks<K, CI, CJ> evaluate(const CI& ci, const CJ& cj) {
   joint.offset_i = joint_geometry.offset_i;
   joint.offset_j = joint_geometry.offset_j;
   Blocks<K, CI, CJ> out;
-  with_side(ci, [&](const auto& si) {
-    with_side(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
-  });
+  if constexpr (Rates) {
+    with_side(ci, [&](const auto& si) {
+      with_side(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
+    });
+  } else {
+    with_side_without_rates(ci, [&](const auto& si) {
+      with_side_without_rates(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
+    });
+  }
   return out;
 }
 
@@ -484,4 +502,41 @@ TEST_CASE("joint value at the brief's revolute: tip of an undeformed link to the
   const RowVector<5> value = evaluate<JointKind::revolute>(b0, b1).value;
   INFO("value = " << value.transpose());
   CHECK(value.norm() < assembled_tol);
+}
+
+TEST_CASE_TEMPLATE("sides without rates: the same value, Jacobians and factors, gamma zero", T,
+                   std::integral_constant<int, 0>, std::integral_constant<int, 8>) {
+  // What a projection's kinematic evaluations use (system::JointDepth::jacobians): every kind and
+  // pairing, with and without random joint frames and offsets. The rows are the same expressions
+  // as with rates, so they agree to round-off (measured 0); gamma, built from the rates and
+  // biases alone, is exactly zero.
+  constexpr int NM = T::value;
+  Random rng(606 + NM);
+  double worst = 0.0;
+  for (int geometry = 0; geometry < 2; ++geometry) {
+    joint_geometry = geometry == 0 ? JointGeometry{}
+                                   : JointGeometry{rng.rotation(), rng.rotation(), Vector3d(0.1, -0.05, 0.2) * rng.uniform(),
+                                                   Vector3d(-0.15, 0.1, 0.05) * rng.uniform()};
+    for_each_pairing<NM>(707 + NM + geometry, [&](const auto& ci, const auto& cj) {
+      for_each_kind([&](auto kind) {
+        constexpr JointKind K = decltype(kind)::value;
+        using CI = std::decay_t<decltype(ci)>;
+        using CJ = std::decay_t<decltype(cj)>;
+        INFO(kind_name(K));
+        const auto full = evaluate<K>(ci, cj);
+        const auto bare = evaluate<K, CI, CJ, false>(ci, cj);
+        double d = std::max({(full.value - bare.value).cwiseAbs().maxCoeff(), (full.Jy_i - bare.Jy_i).cwiseAbs().maxCoeff(),
+                             (full.Jy_j - bare.Jy_j).cwiseAbs().maxCoeff(), (full.Ca_i - bare.Ca_i).cwiseAbs().maxCoeff(),
+                             (full.Ca_j - bare.Ca_j).cwiseAbs().maxCoeff()});
+        if constexpr (CI::nm > 0) d = std::max(d, (full.Ja_i - bare.Ja_i).cwiseAbs().maxCoeff());
+        if constexpr (CJ::nm > 0) d = std::max(d, (full.Ja_j - bare.Ja_j).cwiseAbs().maxCoeff());
+        CHECK(d <= 1e-15 * std::max(1.0, full.Jy_i.cwiseAbs().maxCoeff() + full.value.cwiseAbs().maxCoeff()));
+        CHECK(bare.gamma.isZero(0.0));
+        CHECK(!full.gamma.isZero(0.0));  // the moving states have rates: the check above can fail
+        worst = std::max(worst, d);
+      });
+    });
+  }
+  joint_geometry = {};
+  MESSAGE("NM = " << NM << ": max difference with and without rates " << worst);
 }

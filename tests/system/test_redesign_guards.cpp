@@ -666,8 +666,10 @@ TEST_CASE("real-time scheme: the same work in every step and the converged step'
     GA ga(scene, o);
     CHECK(ga.options().rho_inf == (k == 1 ? integrators::real_time_one_iteration_rho : 0.8));
     const int factorizations = var.newton_metric ? 1 : 2;
-    double err = 0.0, violation = 0.0;
+    double err = 0.0, violation = 0.0, reported_off = 0.0, rate = 0.0;
     bool same_work = true;
+    system::SceneData<SceneT> check(scene);
+    VectorX<double> c_dot(SceneT::nc);
     for (int n = 1; n < ref::samples; ++n) {
       for (int i = 0; i < 100; ++i) {
         const integrators::StepReport r = ga.step(scene, data, s, 1e-3);
@@ -676,15 +678,27 @@ TEST_CASE("real-time scheme: the same work in every step and the converged step'
         same_work = same_work && r.iterations == k && r.evaluations == k + start &&
                     r.factorizations == factorizations + start && r.kinematic_evaluations == 2 + start && r.substeps == 1;
         violation = std::max(violation, r.constraint_violation);
+        // The end state, evaluated afresh (in full): the reported violation is its max |c|, and
+        // the velocity correction, with the one factorisation and the Phi_q of the corrected q,
+        // leaves |Phi_q v| far below the assembly check's 1e-6 m/s (measured at most 1.2e-9; with
+        // the Phi_q of the uncorrected q, one Jacobian evaluation less, it was 2.3e-6 and a
+        // restarted integrator refused the state).
+        REQUIRE(system::evaluate_kinematics(scene, check, s.q, s.v) == Status::ok);
+        reported_off = std::max(reported_off, std::abs(check.value.cwiseAbs().maxCoeff() - r.constraint_violation));
+        system::constraint_rate(check, s.v, c_dot);
+        rate = std::max(rate, c_dot.cwiseAbs().maxCoeff());
       }
       const Vector3d p = test::node_position<SceneT::num_bodies - 1>(scene, s, 1);
       err = std::max(err, (p - Vector3d(ref::tip[n][0], ref::tip[n][1], ref::tip[n][2])).norm());
     }
     MESSAGE("real_time(" << k << ")" << std::string(var.newton_metric ? ", Newton metric" : "") << ": tip within " << err
-                         << " m of the RK4 reference over 2 s, max |c| after a step " << violation << " m");
+                         << " m of the RK4 reference over 2 s, max |c| after a step " << violation << " m (reported to "
+                         << reported_off << " m), max |Phi_q v| " << rate << " m/s");
     CHECK(same_work);
     CHECK(err <= 1e-4);
     CHECK(violation <= 1e-10);  // one Gauss-Newton correction of a 1e-9 m drift: measured 8.4e-12 m
+    CHECK(reported_off <= 1e-15);
+    CHECK(rate <= 1e-8);
   }
   system::SceneData<SceneT> data(scene);
   test::StateOf<SceneT> s = scenes::chain_initial_state(scene);

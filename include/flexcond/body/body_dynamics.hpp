@@ -27,50 +27,45 @@ Matrix3<typename Derived::Scalar> rotation_from_quaternion(const Eigen::MatrixBa
   return Eigen::Quaternion<S>(p[0], p[1], p[2], p[3]).toRotationMatrix();
 }
 
-/// The a-weighted sums R_j = sum_i a_i J2_ij (3 x 3 each). The J2 array is one contiguous
-/// (9 NM) x NM matrix Y with Y(9 i + r, j) = J2[j](r, i), so all R_j together are the column
-/// updates sum_i a_i Y_i of 9 x NM blocks, which vectorise down their columns (a product per mode,
-/// J2[j] a, forms each entry as a strided dot product).
-template <int NM, class S, class DA>
-std::array<Matrix3<S>, NM> quadratic_sums(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a) noexcept {
-  std::array<Matrix3<S>, NM> R;
-  if constexpr (NM > 0) {
-    static_assert(sizeof(model.J2) == sizeof(S) * 9 * NM * NM, "flexcond: J2 must be stored contiguously");
-    const Eigen::Map<const Eigen::Matrix<S, 9 * NM, NM>> Y(model.J2[0].data());
-    Eigen::Matrix<S, 9, NM> sums = a[0] * Y.template topRows<9>();
-    for (int i = 1; i < NM; ++i) sums.noalias() += a[i] * Y.template middleRows<9>(9 * i);
-    for (int j = 0; j < NM; ++j) R[static_cast<std::size_t>(j)] = Eigen::Map<const Matrix3<S>>(sums.col(j).data());
-  }
-  return R;
-}
-
-/// Configuration-dependent inertia blocks in body-frame velocities [u; omega; a_dot]:
-/// M_uw(a) = C0 + sum a_j C_j, M_ww(a) = J0 + sum a_j (J1_j + J1_j^T + R_j),
-/// M_wa(a) = H0 + sum a_j H_j. Cost O(NM^2) (the R_j).
+/// The invariant arrays as matrices with a column per mode, vec(C_j) and vec(J1_j) (9 x NM) and
+/// vec(H_j) (3 NM x NM): the arrays are contiguous, so an a- or a_dot-weighted sum over j is one
+/// column_sum, and v^T X_j w for every j one dot product of a column with vec(v w^T).
 template <int NM, class S>
-struct InertiaBlocks {
-  Matrix3<S> M_uw;
-  Matrix3<S> M_ww;
-  Eigen::Matrix<S, 3, NM> M_wa;
+struct ModalColumns {
+  Eigen::Map<const Eigen::Matrix<S, 9, NM>> C, J1;
+  Eigen::Map<const Eigen::Matrix<S, 3 * NM, NM>> H;
+  explicit ModalColumns(const FlexibleBodyModel<NM, S>& model) noexcept
+      : C(model.C[0].data()), J1(model.J1[0].data()), H(model.H[0].data()) {
+    static_assert(sizeof(model.C) == sizeof(S) * 9 * NM && sizeof(model.J1) == sizeof(S) * 9 * NM &&
+                      sizeof(model.H) == sizeof(S) * 3 * NM * NM,
+                  "flexcond: C, J1 and H must be stored contiguously");
+  }
 };
 
-template <int NM, class S, class DA, class Sums>
-void inertia_blocks(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a, const Sums& R,
-                    InertiaBlocks<NM, S>& out) noexcept {
-  out.M_uw = model.C0;
-  out.M_ww = model.J0;
-  out.M_wa = model.H0;
-  for (int j = 0; j < NM; ++j) {
-    out.M_uw.noalias() += a[j] * model.C[j];
-    out.M_ww.noalias() += a[j] * (model.J1[j] + model.J1[j].transpose() + R[j]);
-    out.M_wa.noalias() += a[j] * model.H[j];
-  }
+/// sum_j x_j X.col(j) as column updates (contiguous, so they vectorise; Eigen's fixed-size X x
+/// forms each entry as a strided dot product instead).
+template <class DX, class Dx>
+Eigen::Matrix<typename DX::Scalar, DX::RowsAtCompileTime, 1> column_sum(const Eigen::MatrixBase<DX>& X,
+                                                                        const Eigen::MatrixBase<Dx>& x) noexcept {
+  Eigen::Matrix<typename DX::Scalar, DX::RowsAtCompileTime, 1> y = x[0] * X.col(0);
+  for (Eigen::Index j = 1; j < X.cols(); ++j) y.noalias() += x[j] * X.col(j);
+  return y;
 }
 
+/// A 3 x 3 block from its column-major vec.
+template <class S, class D>
+Eigen::Map<const Matrix3<S>> unvec3(const Eigen::MatrixBase<D>& x) noexcept {
+  return Eigen::Map<const Matrix3<S>>(x.derived().data());
+}
+
+/// The columns vec(G_j) = vec(J1_j + R_j) (9 x NM), with the a-weighted sums R_j = sum_i a_i J2_ij
+/// = J2[j] a, each formed by column updates of the contiguous 9 x NM J2[j] (column_sum).
 template <int NM, class S, class DA>
-void inertia_blocks(const FlexibleBodyModel<NM, S>& model, const Eigen::MatrixBase<DA>& a,
-                    InertiaBlocks<NM, S>& out) noexcept {
-  inertia_blocks(model, a, quadratic_sums(model, a), out);
+Eigen::Matrix<S, 9, NM> rotary_columns(const FlexibleBodyModel<NM, S>& model, const ModalColumns<NM, S>& X,
+                                       const Eigen::MatrixBase<DA>& a) noexcept {
+  Eigen::Matrix<S, 9, NM> G;
+  for (int j = 0; j < NM; ++j) G.col(j) = X.J1.col(j) + column_sum(model.J2[static_cast<std::size_t>(j)], a);
+  return G;
 }
 
 /// The kinematic part alone: frame, rotation and modal coordinates with their rates, which is
@@ -105,19 +100,47 @@ void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S
   const Matrix3<S>& A = data.A;
   const Vector3<S> u = A.transpose() * rdot;
 
-  std::array<Matrix3<S>, NM> R;
-  if constexpr (L == InertiaCoupling::full) R = quadratic_sums(model, a);
-  else R.fill(Matrix3<S>::Zero());
-  InertiaBlocks<NM, S> ib;
-  if constexpr (L == InertiaCoupling::constant) ib = {model.C0, model.J0, model.H0};
-  else inertia_blocks(model, a, R, ib);
+  // Configuration-dependent blocks in body-frame velocities [u; omega; a_dot]:
+  // M_uw(a) = C0 + sum a_j C_j, M_ww(a) = J0 + sum a_j (J1_j + J1_j^T + R_j), M_wa(a) = H0 + sum a_j H_j,
+  // with G_j = J1_j + R_j (R_j = 0 at first order): M_ww = J0 + sum a_j G_j + (sum a_j J1_j)^T.
+  Matrix3<S> M_uw = model.C0, M_ww = model.J0;
+  Eigen::Matrix<S, 3, NM> M_wa = model.H0;
+  // Their rates along a_dot, and dT/da with dM_ww/da_j = G_j + G_j^T.
+  Matrix3<S> dM_uw = Matrix3<S>::Zero(), dM_ww = Matrix3<S>::Zero();
+  Eigen::Matrix<S, 3, NM> dM_wa = Eigen::Matrix<S, 3, NM>::Zero();
+  ModalVector dT_da = ModalVector::Zero();
+  if constexpr (L != InertiaCoupling::constant && NM > 0) {
+    const ModalColumns<NM, S> X(model);
+    Eigen::Matrix<S, 9, NM> G;
+    if constexpr (L == InertiaCoupling::full) G = rotary_columns(model, X, a);
+    else G = X.J1;
+    const Eigen::Matrix<S, 9, 1> Ga = column_sum(G, a), J1a = column_sum(X.J1, a), Ca = column_sum(X.C, a);
+    const Eigen::Matrix<S, 3 * NM, 1> Ha = column_sum(X.H, a);
+    M_uw += unvec3<S>(Ca);
+    M_ww += unvec3<S>(Ga) + unvec3<S>(J1a).transpose();
+    M_wa += Eigen::Map<const Eigen::Matrix<S, 3, NM>>(Ha.data());
+    if constexpr (QuadraticVelocity) {
+      const Eigen::Matrix<S, 9, 1> Gadot = column_sum(G, adot), Cadot = column_sum(X.C, adot);
+      const Eigen::Matrix<S, 3 * NM, 1> Hadot = column_sum(X.H, adot);
+      dM_uw = unvec3<S>(Cadot);
+      dM_ww = unvec3<S>(Gadot) + unvec3<S>(Gadot).transpose();
+      dM_wa = Eigen::Map<const Eigen::Matrix<S, 3, NM>>(Hadot.data());
+      // dT/da_j = u^T C_j w + w^T G_j w + w^T H_j a_dot: the columns of C, G and H against
+      // vec(u w^T), vec(w w^T) and vec(w a_dot^T).
+      const Matrix3<S> uw = u * w.transpose(), ww = w * w.transpose();
+      const Eigen::Matrix<S, 3, NM> wadot = w * adot.transpose();
+      const Eigen::Map<const Eigen::Matrix<S, 9, 1>> uw_v(uw.data()), ww_v(ww.data());
+      const Eigen::Map<const Eigen::Matrix<S, 3 * NM, 1>> wadot_v(wadot.data());
+      for (int j = 0; j < NM; ++j) dT_da[j] = X.C.col(j).dot(uw_v) + G.col(j).dot(ww_v) + X.H.col(j).dot(wadot_v);
+    }
+  }
   data.M_yy.template topLeftCorner<3, 3>() = model.mass * Matrix3<S>::Identity();
-  data.M_yy.template topRightCorner<3, 3>().noalias() = A * ib.M_uw;
+  data.M_yy.template topRightCorner<3, 3>().noalias() = A * M_uw;
   data.M_yy.template bottomLeftCorner<3, 3>() = data.M_yy.template topRightCorner<3, 3>().transpose();
-  data.M_yy.template bottomRightCorner<3, 3>() = ib.M_ww;
+  data.M_yy.template bottomRightCorner<3, 3>() = M_ww;
   if constexpr (NM > 0) {  // no rows of a rigid body's 6 x 0 block (a null pointer offset)
     data.M_ya.template topRows<3>().noalias() = A * model.M_ua;
-    data.M_ya.template bottomRows<3>() = ib.M_wa;
+    data.M_ya.template bottomRows<3>() = M_wa;
   }
 
   const Matrix3<S> W = skew(w);
@@ -132,29 +155,13 @@ void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S
     return;
   }
 
-  // Time derivatives of the a-dependent blocks along a_dot, and dT/da, with
-  // dM_ww/da_j = J1_j + J1_j^T + R_j + R_j^T (R_j = 0 at first order; all zero when constant).
-  Matrix3<S> dM_uw = Matrix3<S>::Zero(), dM_ww = Matrix3<S>::Zero();
-  Eigen::Matrix<S, 3, NM> dM_wa = Eigen::Matrix<S, 3, NM>::Zero();
-  ModalVector dT_da = ModalVector::Zero();
-  if constexpr (L != InertiaCoupling::constant) {
-    for (int j = 0; j < NM; ++j) {
-      Matrix3<S> dMww_j;
-      if constexpr (L == InertiaCoupling::full) dMww_j = model.J1[j] + model.J1[j].transpose() + R[j] + R[j].transpose();
-      else dMww_j = model.J1[j] + model.J1[j].transpose();
-      dM_uw.noalias() += adot[j] * model.C[j];
-      dM_ww.noalias() += adot[j] * dMww_j;
-      dM_wa.noalias() += adot[j] * model.H[j];
-      dT_da[j] = u.dot(model.C[j] * w) + S(0.5) * w.dot(dMww_j * w) + w.dot(model.H[j] * adot);
-    }
-  }
-  const Vector3<S> Muw_w = ib.M_uw * w;
+  const Vector3<S> Muw_w = M_uw * w;
   const Vector3<S> Mua_adot = modal_product(model.M_ua, adot);
-  const Vector3<S> p_w = ib.M_uw.transpose() * u + ib.M_ww * w + modal_product(ib.M_wa, adot);
+  const Vector3<S> p_w = M_uw.transpose() * u + M_ww * w + modal_product(M_wa, adot);
 
   // Quadratic velocity vector: everything in the equations above except M v_dot.
   const Vector3<S> qv_r = -(A * (dM_uw * w + W * (Muw_w + Mua_adot)));
-  const Vector3<S> qv_w = -(dM_uw.transpose() * u - ib.M_uw.transpose() * (W * u) + dM_ww * w + modal_product(dM_wa, adot) +
+  const Vector3<S> qv_w = -(dM_uw.transpose() * u - M_uw.transpose() * (W * u) + dM_ww * w + modal_product(dM_wa, adot) +
                             W * p_w + u.cross(Muw_w + Mua_adot));
   const ModalVector qv_a = -(-model.M_ua.transpose() * (W * u) + dM_wa.transpose() * w - dT_da);
 

@@ -258,17 +258,20 @@ void evaluate_joint(const JointT& joint, const SideI& si, const SideJ& sj, B& ou
 }
 
 /// Side adaptors. A body side computes the node's small rotation Psi_k a and its rate once, for
-/// every direction the joint takes at that node.
-template <int NM, class S>
+/// every direction the joint takes at that node. Rates = false leaves out the rates and biases, so
+/// a built-in joint's gamma comes out zero (system::JointDepth::jacobians).
+template <int NM, class S, bool Rates = true>
 struct BodySide {
   const body::AttachmentNode<NM, S>& node;
   const body::FlexibleBodyData<NM, S>& data;
-  Vector3<S> psi_a, psi_adot;
+  Vector3<S> psi_a, psi_adot = Vector3<S>::Zero();
   BodySide(const body::AttachmentNode<NM, S>& n, const body::FlexibleBodyData<NM, S>& d) noexcept
-      : node(n), data(d), psi_a(modal_lazy_product(n.Psi, d.a)), psi_adot(modal_lazy_product(n.Psi, d.adot)) {}
-  NodeVector<NM, S> point() const noexcept { return node_point(node, data); }
+      : node(n), data(d), psi_a(modal_lazy_product(n.Psi, d.a)) {
+    if constexpr (Rates) psi_adot = modal_lazy_product(n.Psi, d.adot);
+  }
+  NodeVector<NM, S> point() const noexcept { return node_point<Rates>(node, data); }
   NodeDirection<NM, S> direction(const Vector3<S>& h0) const noexcept {
-    return node_direction(node, data, psi_a, psi_adot, h0);
+    return node_direction<Rates>(node, data, psi_a, psi_adot, h0);
   }
 };
 template <class S>
@@ -277,6 +280,13 @@ struct GroundSide {
   NodeVector<0, S> point() const noexcept { return ground_point(anchor); }
   NodeDirection<0, S> direction(const Vector3<S>& h0) const noexcept { return ground_direction(anchor, h0); }
 };
+
+/// The built-in kinds (Joint<K, ...>), whose rows read a side's rates for gamma only, so they may
+/// be evaluated without them; driven and user joints always get sides with rates.
+template <class J>
+inline constexpr bool is_builtin_joint = false;
+template <JointKind K, int BI, int BJ, class S>
+inline constexpr bool is_builtin_joint<Joint<K, BI, BJ, S>> = true;
 
 /// What the scene and the solvers need of a joint type. Besides these members, a joint has
 /// `template <class SI, class SJ, class B> void evaluate(const SI&, const SJ&, B& blocks) const
@@ -292,7 +302,8 @@ concept JointType = requires(const J& j) {
 };
 
 #if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_JOINT) || FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_JOINT)
-// The built-in kinds between the ground and a body and between two bodies of the same mode count.
+// The built-in kinds between the ground and a body and between two bodies of the same mode count,
+// with rates (full evaluations) and without (JointDepth::jacobians).
 #define FLEXCOND_JOINT_KERNELS_OF_KIND(K, NM, S)                                                                     \
   FLEXCOND_KERNEL_LINKAGE template void                                                                              \
   detail::evaluate_kind<K, S, GroundSide<S>, BodySide<NM, S>, JointBlocks<joint_rows(K), 0, NM, S>>(                \
@@ -301,7 +312,15 @@ concept JointType = requires(const J& j) {
   FLEXCOND_KERNEL_LINKAGE template void                                                                              \
   detail::evaluate_kind<K, S, BodySide<NM, S>, BodySide<NM, S>, JointBlocks<joint_rows(K), NM, NM, S>>(             \
       const Matrix3<S>&, const Matrix3<S>&, const Vector3<S>&, const Vector3<S>&, const BodySide<NM, S>&,           \
-      const BodySide<NM, S>&, JointBlocks<joint_rows(K), NM, NM, S>&) noexcept;
+      const BodySide<NM, S>&, JointBlocks<joint_rows(K), NM, NM, S>&) noexcept;                                     \
+  FLEXCOND_KERNEL_LINKAGE template void                                                                              \
+  detail::evaluate_kind<K, S, GroundSide<S>, BodySide<NM, S, false>, JointBlocks<joint_rows(K), 0, NM, S>>(         \
+      const Matrix3<S>&, const Matrix3<S>&, const Vector3<S>&, const Vector3<S>&, const GroundSide<S>&,             \
+      const BodySide<NM, S, false>&, JointBlocks<joint_rows(K), 0, NM, S>&) noexcept;                               \
+  FLEXCOND_KERNEL_LINKAGE template void                                                                              \
+  detail::evaluate_kind<K, S, BodySide<NM, S, false>, BodySide<NM, S, false>, JointBlocks<joint_rows(K), NM, NM, S>>( \
+      const Matrix3<S>&, const Matrix3<S>&, const Vector3<S>&, const Vector3<S>&, const BodySide<NM, S, false>&,    \
+      const BodySide<NM, S, false>&, JointBlocks<joint_rows(K), NM, NM, S>&) noexcept;
 #define FLEXCOND_JOINT_KERNELS(NM, S)                         \
   FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::spherical, NM, S) \
   FLEXCOND_JOINT_KERNELS_OF_KIND(JointKind::revolute, NM, S)  \

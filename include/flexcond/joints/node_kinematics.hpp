@@ -22,18 +22,22 @@ struct NodeVector {
 
 /// Node k of a flexible body: x_k = s_k + Phi_k a, r_k = r + A x_k,
 /// J = [I, -A x~_k, A Phi_k], bias = A (W W x_k + 2 W Phi_k a_dot), W = omega'~.
-template <int NM, class S>
+/// Rates = false: the value and the Jacobian alone, rate and bias left zero (an evaluation of c
+/// and Phi_q without gamma).
+template <bool Rates = true, int NM, class S>
 NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d) noexcept {
   NodeVector<NM, S> out;
   const Vector3<S> x = node.s + modal_product(node.Phi, d.a);
-  const Vector3<S> phi_adot = modal_product(node.Phi, d.adot);
   out.value = d.r + d.A * x;
   out.J_y.template leftCols<3>().setIdentity();
   out.J_y.template rightCols<3>().noalias() = -d.A * skew(x);
   out.J_a.noalias() = d.A * node.Phi;
   out.C_a.template leftCols<3>() = d.A;
-  out.rate = d.rdot + d.A * (d.w.cross(x) + phi_adot);
-  out.bias = d.A * (d.w.cross(d.w.cross(x)) + S(2) * d.w.cross(phi_adot));
+  if constexpr (Rates) {
+    const Vector3<S> phi_adot = modal_product(node.Phi, d.adot);
+    out.rate = d.rdot + d.A * (d.w.cross(x) + phi_adot);
+    out.bias = d.A * (d.w.cross(d.w.cross(x)) + S(2) * d.w.cross(phi_adot));
+  }
   return out;
 }
 
@@ -68,20 +72,23 @@ struct NodeDirection {
 
 /// Direction h0 (node frame) of node k, given psi_a = Psi_k a and psi_adot = Psi_k a_dot (shared by
 /// every direction of the node): h_b_dot = psi_adot x c, bias = A (W W h_b + 2 W h_b_dot).
-template <int NM, class S>
+/// Rates = false: value and Jacobian alone (psi_adot unused), as for node_point.
+template <bool Rates = true, int NM, class S>
 NodeDirection<NM, S> node_direction(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d,
                                     const Vector3<S>& psi_a, const Vector3<S>& psi_adot,
                                     const Vector3<S>& h0) noexcept {
   NodeDirection<NM, S> out;
   const Vector3<S> c = node.frame * h0;
   const Vector3<S> h_b = c + psi_a.cross(c);
-  const Vector3<S> hb_dot = psi_adot.cross(c);
   out.value = d.A * h_b;
   out.J_w.noalias() = -d.A * skew(h_b);
   out.L.noalias() = -d.A * skew(c);
   out.Psi = &node.Psi;
-  out.rate = d.A * (d.w.cross(h_b) + hb_dot);
-  out.bias = d.A * (d.w.cross(d.w.cross(h_b)) + S(2) * d.w.cross(hb_dot));
+  if constexpr (Rates) {
+    const Vector3<S> hb_dot = psi_adot.cross(c);
+    out.rate = d.A * (d.w.cross(h_b) + hb_dot);
+    out.bias = d.A * (d.w.cross(d.w.cross(h_b)) + S(2) * d.w.cross(hb_dot));
+  }
   return out;
 }
 

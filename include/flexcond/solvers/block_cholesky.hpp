@@ -53,7 +53,7 @@ class BlockCholesky {
       constexpr int k = decltype(kc)::value, Rk = rows_at(k);
       if (!ok) return;
       auto Lkk = block<k, k>();
-      if (!detail::cholesky_in_place<Rk>(Lkk, &failed_row_)) {
+      if (!detail::cholesky_in_place<Rk>(Lkk, &failed_row_, inverse_diagonal_[k].data())) {
         failed_joint_ = pattern.order[k];
         ok = false;
         return;
@@ -61,7 +61,7 @@ class BlockCholesky {
       // L_ik = S_ik L_kk^-T, then S_ij -= L_ik L_jk^T for the later pairs (i >= j).
       static_for<pattern.num_later[k]>([&](auto tc) {
         constexpr int i = pattern.later[k * M + decltype(tc)::value];
-        detail::solve_right_transpose<rows_at(i), Rk>(Lkk, block<i, k>());
+        detail::solve_right_transpose<rows_at(i), Rk>(Lkk, inverse_diagonal_[k], block<i, k>());
       });
       static_for<pattern.num_later[k]>([&](auto tc) {
         constexpr int i = pattern.later[k * M + decltype(tc)::value];
@@ -79,7 +79,7 @@ class BlockCholesky {
     static_for<NJ>([&](auto kc) {
       constexpr int k = decltype(kc)::value, Rk = rows_at(k);
       auto y = b.template segment<Rk>(offset_at(k));
-      detail::forward_substitute<Rk>(block<k, k>(), y);
+      detail::forward_substitute<Rk>(block<k, k>(), inverse_diagonal_[k], y);
       static_for<pattern.num_later[k]>([&](auto tc) {
         constexpr int i = pattern.later[k * M + decltype(tc)::value];
         b.template segment<rows_at(i)>(offset_at(i)).noalias() -= block<i, k>() * y;
@@ -92,7 +92,7 @@ class BlockCholesky {
         constexpr int i = pattern.later[k * M + decltype(tc)::value];
         x.noalias() -= block<i, k>().transpose() * b.template segment<rows_at(i)>(offset_at(i));
       });
-      detail::backward_substitute<Rk>(block<k, k>(), x);
+      detail::backward_substitute<Rk>(block<k, k>(), inverse_diagonal_[k], x);
     });
   }
 
@@ -114,6 +114,8 @@ class BlockCholesky {
   }
 
   std::array<Matrix6<Scalar>, (pattern.num_blocks > 0 ? pattern.num_blocks : 1)> blocks_{};
+  /// 1 / diag of each pivot block's factor, in elimination order.
+  std::array<Vector6<Scalar>, (NJ > 0 ? NJ : 1)> inverse_diagonal_{};
   int failed_joint_ = -1, failed_row_ = -1;
 };
 

@@ -143,6 +143,7 @@ struct CondensationBlocks {
   detail::ModalRows<Scalar, R, NM, NA, gram> modal_rows;                        ///< joint rows on a (form)
   Matrix6<Scalar> condensed_mass = Matrix6<Scalar>::Zero();                        ///< M_i
   Matrix6<Scalar> condensed_mass_L = Matrix6<Scalar>::Identity();                  ///< its Cholesky factor (lower)
+  Vector6<Scalar> condensed_mass_inverse_diagonal = Vector6<Scalar>::Ones();       ///< 1 / diag(condensed_mass_L)
   Eigen::Matrix<Scalar, R, 6> Phi_bar = Eigen::Matrix<Scalar, R, 6>::Zero();
   /// Y = L_i^-1 Phi_bar^T with M_i = L_i L_i^T, so Phi_bar M_i^-1 Phi_bar^T = Y^T Y.
   Eigen::Matrix<Scalar, 6, R> Y = Eigen::Matrix<Scalar, 6, R>::Zero();
@@ -277,7 +278,8 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     c.condensed_mass.noalias() -= c.M_ya.lazyProduct(c.M_ya.transpose());
   }
   c.condensed_mass_L = c.condensed_mass;
-  if (!detail::cholesky_in_place<6>(c.condensed_mass_L)) return Status::singular_matrix;
+  if (!detail::cholesky_in_place<6>(c.condensed_mass_L, nullptr, c.condensed_mass_inverse_diagonal.data()))
+    return Status::singular_matrix;
   c.Phi_bar = c.Phi_y;
   if constexpr (Gram) {
     // Phi_a_s M_ya_s^T = Ca (N M_ya_s^T), N M_ya_s^T = [N (M_ua S)^T A^T, N (M_wa S)^T].
@@ -293,7 +295,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
   }
   c.Y = c.Phi_bar.transpose();
   if constexpr (R > 0)
-    for (int k = 0; k < R; ++k) detail::forward_substitute<6>(c.condensed_mass_L, c.Y.col(k));
+    for (int k = 0; k < R; ++k) detail::forward_substitute<6>(c.condensed_mass_L, c.condensed_mass_inverse_diagonal, c.Y.col(k));
   if constexpr (Gram) {
     // N_bar block (p, q) = Ca_p G_pq Ca_q^T: 6 x 6 node-pair blocks, independent of NM.
     static_for<Rows::count>([&](auto pc) {
@@ -417,7 +419,7 @@ template <class S, int NM, class Rows, bool Gram>
 void condensed_rhs(CondensationBlocks<S, NM, Rows, Gram>& c, const S* r) noexcept {
   condense_rhs(c, r);
   c.g = c.f;
-  detail::forward_substitute<6>(c.condensed_mass_L, c.g);
+  detail::forward_substitute<6>(c.condensed_mass_L, c.condensed_mass_inverse_diagonal, c.g);
   c.rhs.noalias() = c.Y.transpose().lazyProduct(c.g);
   add_modal_rhs(c, c.rhs);
 }
@@ -428,7 +430,7 @@ template <class S, int NM, class Rows, bool Gram>
 void recover_body(CondensationBlocks<S, NM, Rows, Gram>& c, S* x) noexcept {
   c.alpha = c.g;
   c.alpha.noalias() -= c.Y.lazyProduct(c.lambda);
-  detail::backward_substitute<6>(c.condensed_mass_L, c.alpha);
+  detail::backward_substitute<6>(c.condensed_mass_L, c.condensed_mass_inverse_diagonal, c.alpha);
   modal_recovery(c, x);
 }
 

@@ -61,9 +61,17 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
                     const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& rhs_c, Eigen::Ref<VectorX<typename SceneT::Scalar>> x,
                     Eigen::Ref<VectorX<typename SceneT::Scalar>> lambda) noexcept {
     lambda = -rhs_c;
+    // Zero forces (a projection's corrections): every body's f_i, S r_a and share of the
+    // right-hand side are zero, so the forward half reduces to that.
+    const bool forced = !(rhs_v.array() == typename SceneT::Scalar(0)).all();
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
+      if (!forced) {
+        c.g.setZero();
+        c.f_a.setZero();
+        return;
+      }
       condensed_rhs(c, rhs_v.data() + SceneT::v_offset(b));
       for_each_attached<SceneT, b>([&](auto jc, auto lc, auto) {
         constexpr int j = decltype(jc)::value, R = SceneT::rows[j];

@@ -86,7 +86,9 @@ struct ProjectionWorkspace {
 /// mass-weighted factorisation at the current iterate (iteration_matrix: the solver's last
 /// factorisation, which the caller must not have replaced). Writes the remaining position violation
 /// max|c| into `violation`. Afterwards data holds the kinematics of the projected (q, v), and its
-/// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation).
+/// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation);
+/// with held masses data.gamma is the caller's evaluation's (the kinematic evaluations here form
+/// c and Phi_q alone, system::JointDepth::jacobians).
 template <class SceneT, class Solver>
 Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, ProjectionWorkspace<SceneT>& ws,
                Eigen::Ref<VectorX<typename SceneT::Scalar>> q, Eigen::Ref<VectorX<typename SceneT::Scalar>> v,
@@ -103,8 +105,8 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
         ++ws.evaluations;
         return system::evaluate(scene, data, q, v);
       }
-      ++ws.kinematic_evaluations;
-      return system::evaluate_kinematics(scene, data, q, v);
+      ++ws.kinematic_evaluations;  // c and Phi_q: the corrections read no gamma
+      return system::evaluate_kinematics<system::JointDepth::jacobians>(scene, data, q, v);
     };
     S last_step = std::numeric_limits<S>::infinity();  // largest entry of the last position correction
     // One Gauss-Newton correction of q from the c(q) and Phi_q in data, factored there unless the

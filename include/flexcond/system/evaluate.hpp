@@ -13,6 +13,11 @@
 
 namespace flexcond::system {
 
+/// How much of the joints an evaluation forms: everything, or the values and Jacobians with their
+/// factors alone (what a projection's corrections need: the built-in joints skip the rates, and
+/// data.gamma is left as it was).
+enum class JointDepth { full, jacobians };
+
 namespace detail {
 /// Zeroes the rows of a joint's blocks that its mask removes (joints::Joint::removed_rows).
 template <class Blocks>
@@ -32,12 +37,14 @@ void remove_rows(Blocks& jb, std::uint8_t mask) noexcept {
     }
 }
 
-template <class SceneT>
+template <JointDepth Depth = JointDepth::full, class SceneT>
 void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
   static_for<SceneT::num_joints>([&](auto jc) {
     constexpr int j = decltype(jc)::value;
     constexpr int bi = SceneT::side_i[j], bj = SceneT::side_j[j], R = SceneT::rows[j];
     const auto& joint = hana::at_c<j>(scene.joints);
+    using JointT = std::decay_t<decltype(joint)>;
+    constexpr bool rates = Depth == JointDepth::full || !joints::is_builtin_joint<JointT>;
     auto& jb = hana::at_c<j>(data.joints);
     auto side = [&](auto bc, int node) {
       constexpr int b = decltype(bc)::value;
@@ -45,7 +52,7 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
         return joints::GroundSide<typename SceneT::Scalar>{joint.anchor};
       } else {
         const auto& model = body::model_of(hana::at_c<b>(scene.bodies));
-        return joints::BodySide<SceneT::nm[b], typename SceneT::Scalar>{model.nodes[node], hana::at_c<b>(data.bodies)};
+        return joints::BodySide<SceneT::nm[b], typename SceneT::Scalar, rates>{model.nodes[node], hana::at_c<b>(data.bodies)};
       }
     };
     joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
@@ -53,9 +60,8 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
     if constexpr (requires { joint.removed_rows; })
       if (joint.removed_rows) remove_rows(jb, joint.removed_rows);
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
-    data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
-    if constexpr (joints::is_rheonomic<std::decay_t<decltype(joint)>>())
-      data.c_t.template segment<R>(SceneT::row_offset(j)) = jb.c_t;
+    if constexpr (Depth == JointDepth::full) data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
+    if constexpr (joints::is_rheonomic<JointT>()) data.c_t.template segment<R>(SceneT::row_offset(j)) = jb.c_t;
   });
 }
 }  // namespace detail
@@ -108,7 +114,8 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
   return Status::ok;
 }
 
-template <class SceneT>
+/// Depth = JointDepth::jacobians: c, Phi_q and c_t without gamma (data.gamma left as it was).
+template <JointDepth Depth = JointDepth::full, class SceneT>
 Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
                            const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
   if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
@@ -118,7 +125,7 @@ Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const E
     body::body_kinematics(hana::at_c<b>(data.bodies), body::ConstSegment<7 + NM, S>(q.data() + SceneT::q_offset(b)),
                           body::ConstSegment<6 + NM, S>(v.data() + SceneT::v_offset(b)));
   });
-  detail::evaluate_joints(scene, data);
+  detail::evaluate_joints<Depth>(scene, data);
   return Status::ok;
 }
 
