@@ -92,6 +92,11 @@ if(FLEXCOND_PRECOMPILE_KERNELS)
   set_target_properties(flexcond_kernels PROPERTIES EXPORT_NAME kernels POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(flexcond_kernels PUBLIC flexcond::flexcond)
   target_compile_definitions(flexcond_kernels INTERFACE FLEXCOND_PRECOMPILED_KERNELS)
+  # g++ stops inlining in a unit once the unit has grown by inline-unit-growth (40 %), and a kernel
+  # unit is a hundred instantiations: past the limit the joint kernels' small Eigen products stay
+  # calls, 17 % of the one-iteration real-time step (docs/performance.md). The limit lifted, the
+  # library's kernels are as fast as the same code inline.
+  target_compile_options(flexcond_kernels PRIVATE $<$<CXX_COMPILER_ID:GNU>:--param=inline-unit-growth=2000>)
   if(FLEXCOND_TOP_LEVEL)
     target_link_libraries(flexcond_kernels PRIVATE $<BUILD_INTERFACE:flexcond_warnings>)
   endif()

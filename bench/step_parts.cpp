@@ -53,7 +53,8 @@ void parts() {
   VectorN<double, SceneT::nv> x, r_v = VectorN<double, SceneT::nv>::Ones();
   VectorN<double, SceneT::nc> lambda, r_c = VectorN<double, SceneT::nc>::Ones();
   const double ev = median_us([&] { system::evaluate(*scene, *data, s.q, s.v); });
-  const double kin = median_us([&] { system::evaluate_kinematics(*scene, *data, s.q, s.v); });
+  // As the projection evaluates: c and Phi_q without the joints' rates.
+  const double kin = median_us([&] { system::evaluate_kinematics<system::JointDepth::jacobians>(*scene, *data, s.q, s.v); });
   system::evaluate(*scene, *data, s.q, s.v);
   const double fa = median_us([&] { solver->factor(*scene, *data, &shift); });
   const double su = median_us([&] { solver->substitute(*scene, r_v, r_c, x, lambda); });
