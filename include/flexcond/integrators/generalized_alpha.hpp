@@ -153,7 +153,7 @@ class GeneralizedAlpha {
   /// Measured on the ten-link pendulum, 8 modes, 1 ms, horizontal release (tests/system/
   /// test_redesign_guards.cpp; step times from bench/step_ab.cpp, clang-14 -O3, docs/stability.md):
   /// two iterations give the converged step's tip error (5.86e-5 m against the RK4 reference over
-  /// 2 s) in 44 us a step against the default's 54 us. Like the default without substeps, the scheme
+  /// 2 s) in 38 us a step against the default's 46 us. Like the default without substeps, the scheme
   /// stops in the whip at t = 4.34 s: no fixed number of iterations carries that step at 1 ms (twelve,
   /// refactored at every iterate, stop there too), while with geometric stiffening on the links it
   /// runs past it (docs/stability.md).
@@ -170,7 +170,7 @@ class GeneralizedAlpha {
   /// at 0.75, 0.72, 0.7 and 0.6; the likely reason is that what one iteration leaves enters the
   /// next extrapolated predictor up to three-fold. This range was measured on that scene only
   /// (bench/step_ab.cpp -DSTEP_AB_ITERATIONS=1 -DSTEP_AB_RHO=r checks it). At 0.7 the tip is
-  /// 6.31e-5 m from the reference in 34 us a step. One iteration is for smooth motion: vibrating
+  /// 6.31e-5 m from the reference in 29 us a step. One iteration is for smooth motion: vibrating
   /// links need two refactored iterations, the stiff sampled loop of the closed-loop arm (kp 2000,
   /// tests/integrators/test_closed_loop.cpp) fails in its first frame where two iterations run it,
   /// the pendulum's PD loop of examples/hil_loop at frame 46, and a float scene stops at t = 1.605 s
