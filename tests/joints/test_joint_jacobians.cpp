@@ -160,27 +160,16 @@ template <int NM>
 VVector<NM> velocity(const BodyConfig<NM>& c) { return c.v; }
 VVector<0> velocity(const GroundConfig&) { return VVector<0>::Zero(); }
 
-/// Calls f with the joints:: side adaptor of a configuration (body data filled by body_dynamics).
-template <int NM, class F>
+/// Calls f with the joints:: side adaptor of a configuration (body data filled by body_dynamics);
+/// Rates = false: the side without rates that system::JointDepth::jacobians evaluates built-in joints with.
+template <bool Rates = true, int NM, class F>
 void with_side(const BodyConfig<NM>& c, F&& f) {
   body::FlexibleBodyData<NM, double> data;
   body::body_dynamics(*c.model, data, c.q, c.v);
-  f(joints::BodySide<NM, double>{c.model->nodes[c.node], data});
+  f(joints::BodySide<NM, double, Rates>{c.model->nodes[c.node], data});
 }
-template <class F>
+template <bool Rates = true, class F>
 void with_side(const GroundConfig& g, F&& f) {
-  f(joints::GroundSide<double>{g.anchor});
-}
-
-/// The same side without rates (what system::JointDepth::jacobians evaluates a built-in joint with).
-template <int NM, class F>
-void with_side_without_rates(const BodyConfig<NM>& c, F&& f) {
-  body::FlexibleBodyData<NM, double> data;
-  body::body_dynamics(*c.model, data, c.q, c.v);
-  f(joints::BodySide<NM, double, false>{c.model->nodes[c.node], data});
-}
-template <class F>
-void with_side_without_rates(const GroundConfig& g, F&& f) {
   f(joints::GroundSide<double>{g.anchor});
 }
 
@@ -204,15 +193,9 @@ Blocks<K, CI, CJ> evaluate(const CI& ci, const CJ& cj) {
   joint.offset_i = joint_geometry.offset_i;
   joint.offset_j = joint_geometry.offset_j;
   Blocks<K, CI, CJ> out;
-  if constexpr (Rates) {
-    with_side(ci, [&](const auto& si) {
-      with_side(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
-    });
-  } else {
-    with_side_without_rates(ci, [&](const auto& si) {
-      with_side_without_rates(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
-    });
-  }
+  with_side<Rates>(ci, [&](const auto& si) {
+    with_side<Rates>(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
+  });
   return out;
 }
 

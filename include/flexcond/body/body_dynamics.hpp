@@ -114,7 +114,10 @@ void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S
     Eigen::Matrix<S, 9, NM> G;
     if constexpr (L == InertiaCoupling::full) G = rotary_columns(model, X, a);
     else G = X.J1;
-    const Eigen::Matrix<S, 9, 1> Ga = column_sum(G, a), J1a = column_sum(X.J1, a), Ca = column_sum(X.C, a);
+    const Eigen::Matrix<S, 9, 1> J1a = column_sum(X.J1, a), Ca = column_sum(X.C, a);
+    Eigen::Matrix<S, 9, 1> Ga;  // sum a_j G_j; at first order G = J1, so that is J1a
+    if constexpr (L == InertiaCoupling::full) Ga = column_sum(G, a);
+    else Ga = J1a;
     const Eigen::Matrix<S, 3 * NM, 1> Ha = column_sum(X.H, a);
     M_uw += unvec3<S>(Ca);
     M_ww += unvec3<S>(Ga) + unvec3<S>(J1a).transpose();

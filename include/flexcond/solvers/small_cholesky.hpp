@@ -48,60 +48,62 @@ bool cholesky_in_place(Blk&& A, int* failed_row = nullptr, ScalarOf<Blk>* invers
   }
   return true;
 }
+/// The substitutions finish each row with `finish(i, s)`: s / L(i, i), or s times the inverse
+/// diagonal that cholesky_in_place can keep (the overloads below), one loop for both.
 /// y <- L^-1 y (forward substitution), L lower R x R.
-template <int R, class Blk, class Vec>
-void forward_substitute(const Blk& L, Vec&& y) noexcept {
+template <int R, class Blk, class Vec, class Finish>
+void forward_substitute_with(const Blk& L, Vec&& y, const Finish& finish) noexcept {
   for (int i = 0; i < R; ++i) {
     ScalarOf<Vec> s = y[i];
     for (int k = 0; k < i; ++k) s -= L(i, k) * y[k];
-    y[i] = s / L(i, i);
+    y[i] = finish(i, s);
   }
 }
 /// x <- L^-T x (back substitution with the transpose).
-template <int R, class Blk, class Vec>
-void backward_substitute(const Blk& L, Vec&& x) noexcept {
+template <int R, class Blk, class Vec, class Finish>
+void backward_substitute_with(const Blk& L, Vec&& x, const Finish& finish) noexcept {
   for (int i = R - 1; i >= 0; --i) {
     ScalarOf<Vec> s = x[i];
     for (int k = i + 1; k < R; ++k) s -= L(k, i) * x[k];
-    x[i] = s / L(i, i);
+    x[i] = finish(i, s);
   }
 }
-/// The same two with the inverse diagonal of L (cholesky_in_place's inverse_diagonal).
+/// X <- X L^-T for X with C rows: each row solved forward against L.
+template <int C, int R, class Blk, class X, class Finish>
+void solve_right_transpose_with(const Blk& L, X&& x, const Finish& finish) noexcept {
+  for (int r = 0; r < C; ++r)
+    for (int i = 0; i < R; ++i) {
+      ScalarOf<X> s = x(r, i);
+      for (int k = 0; k < i; ++k) s -= L(i, k) * x(r, k);
+      x(r, i) = finish(i, s);
+    }
+}
+
+/// Dividing by the diagonal of L.
+template <int R, class Blk, class Vec>
+void forward_substitute(const Blk& L, Vec&& y) noexcept {
+  forward_substitute_with<R>(L, y, [&](int i, ScalarOf<Vec> s) { return s / L(i, i); });
+}
+template <int R, class Blk, class Vec>
+void backward_substitute(const Blk& L, Vec&& x) noexcept {
+  backward_substitute_with<R>(L, x, [&](int i, ScalarOf<Vec> s) { return s / L(i, i); });
+}
+template <int C, int R, class Blk, class X>
+void solve_right_transpose(const Blk& L, X&& x) noexcept {
+  solve_right_transpose_with<C, R>(L, x, [&](int i, ScalarOf<X> s) { return s / L(i, i); });
+}
+/// Multiplying by its inverse diagonal (cholesky_in_place's inverse_diagonal).
 template <int R, class Blk, class Inv, class Vec>
 void forward_substitute(const Blk& L, const Inv& inverse_diagonal, Vec&& y) noexcept {
-  for (int i = 0; i < R; ++i) {
-    ScalarOf<Vec> s = y[i];
-    for (int k = 0; k < i; ++k) s -= L(i, k) * y[k];
-    y[i] = s * inverse_diagonal[i];
-  }
+  forward_substitute_with<R>(L, y, [&](int i, ScalarOf<Vec> s) { return s * inverse_diagonal[i]; });
 }
 template <int R, class Blk, class Inv, class Vec>
 void backward_substitute(const Blk& L, const Inv& inverse_diagonal, Vec&& x) noexcept {
-  for (int i = R - 1; i >= 0; --i) {
-    ScalarOf<Vec> s = x[i];
-    for (int k = i + 1; k < R; ++k) s -= L(k, i) * x[k];
-    x[i] = s * inverse_diagonal[i];
-  }
+  backward_substitute_with<R>(L, x, [&](int i, ScalarOf<Vec> s) { return s * inverse_diagonal[i]; });
 }
-/// X <- X L^-T with the inverse diagonal of L.
 template <int C, int R, class Blk, class Inv, class X>
 void solve_right_transpose(const Blk& L, const Inv& inverse_diagonal, X&& x) noexcept {
-  for (int r = 0; r < C; ++r)
-    for (int i = 0; i < R; ++i) {
-      ScalarOf<X> s = x(r, i);
-      for (int k = 0; k < i; ++k) s -= L(i, k) * x(r, k);
-      x(r, i) = s * inverse_diagonal[i];
-    }
-}
-/// X <- X L^-T for X with C rows: each row solved forward against L.
-template <int C, int R, class Blk, class X>
-void solve_right_transpose(const Blk& L, X&& x) noexcept {
-  for (int r = 0; r < C; ++r)
-    for (int i = 0; i < R; ++i) {
-      ScalarOf<X> s = x(r, i);
-      for (int k = 0; k < i; ++k) s -= L(i, k) * x(r, k);
-      x(r, i) = s / L(i, i);
-    }
+  solve_right_transpose_with<C, R>(L, x, [&](int i, ScalarOf<X> s) { return s * inverse_diagonal[i]; });
 }
 }  // namespace detail
 
