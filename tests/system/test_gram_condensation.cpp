@@ -5,7 +5,8 @@
 // when the shift changes between factorisations (the Gram blocks are formed again only then); the
 // shifted Gram-form solves also against the conventional solve with the same shift. Full modal
 // blocks (solvers::ModalFactors, generalized-alpha's geometric stiffness) in both forms and both
-// condensed solvers against the conventional solve with the same blocks.
+// condensed solvers, dividing by the factor's diagonal or multiplying by its kept inverse, against
+// the conventional solve with the same blocks.
 #include <doctest/doctest.h>
 
 #include <optional>
@@ -144,7 +145,9 @@ void check_full_modal_blocks(const SceneT& scene) {
   auto& [sd, sg, dd, dg, conventional] = solvers_of;
   const solvers::ShiftVector<SceneT> shift = random_shift<SceneT>(9);
   std::vector<Eigen::MatrixXd> factors(SceneT::num_bodies);
-  solvers::ModalFactors<SceneT> modal;
+  std::vector<Eigen::VectorXd> inverse_diagonals(SceneT::num_bodies);
+  // modal: the solvers divide by L's diagonal; kept: they multiply by the kept inverse diagonal.
+  solvers::ModalFactors<SceneT> modal, kept;
   std::mt19937 gen(21);
   std::normal_distribution<double> n01;
   for (int b = 0; b < SceneT::num_bodies; b += 2) {
@@ -159,6 +162,10 @@ void check_full_modal_blocks(const SceneT& scene) {
     // Only the lower triangle is L: the solvers must not read what lies above it.
     L.triangularView<Eigen::StrictlyUpper>() = Eigen::MatrixXd::Constant(nm, nm, 1e3);
     modal.factor[static_cast<std::size_t>(b)] = L.data();
+    Eigen::VectorXd& inv = inverse_diagonals[static_cast<std::size_t>(b)];
+    inv = L.diagonal().cwiseInverse();
+    kept.factor[static_cast<std::size_t>(b)] = L.data();
+    kept.inverse_diagonal[static_cast<std::size_t>(b)] = inv.data();
   }
   double worst = 0.0, effect = 0.0;
   for (int t = 0; t < 2; ++t) {
@@ -167,9 +174,9 @@ void check_full_modal_blocks(const SceneT& scene) {
     const Solution reference = solve_with(conventional, scene, data, &shift, &modal);
     const Solution plain = solve_with(conventional, scene, data, &shift);
     effect = std::max(effect, relative_difference<SceneT>(plain, reference));
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 4; ++k) {
       INFO("trial " << t << ", pass " << k);
-      const solvers::ModalFactors<SceneT>* m = k == 1 ? nullptr : &modal;
+      const solvers::ModalFactors<SceneT>* m = k == 1 ? nullptr : k == 3 ? &kept : &modal;
       const Solution& ref = k == 1 ? plain : reference;
       for (const Solution& c : {solve_with(sd, scene, data, &shift, m), solve_with(sg, scene, data, &shift, m),
                                 solve_with(dd, scene, data, &shift, m), solve_with(dg, scene, data, &shift, m)})

@@ -4,7 +4,6 @@
 // The equations are the Boltzmann-Hamel form of T = 1/2 v^T M(a) v, so they conserve energy
 // exactly with a consistent (non-lumped) FE mass matrix:
 //   d/dt (A p_u) = F_R,   p_w_dot + w x p_w + u x p_u = F_w,   p_a_dot - dT/da = F_a.
-#include <array>
 
 #include "flexcond/body/flexible_body_data.hpp"
 #include "flexcond/core/precompiled_kernels.hpp"

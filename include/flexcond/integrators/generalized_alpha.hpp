@@ -397,6 +397,13 @@ class GeneralizedAlpha {
     return o;
   }
   static constexpr int modal_storage_size = modal_block_offset(SceneT::num_bodies);
+  /// Offset of body b's inverse diagonal in modal_inverse_diagonal_.
+  static constexpr int modal_diagonal_offset(int b) {
+    int o = 0;
+    for (int i = 0; i < b; ++i)
+      if (SceneT::stiffened(i)) o += SceneT::nm[i];
+    return o;
+  }
 
   /// The full modal blocks D = I + diag(K_e) + K_G dq_dx of the stiffened bodies at the state
   /// evaluated into data, factored as L L^T for the solver; null when there are none or they are
@@ -418,11 +425,14 @@ class GeneralizedAlpha {
           });
           D *= dq_dx;
           D.diagonal().array() += Scalar(1) + k_e_.template segment<NM>(SceneT::v_offset(b) + 6).array();
-          if (solvers::detail::cholesky_in_place<NM>(D)) {
+          Scalar* inverse_diagonal = modal_inverse_diagonal_.data() + modal_diagonal_offset(b);
+          if (solvers::detail::cholesky_in_place<NM>(D, nullptr, inverse_diagonal)) {
             D.template triangularView<Eigen::StrictlyUpper>().setZero();  // L alone, as ModalFactors describes it
             modal_.factor[b] = D.data();
+            modal_.inverse_diagonal[b] = inverse_diagonal;
           } else {
             modal_.factor[b] = nullptr;
+            modal_.inverse_diagonal[b] = nullptr;
           }
         }
       });
@@ -459,6 +469,8 @@ class GeneralizedAlpha {
                    c_dot_ = ConstraintVector::Zero(), lambda_prev_ = ConstraintVector::Zero();
   LaggedLoadIteration<SceneT> lagged_;  ///< the starting accelerations' loads (Newton settles the step's)
   VectorN<Scalar, modal_storage_size> modal_storage_ = VectorN<Scalar, modal_storage_size>::Zero();  ///< L of each full block
+  VectorN<Scalar, modal_diagonal_offset(SceneT::num_bodies)> modal_inverse_diagonal_ =
+      VectorN<Scalar, modal_diagonal_offset(SceneT::num_bodies)>::Zero();  ///< 1 / L(j, j) of each
   solvers::ModalFactors<SceneT> modal_{};
 };
 

@@ -49,6 +49,32 @@ constexpr bool takes_gram(int nm, int attached, CondensationForm F) {
 template <class SceneT, int B, CondensationForm F>
 inline constexpr bool uses_gram = takes_gram(SceneT::nm[B], SceneT::num_attached(B), F);
 
+namespace detail {
+/// The substitutions against a full modal block's factor L (ModalFactors): multiplying by its
+/// inverse diagonal when the caller keeps one, else dividing by L's diagonal.
+template <class S, int NM>
+struct ModalFactorView {
+  Eigen::Map<const Eigen::Matrix<S, NM, NM>> L;
+  const S* inverse_diagonal;
+  ModalFactorView(const S* l, const S* inv) noexcept : L(l), inverse_diagonal(inv) {}
+  template <class Vec>
+  void forward(Vec&& y) const noexcept {  // y <- L^-1 y
+    if (inverse_diagonal) forward_substitute<NM>(L, inverse_diagonal, y);
+    else forward_substitute<NM>(L, y);
+  }
+  template <class Vec>
+  void backward(Vec&& x) const noexcept {  // x <- L^-T x
+    if (inverse_diagonal) backward_substitute<NM>(L, inverse_diagonal, x);
+    else backward_substitute<NM>(L, x);
+  }
+  template <int C, class X>
+  void right_transpose(X&& x) const noexcept {  // X <- X L^-T
+    if (inverse_diagonal) solve_right_transpose<C, NM>(L, inverse_diagonal, x);
+    else solve_right_transpose<C, NM>(L, x);
+  }
+};
+}  // namespace detail
+
 /// Position of joint j in body b's list of attached joints.
 template <class SceneT>
 constexpr int attachment_index(int j, int b) {
@@ -138,6 +164,7 @@ struct CondensationBlocks {
   /// The lower factor L (NM x NM, column-major) of a full modal block D = L L^T that replaces
   /// I + diag(shift), or null (ModalFactors; the caller's storage, unchanged until the next factor).
   const Scalar* modal_L = nullptr;
+  const Scalar* modal_inverse_diagonal = nullptr;  ///< 1 / L(j, j), or null (then the substitutions divide)
   Eigen::Matrix<Scalar, 6, NM> M_ya = Eigen::Matrix<Scalar, 6, NM>::Zero();   ///< M_ya S
   Eigen::Matrix<Scalar, R, 6> Phi_y = Eigen::Matrix<Scalar, R, 6>::Zero();    ///< joint rows on y
   detail::ModalRows<Scalar, R, NM, NA, gram> modal_rows;                        ///< joint rows on a (form)
@@ -147,8 +174,9 @@ struct CondensationBlocks {
   Eigen::Matrix<Scalar, R, 6> Phi_bar = Eigen::Matrix<Scalar, R, 6>::Zero();
   /// Y = L_i^-1 Phi_bar^T with M_i = L_i L_i^T, so Phi_bar M_i^-1 Phi_bar^T = Y^T Y.
   Eigen::Matrix<Scalar, 6, R> Y = Eigen::Matrix<Scalar, 6, R>::Zero();
-  Eigen::Matrix<Scalar, R, R> N_bar = Eigen::Matrix<Scalar, R, R>::Zero();           ///< Phi_a_s Phi_a_s^T
-  Eigen::Matrix<Scalar, R, R> local_schur = Eigen::Matrix<Scalar, R, R>::Zero();     ///< Y^T Y + N_bar
+  /// Y^T Y + N_bar with N_bar = Phi_a_s Phi_a_s^T, its attachment blocks (p, q) with p >= q only
+  /// (what the block Cholesky reads; the blocks above stay zero).
+  Eigen::Matrix<Scalar, R, R> local_schur = Eigen::Matrix<Scalar, R, R>::Zero();
   // Substitution scratch.
   Vector6<Scalar> f = Vector6<Scalar>::Zero();            ///< f_i
   Vector6<Scalar> g = Vector6<Scalar>::Zero();            ///< L_i^-1 f_i
@@ -219,9 +247,9 @@ void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource
   }
   Eigen::Matrix<S, NM, 3> M_ua_st = src.M_ua->transpose();
   if (full) {  // S^T X -> L^-1 X, column by column
-    const Eigen::Map<const Eigen::Matrix<S, NM, NM>> L(c.modal_L);
-    for (int k = 0; k < 6 * Rows::count; ++k) detail::forward_substitute<NM>(L, g.modes_t.col(k));
-    for (int k = 0; k < 3; ++k) detail::forward_substitute<NM>(L, M_ua_st.col(k));
+    const ModalFactorView<S, NM> L(c.modal_L, c.modal_inverse_diagonal);
+    for (int k = 0; k < 6 * Rows::count; ++k) L.forward(g.modes_t.col(k));
+    for (int k = 0; k < 3; ++k) L.forward(M_ua_st.col(k));
   } else {
     g.modes_t = c.scale.asDiagonal() * g.modes_t;
     M_ua_st = c.scale.asDiagonal() * M_ua_st;
@@ -238,20 +266,23 @@ void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource
 /// Forms the condensed blocks from the gathered joint rows (c.Phi_y, and Phi_a or Ca) and the
 /// body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null;
 /// modal_L: the lower factor of a full modal block D = L L^T in place of I + diag(shift), or
-/// null. singular_matrix if M_i is not positive definite.
+/// null, with its inverse diagonal modal_inverse_diagonal (or null: divide). singular_matrix if
+/// M_i is not positive definite.
 template <class S, int NM, class Rows, bool Gram>
 Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::FlexibleBodyData<NM, S>& d,
-                       const S* modal_shift, const S* modal_L, const GramSource<S, NM, Rows::count>& src) noexcept {
-  constexpr int R = Rows::total, NA = Rows::count;
+                       const S* modal_shift, const S* modal_L, const S* modal_inverse_diagonal,
+                       const GramSource<S, NM, Rows::count>& src) noexcept {
+  constexpr int R = Rows::total;
   auto& mr = c.modal_rows;
   c.modal_L = NM > 0 ? modal_L : nullptr;
+  c.modal_inverse_diagonal = NM > 0 && modal_L ? modal_inverse_diagonal : nullptr;
   if constexpr (NM > 0) {
     if (modal_L) {  // X S -> X L^-T, row by row against L
-      const Eigen::Map<const Eigen::Matrix<S, NM, NM>> L(modal_L);
+      const detail::ModalFactorView<S, NM> L(modal_L, c.modal_inverse_diagonal);
       c.scale.setOnes();
       c.M_ya = d.M_ya;
-      detail::solve_right_transpose<6, NM>(L, c.M_ya);
-      if constexpr (!Gram) detail::solve_right_transpose<R, NM>(L, mr.Phi_a);
+      L.template right_transpose<6>(c.M_ya);
+      if constexpr (!Gram) L.template right_transpose<R>(mr.Phi_a);
     } else if (modal_shift) {
       c.scale = (S(1) + Eigen::Map<const VectorN<S, NM>>(modal_shift).array()).rsqrt().matrix();
       c.M_ya = d.M_ya * c.scale.asDiagonal();
@@ -296,28 +327,23 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
   c.Y = c.Phi_bar.transpose();
   if constexpr (R > 0)
     for (int k = 0; k < R; ++k) detail::forward_substitute<6>(c.condensed_mass_L, c.condensed_mass_inverse_diagonal, c.Y.col(k));
-  if constexpr (Gram) {
-    // N_bar block (p, q) = Ca_p G_pq Ca_q^T: 6 x 6 node-pair blocks, independent of NM.
-    static_for<Rows::count>([&](auto pc) {
-      constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
-      const Eigen::Matrix<S, Rp, 6 * NA> CG =
-          mr.Ca.template middleRows<Rp>(Lp).lazyProduct(mr.blocks().gram.template block<6, 6 * NA>(6 * p, 0));
-      static_for<Rows::count>([&](auto qc) {
-        constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
-        if constexpr (q <= p) {
-          c.N_bar.template block<Rp, Rq>(Lp, Lq).noalias() =
-              CG.template middleCols<6>(6 * q).lazyProduct(mr.Ca.template middleRows<Rq>(Lq).transpose());
-          if constexpr (q < p) c.N_bar.template block<Rq, Rp>(Lq, Lp) = c.N_bar.template block<Rp, Rq>(Lp, Lq).transpose();
-        }
-      });
+  // The local Schur blocks (p, q), p >= q: Y_p^T Y_q + N_bar (p, q), with N_bar (p, q) the Gram
+  // form's Ca_p G_pq Ca_q^T (6 x 6 node-pair blocks, independent of NM) or Phi_a,p Phi_a,q^T.
+  static_for<Rows::count>([&](auto pc) {
+    constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
+    static_for<p + 1>([&](auto qc) {
+      constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
+      auto block = c.local_schur.template block<Rp, Rq>(Lp, Lq);
+      block.noalias() = c.Y.template middleCols<Rp>(Lp).transpose().lazyProduct(c.Y.template middleCols<Rq>(Lq));
+      if constexpr (Gram) {
+        const Eigen::Matrix<S, Rp, 6> CG =
+            mr.Ca.template middleRows<Rp>(Lp).lazyProduct(mr.blocks().gram.template block<6, 6>(6 * p, 6 * q));
+        block.noalias() += CG.lazyProduct(mr.Ca.template middleRows<Rq>(Lq).transpose());
+      } else if constexpr (NM > 0) {
+        block.noalias() += mr.Phi_a.template middleRows<Rp>(Lp).lazyProduct(mr.Phi_a.template middleRows<Rq>(Lq).transpose());
+      }
     });
-  } else if constexpr (NM > 0) {
-    c.N_bar.noalias() = mr.Phi_a.lazyProduct(mr.Phi_a.transpose());
-  } else {
-    c.N_bar.setZero();
-  }
-  c.local_schur = c.N_bar;
-  c.local_schur.noalias() += c.Y.transpose().lazyProduct(c.Y);
+  });
   return Status::ok;
 }
 
@@ -352,7 +378,7 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
   src.M_ua = &model.M_ua;
   src.scene = scene.instance_id.value();
   return condense_blocks(c, system::hana::at_c<B>(data.bodies), shift ? shift->data() + SceneT::v_offset(B) + 6 : nullptr,
-                         modal ? modal->factor[B] : nullptr, src);
+                         modal ? modal->factor[B] : nullptr, modal ? modal->inverse_diagonal[B] : nullptr, src);
 }
 
 /// out += Phi_a_s f_a, the modal share of a body's condensed constraint right-hand side.
@@ -376,7 +402,7 @@ void condense_rhs(CondensationBlocks<S, NM, Rows, Gram>& c, const S* r) noexcept
   const Eigen::Map<const VectorN<S, 6 + NM>> rb(r);
   if (c.modal_L) {  // S r_a -> L^-1 r_a
     c.f_a = rb.template tail<NM>();
-    detail::forward_substitute<NM>(Eigen::Map<const Eigen::Matrix<S, NM, NM>>(c.modal_L), c.f_a);
+    detail::ModalFactorView<S, NM>(c.modal_L, c.modal_inverse_diagonal).forward(c.f_a);
   } else {
     c.f_a = c.scale.cwiseProduct(rb.template tail<NM>());
   }
@@ -405,7 +431,7 @@ void modal_recovery(const CondensationBlocks<S, NM, Rows, Gram>& c, S* x) noexce
     t.noalias() -= mr.Phi_a.transpose().lazyProduct(c.lambda);
   }
   if (c.modal_L) {  // the final S -> L^-T
-    detail::backward_substitute<NM>(Eigen::Map<const Eigen::Matrix<S, NM, NM>>(c.modal_L), t);
+    detail::ModalFactorView<S, NM>(c.modal_L, c.modal_inverse_diagonal).backward(t);
     xb.template tail<NM>() = t;
   } else {
     xb.template tail<NM>() = c.scale.cwiseProduct(t);
@@ -448,7 +474,7 @@ void gather_multipliers(Blocks& c, const Eigen::Ref<const VectorX<typename Scene
 #define FLEXCOND_CONDENSATION_KERNELS(NM, S, G, ...)                                                                 \
   FLEXCOND_KERNEL_LINKAGE template Status condense_blocks<S, NM, AttachedRows<__VA_ARGS__>, G>(                      \
       CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const body::FlexibleBodyData<NM, S>&, const S*,     \
-      const S*, const GramSource<S, NM, AttachedRows<__VA_ARGS__>::count>&) noexcept;                               \
+      const S*, const S*, const GramSource<S, NM, AttachedRows<__VA_ARGS__>::count>&) noexcept;                     \
   FLEXCOND_KERNEL_LINKAGE template void condense_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                           \
       CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const S*) noexcept;                                 \
   FLEXCOND_KERNEL_LINKAGE template void add_modal_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                          \

@@ -12,7 +12,8 @@ namespace flexcond::solvers {
 
 namespace detail {
 /// Body blocks of the bordered matrix: M_i at (o, o), Phi_bar_i at rows g[k] (attachment k's rows
-/// in the bordered system) and its transpose, -N_bar_i between the attached rows.
+/// in the bordered system) and its transpose, -N_bar_i between the attached rows, taken from the
+/// local Schur blocks as N_bar (p, q) = local_schur (p, q) - Y_p^T Y_q (p >= q; above by symmetry).
 template <class S, int NM, class Rows, bool Gram, std::size_t K>
 void put_condensed_blocks(MatrixX<S>& m, int o, const std::array<int, K>& g, const CondensationBlocks<S, NM, Rows, Gram>& c) noexcept {
   m.template block<6, 6>(o, o) = c.condensed_mass;
@@ -21,9 +22,12 @@ void put_condensed_blocks(MatrixX<S>& m, int o, const std::array<int, K>& g, con
     const int gp = g[p];
     m.template block<Rp, 6>(gp, o) = c.Phi_bar.template middleRows<Rp>(Lp);
     m.template block<6, Rp>(o, gp) = c.Phi_bar.template middleRows<Rp>(Lp).transpose();
-    static_for<Rows::count>([&](auto qc) {
+    static_for<p + 1>([&](auto qc) {
       constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
-      m.template block<Rp, Rq>(gp, g[q]) -= c.N_bar.template block<Rp, Rq>(Lp, Lq);
+      Eigen::Matrix<S, Rp, Rq> n_bar = c.local_schur.template block<Rp, Rq>(Lp, Lq);
+      n_bar.noalias() -= c.Y.template middleCols<Rp>(Lp).transpose().lazyProduct(c.Y.template middleCols<Rq>(Lq));
+      m.template block<Rp, Rq>(gp, g[q]) -= n_bar;
+      if constexpr (q < p) m.template block<Rq, Rp>(g[q], gp) -= n_bar.transpose();
     });
   });
 }

@@ -27,10 +27,13 @@ using ShiftVector = VectorN<typename SceneT::Scalar, SceneT::nv>;
 /// D = L L^T, which then replaces I + diag(shift) for that body (generalized-alpha's geometric
 /// stiffness, integrators/generalized_alpha.hpp). The condensed solvers scale the body's modal
 /// columns by L^-T instead of D^-1/2 and keep the pointer: L must stay unchanged until the
-/// solver's next factor().
+/// solver's next factor(). inverse_diagonal[b], when not null, points to 1 / L(j, j) (NM entries,
+/// kept as long as L), which the condensed solvers' substitutions then multiply by instead of
+/// dividing by L's diagonal.
 template <class SceneT>
 struct ModalFactors {
   std::array<const typename SceneT::Scalar*, (SceneT::num_bodies > 0 ? SceneT::num_bodies : 1)> factor{};
+  std::array<const typename SceneT::Scalar*, (SceneT::num_bodies > 0 ? SceneT::num_bodies : 1)> inverse_diagonal{};
 };
 
 /// The modal block D = L L^T of a ModalFactors entry (conventional solvers; the condensed ones
