@@ -183,8 +183,9 @@ struct JointGeometry {
 };
 JointGeometry joint_geometry;
 
-template <JointKind K, class CI, class CJ, bool Rates = true>
-Blocks<K, CI, CJ> evaluate(const CI& ci, const CJ& cj) {
+/// A joint of kind K between the two configurations' sides, with joint_geometry's frames and offsets.
+template <JointKind K, class CI, class CJ>
+auto make_joint() {
   constexpr int BI = CI::is_body ? 0 : joints::ground;
   constexpr int BJ = CJ::is_body ? BI + 1 : joints::ground;
   joints::Joint<K, BI, BJ> joint{};
@@ -192,6 +193,12 @@ Blocks<K, CI, CJ> evaluate(const CI& ci, const CJ& cj) {
   joint.frame_j = joint_geometry.frame_j;
   joint.offset_i = joint_geometry.offset_i;
   joint.offset_j = joint_geometry.offset_j;
+  return joint;
+}
+
+template <JointKind K, class CI, class CJ, bool Rates = true>
+Blocks<K, CI, CJ> evaluate(const CI& ci, const CJ& cj) {
+  const auto joint = make_joint<K, CI, CJ>();
   Blocks<K, CI, CJ> out;
   with_side<Rates>(ci, [&](const auto& si) {
     with_side<Rates>(cj, [&](const auto& sj) { joints::evaluate_joint(joint, si, sj, out); });
@@ -487,6 +494,26 @@ TEST_CASE("joint value at the brief's revolute: tip of an undeformed link to the
   CHECK(value.norm() < assembled_tol);
 }
 
+/// check<K>(ci, cj) for every kind and pairing (for_each_pairing), once with identity joint frames
+/// and zero offsets and once with random ones (joint_geometry, reset afterwards).
+template <int NM, class Check>
+void for_each_geometry_pairing_kind(unsigned seed, Check&& check) {
+  Random rng(seed);
+  for (int geometry = 0; geometry < 2; ++geometry) {
+    joint_geometry = geometry == 0 ? JointGeometry{}
+                                   : JointGeometry{rng.rotation(), rng.rotation(), Vector3d(0.1, -0.05, 0.2) * rng.uniform(),
+                                                   Vector3d(-0.15, 0.1, 0.05) * rng.uniform()};
+    for_each_pairing<NM>(seed + 101 + geometry, [&](const auto& ci, const auto& cj) {
+      for_each_kind([&](auto kind) {
+        constexpr JointKind K = decltype(kind)::value;
+        INFO(kind_name(K));
+        check(kind, ci, cj);
+      });
+    });
+  }
+  joint_geometry = {};
+}
+
 TEST_CASE_TEMPLATE("sides without rates: the same value, Jacobians and factors, gamma zero", T,
                    std::integral_constant<int, 0>, std::integral_constant<int, 8>) {
   // What a projection's kinematic evaluations use (system::JointDepth::jacobians): every kind and
@@ -494,32 +521,49 @@ TEST_CASE_TEMPLATE("sides without rates: the same value, Jacobians and factors, 
   // as with rates, so they agree to round-off (measured 0); gamma, built from the rates and
   // biases alone, is exactly zero.
   constexpr int NM = T::value;
-  Random rng(606 + NM);
   double worst = 0.0;
-  for (int geometry = 0; geometry < 2; ++geometry) {
-    joint_geometry = geometry == 0 ? JointGeometry{}
-                                   : JointGeometry{rng.rotation(), rng.rotation(), Vector3d(0.1, -0.05, 0.2) * rng.uniform(),
-                                                   Vector3d(-0.15, 0.1, 0.05) * rng.uniform()};
-    for_each_pairing<NM>(707 + NM + geometry, [&](const auto& ci, const auto& cj) {
-      for_each_kind([&](auto kind) {
-        constexpr JointKind K = decltype(kind)::value;
-        using CI = std::decay_t<decltype(ci)>;
-        using CJ = std::decay_t<decltype(cj)>;
-        INFO(kind_name(K));
-        const auto full = evaluate<K>(ci, cj);
-        const auto bare = evaluate<K, CI, CJ, false>(ci, cj);
-        double d = std::max({(full.value - bare.value).cwiseAbs().maxCoeff(), (full.Jy_i - bare.Jy_i).cwiseAbs().maxCoeff(),
-                             (full.Jy_j - bare.Jy_j).cwiseAbs().maxCoeff(), (full.Ca_i - bare.Ca_i).cwiseAbs().maxCoeff(),
-                             (full.Ca_j - bare.Ca_j).cwiseAbs().maxCoeff()});
-        if constexpr (CI::nm > 0) d = std::max(d, (full.Ja_i - bare.Ja_i).cwiseAbs().maxCoeff());
-        if constexpr (CJ::nm > 0) d = std::max(d, (full.Ja_j - bare.Ja_j).cwiseAbs().maxCoeff());
-        CHECK(d <= 1e-15 * std::max(1.0, full.Jy_i.cwiseAbs().maxCoeff() + full.value.cwiseAbs().maxCoeff()));
-        CHECK(bare.gamma.isZero(0.0));
-        CHECK(!full.gamma.isZero(0.0));  // the moving states have rates: the check above can fail
-        worst = std::max(worst, d);
-      });
-    });
-  }
-  joint_geometry = {};
+  for_each_geometry_pairing_kind<NM>(606 + NM, [&](auto kind, const auto& ci, const auto& cj) {
+    constexpr JointKind K = decltype(kind)::value;
+    using CI = std::decay_t<decltype(ci)>;
+    using CJ = std::decay_t<decltype(cj)>;
+    const auto full = evaluate<K>(ci, cj);
+    const auto bare = evaluate<K, CI, CJ, false>(ci, cj);
+    double d = std::max({(full.value - bare.value).cwiseAbs().maxCoeff(), (full.Jy_i - bare.Jy_i).cwiseAbs().maxCoeff(),
+                         (full.Jy_j - bare.Jy_j).cwiseAbs().maxCoeff(), (full.Ca_i - bare.Ca_i).cwiseAbs().maxCoeff(),
+                         (full.Ca_j - bare.Ca_j).cwiseAbs().maxCoeff()});
+    if constexpr (CI::nm > 0) d = std::max(d, (full.Ja_i - bare.Ja_i).cwiseAbs().maxCoeff());
+    if constexpr (CJ::nm > 0) d = std::max(d, (full.Ja_j - bare.Ja_j).cwiseAbs().maxCoeff());
+    CHECK(d <= 1e-15 * std::max(1.0, full.Jy_i.cwiseAbs().maxCoeff() + full.value.cwiseAbs().maxCoeff()));
+    CHECK(bare.gamma.isZero(0.0));
+    CHECK(!full.gamma.isZero(0.0));  // the moving states have rates: the check above can fail
+    worst = std::max(worst, d);
+  });
   MESSAGE("NM = " << NM << ": max difference with and without rates " << worst);
+}
+
+TEST_CASE_TEMPLATE("values alone: the same value as the full evaluation", T, std::integral_constant<int, 0>,
+                   std::integral_constant<int, 8>) {
+  // What a position correction in a factorisation it already holds reads (joints::joint_value,
+  // system::JointDepth::values): every kind and pairing, with and without random joint frames and
+  // offsets, random node frames included (for_each_pairing). The same expressions as the full
+  // evaluation's value, so they agree to round-off (measured 0 on this machine).
+  constexpr int NM = T::value;
+  double worst = 0.0, scale = 0.0;
+  for_each_geometry_pairing_kind<NM>(808 + NM, [&](auto kind, const auto& ci, const auto& cj) {
+    constexpr JointKind K = decltype(kind)::value;
+    using CI = std::decay_t<decltype(ci)>;
+    using CJ = std::decay_t<decltype(cj)>;
+    const auto full = evaluate<K>(ci, cj);
+    const auto joint = make_joint<K, CI, CJ>();
+    RowVector<joints::joint_rows(K)> value;
+    with_side<false>(ci, [&](const auto& si) {
+      with_side<false>(cj, [&](const auto& sj) { value = joints::joint_value(joint, si, sj); });
+    });
+    const double d = (value - full.value).cwiseAbs().maxCoeff();
+    CHECK(d <= 1e-15 * std::max(1.0, full.value.cwiseAbs().maxCoeff()));
+    worst = std::max(worst, d);
+    scale = std::max(scale, full.value.cwiseAbs().maxCoeff());
+  });
+  CHECK(scale > 0.1);  // random states: far from assembled, so a wrong row would show
+  MESSAGE("NM = " << NM << ": max difference of the values alone from the full evaluation's " << worst);
 }

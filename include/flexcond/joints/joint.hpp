@@ -176,11 +176,51 @@ void evaluate_kind(const Matrix3<S>& frame_i, const Matrix3<S>& frame_j, const V
 }
 }  // namespace detail
 
+namespace detail {
+/// The rows' values alone, for projections that correct positions with a factorisation they
+/// already hold (system::JointDepth::values): the expressions of evaluate_kind's values.
+template <JointKind K, class S, class SideI, class SideJ>
+Eigen::Matrix<S, joint_rows(K), 1> value_of_kind(const Matrix3<S>& frame_i, const Matrix3<S>& frame_j,
+                                                 const Vector3<S>& offset_i, const Vector3<S>& offset_j,
+                                                 const SideI& si, const SideJ& sj) noexcept {
+  const auto point = [](const auto& side, const Vector3<S>& offset) {
+    Vector3<S> p = side.point_value();
+    if (!offset.isZero(S(0))) p += side.direction_value(offset);
+    return p;
+  };
+  const auto axis_i = [&](int k) { return si.direction_value(Vector3<S>(frame_i.col(k))); };
+  const auto axis_j = [&](int k) { return sj.direction_value(Vector3<S>(frame_j.col(k))); };
+  Eigen::Matrix<S, joint_rows(K), 1> c;
+  if constexpr (K == JointKind::prismatic) {
+    const Vector3<S> xi = axis_i(0), yi = axis_i(1);
+    c[0] = xi.dot(axis_j(1));
+    c[1] = yi.dot(axis_j(2));
+    c[2] = axis_i(2).dot(axis_j(0));
+    const Vector3<S> d = point(sj, offset_j) - point(si, offset_i);
+    c[3] = d.dot(xi);
+    c[4] = d.dot(yi);
+  } else {
+    c.template head<3>() = point(si, offset_i) - point(sj, offset_j);
+    if constexpr (K == JointKind::revolute) {
+      const Vector3<S> hi = axis_i(2);
+      c[3] = hi.dot(axis_j(0));
+      c[4] = hi.dot(axis_j(1));
+    } else if constexpr (K == JointKind::fixed) {
+      c[3] = axis_i(0).dot(axis_j(1));
+      c[4] = axis_i(1).dot(axis_j(2));
+      c[5] = axis_i(2).dot(axis_j(0));
+    }
+  }
+  return c;
+}
+}  // namespace detail
+
 template <JointKind K, int BI, int BJ, class S>
 template <class SideI, class SideJ, class B>
 void Joint<K, BI, BJ, S>::evaluate(const SideI& si, const SideJ& sj, B& out) const noexcept {
   detail::evaluate_kind<K, S>(frame_i, frame_j, offset_i, offset_j, si, sj, out);
 }
+
 
 /// A driving schedule's value at one time: angle (rad) or stroke (m) and its first two rates.
 template <class S>
@@ -273,12 +313,16 @@ struct BodySide {
   NodeDirection<NM, S> direction(const Vector3<S>& h0) const noexcept {
     return node_direction<Rates>(node, data, psi_a, psi_adot, h0);
   }
+  Vector3<S> point_value() const noexcept { return node_point_value(node, data); }
+  Vector3<S> direction_value(const Vector3<S>& h0) const noexcept { return node_direction_value(node, data, psi_a, h0); }
 };
 template <class S>
 struct GroundSide {
   const GroundAnchor<S>& anchor;
   NodeVector<0, S> point() const noexcept { return ground_point(anchor); }
   NodeDirection<0, S> direction(const Vector3<S>& h0) const noexcept { return ground_direction(anchor, h0); }
+  Vector3<S> point_value() const noexcept { return anchor.point; }
+  Vector3<S> direction_value(const Vector3<S>& h0) const noexcept { return anchor.frame * h0; }
 };
 
 /// The built-in kinds (Joint<K, ...>), whose rows read a side's rates for gamma only, so they may
@@ -287,6 +331,13 @@ template <class J>
 inline constexpr bool is_builtin_joint = false;
 template <JointKind K, int BI, int BJ, class S>
 inline constexpr bool is_builtin_joint<Joint<K, BI, BJ, S>> = true;
+
+/// A built-in joint's value c alone (its evaluate's value, without the Jacobians and gamma).
+template <class J, class SideI, class SideJ>
+  requires is_builtin_joint<J>
+Eigen::Matrix<typename J::Scalar, J::rows, 1> joint_value(const J& joint, const SideI& si, const SideJ& sj) noexcept {
+  return detail::value_of_kind<J::kind, typename J::Scalar>(joint.frame_i, joint.frame_j, joint.offset_i, joint.offset_j, si, sj);
+}
 
 /// What the scene and the solvers need of a joint type. Besides these members, a joint has
 /// `template <class SI, class SJ, class B> void evaluate(const SI&, const SJ&, B& blocks) const

@@ -41,6 +41,13 @@ NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body
   return out;
 }
 
+/// The node's position alone, r_k = r + A (s_k + Phi_k a) (node_point's value).
+template <int NM, class S>
+Vector3<S> node_point_value(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d) noexcept {
+  const Vector3<S> x = node.s + modal_product(node.Phi, d.a);
+  return d.r + d.A * x;
+}
+
 /// A direction fixed in a node frame, h = A h_b with h_b = (I + (Psi_k a)~) c, c = C_k h0:
 /// J = [0, J_w, L Psi_k] with J_w = -A h_b~ and L = -A c~. The modal block is kept factored,
 /// since a constraint row needs only w^T J_a = (w^T L) Psi_k: 3 NM instead of 9 NM + 3 NM flops.
@@ -90,6 +97,15 @@ NodeDirection<NM, S> node_direction(const body::AttachmentNode<NM, S>& node, con
     out.bias = d.A * (d.w.cross(d.w.cross(h_b)) + S(2) * d.w.cross(hb_dot));
   }
   return out;
+}
+
+/// The direction alone, h = A (c + psi_a x c) (node_direction's value).
+template <int NM, class S>
+Vector3<S> node_direction_value(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d,
+                                const Vector3<S>& psi_a, const Vector3<S>& h0) noexcept {
+  const Vector3<S> c = node.frame * h0;
+  const Vector3<S> h_b = c + psi_a.cross(c);
+  return d.A * h_b;
 }
 
 /// The ground as a joint side: a point and a frame fixed in the world.

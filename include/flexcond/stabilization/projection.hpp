@@ -88,7 +88,8 @@ struct ProjectionWorkspace {
 /// max|c| into `violation`. Afterwards data holds the kinematics of the projected (q, v), and its
 /// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation);
 /// with held masses data.gamma is the caller's evaluation's (the kinematic evaluations here form
-/// c and Phi_q alone, system::JointDepth::jacobians).
+/// c and Phi_q alone, system::JointDepth::jacobians; the fixed-cost correction in the caller's
+/// factorisation reads c alone before its position step, JointDepth::values).
 template <class SceneT, class Solver>
 Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, ProjectionWorkspace<SceneT>& ws,
                Eigen::Ref<VectorX<typename SceneT::Scalar>> q, Eigen::Ref<VectorX<typename SceneT::Scalar>> v,
@@ -107,6 +108,12 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       }
       ++ws.kinematic_evaluations;  // c and Phi_q: the corrections read no gamma
       return system::evaluate_kinematics<system::JointDepth::jacobians>(scene, data, q, v);
+    };
+    // c alone, where the position correction substitutes with the caller's factorisation and the
+    // Jacobian at q is not read before the next evaluation.
+    const auto evaluate_values = [&]() noexcept {
+      ++ws.kinematic_evaluations;
+      return system::evaluate_kinematics<system::JointDepth::values>(scene, data, q, v);
     };
     S last_step = std::numeric_limits<S>::infinity();  // largest entry of the last position correction
     // One Gauss-Newton correction of q from the c(q) and Phi_q in data, factored there unless the
@@ -134,7 +141,8 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       return Status::ok;
     };
     if (opt.fixed_cost) {
-      if (const Status s = evaluate_at(); s != Status::ok) return s;
+      if (const Status s = masses == ProjectionMasses::iteration_matrix ? evaluate_values() : evaluate_at(); s != Status::ok)
+        return s;
       if (const Status s = correct_positions(); s != Status::ok) return s;
       if (const Status s = evaluate_at(); s != Status::ok) return s;  // c and Phi_q at the corrected q
       violation = data.value.cwiseAbs().maxCoeff();

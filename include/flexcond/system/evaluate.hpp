@@ -13,10 +13,12 @@
 
 namespace flexcond::system {
 
-/// How much of the joints an evaluation forms: everything, or the values and Jacobians with their
+/// How much of the joints an evaluation forms: everything; the values and Jacobians with their
 /// factors alone (what a projection's corrections need: the built-in joints skip the rates, and
-/// data.gamma is left as it was).
-enum class JointDepth { full, jacobians };
+/// data.gamma is left as it was); or the values alone (a position correction with a factorisation
+/// it already holds: the built-in joints' Jacobian blocks and data.gamma are left as they were,
+/// driven and user joints are evaluated in full).
+enum class JointDepth { full, jacobians, values };
 
 namespace detail {
 /// Zeroes the rows of a joint's blocks that its mask removes (joints::Joint::removed_rows).
@@ -44,7 +46,8 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
     constexpr int bi = SceneT::side_i[j], bj = SceneT::side_j[j], R = SceneT::rows[j];
     const auto& joint = hana::at_c<j>(scene.joints);
     using JointT = std::decay_t<decltype(joint)>;
-    constexpr bool rates = Depth == JointDepth::full || !joints::is_builtin_joint<JointT>;
+    constexpr bool builtin = joints::is_builtin_joint<JointT>;
+    constexpr bool rates = Depth == JointDepth::full || !builtin;
     auto& jb = hana::at_c<j>(data.joints);
     auto side = [&](auto bc, int node) {
       constexpr int b = decltype(bc)::value;
@@ -55,10 +58,17 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
         return joints::BodySide<SceneT::nm[b], typename SceneT::Scalar, rates>{model.nodes[node], hana::at_c<b>(data.bodies)};
       }
     };
-    joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
-                           side(std::integral_constant<int, bj>{}, joint.node_j), jb, data.time);
-    if constexpr (requires { joint.removed_rows; })
-      if (joint.removed_rows) remove_rows(jb, joint.removed_rows);
+    if constexpr (Depth == JointDepth::values && builtin) {
+      jb.value = joints::joint_value(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
+                                     side(std::integral_constant<int, bj>{}, joint.node_j));
+      for (int r = 0; r < R; ++r)
+        if (joint.removed_rows & (1u << r)) jb.value[r] = 0;
+    } else {
+      joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
+                             side(std::integral_constant<int, bj>{}, joint.node_j), jb, data.time);
+      if constexpr (requires { joint.removed_rows; })
+        if (joint.removed_rows) remove_rows(jb, joint.removed_rows);
+    }
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
     if constexpr (Depth == JointDepth::full) data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
     if constexpr (joints::is_rheonomic<JointT>()) data.c_t.template segment<R>(SceneT::row_offset(j)) = jb.c_t;
@@ -114,7 +124,8 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
   return Status::ok;
 }
 
-/// Depth = JointDepth::jacobians: c, Phi_q and c_t without gamma (data.gamma left as it was).
+/// Depth = JointDepth::jacobians: c, Phi_q and c_t without gamma (data.gamma left as it was);
+/// JointDepth::values: c alone for the built-in joints (JointDepth above).
 template <JointDepth Depth = JointDepth::full, class SceneT>
 Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
                            const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
