@@ -27,18 +27,28 @@ double evaluate_flops() {
 }
 
 /// Condensation and factorisation of the structured solver (per body: M_i, its Cholesky,
-/// Phi_bar, M_i^-1 Phi_bar^T, N_bar and the local Schur block; per joint: the block Cholesky).
-/// Gram-form bodies (P = 6 x attached joints node rows): M_i from the 3 x n rotational coupling,
-/// Phi_bar through N M_ya^T (P x 6), N_bar from the P x P Gram blocks, independent of n.
+/// Phi_bar, M_i^-1 Phi_bar^T and the local Schur blocks Y_p^T Y_q + N_bar (p, q), formed for the
+/// attachment pairs p >= q only; per joint: the block Cholesky). Gram-form bodies (P = 6 x
+/// attached joints node rows): M_i from the 3 x n rotational coupling, Phi_bar through N M_ya^T
+/// (P x 6), N_bar (p, q) = Ca_p G_pq Ca_q^T from the 6 x 6 node-pair blocks, independent of n.
 template <class SceneT, solvers::CondensationForm F = solvers::CondensationForm::automatic>
 double structured_factor_flops() {
   double f = 0.0;
   for (int b = 0; b < SceneT::num_bodies; ++b) {
     const double n = SceneT::nm[b], R = SceneT::body_rows(b), P = 6.0 * SceneT::num_attached(b);
+    double pairs = 0.0, pair_rows = 0.0;  // sums over the pairs p >= q of R_p R_q and of R_p
+    const auto attached = SceneT::attached_joints(b);
+    for (int k = 0; k < SceneT::num_attached(b); ++k)
+      for (int l = 0; l <= k; ++l) {
+        const double rk = SceneT::rows[static_cast<std::size_t>(attached[static_cast<std::size_t>(k)])];
+        const double rl = SceneT::rows[static_cast<std::size_t>(attached[static_cast<std::size_t>(l)])];
+        pairs += rk * rl;
+        pair_rows += rk;
+      }
     if (solvers::takes_gram(SceneT::nm[b], SceneT::num_attached(b), F))
-      f += 36.0 * n + 6.0 * P * n + 18.0 * P + 72.0 * R + 12.0 * R * P + 6.0 * R * R + 72.0 * R + 12.0 * R * R + 150.0;
+      f += 36.0 * n + 6.0 * P * n + 18.0 * P + 72.0 * R + 72.0 * pair_rows + 12.0 * pairs + 72.0 * R + 12.0 * pairs + 150.0;
     else
-      f += 72.0 * n + 12.0 * R * n + 2.0 * R * R * n + 72.0 * R + 12.0 * R * R + 150.0;
+      f += 72.0 * n + 12.0 * R * n + 2.0 * pairs * n + 72.0 * R + 12.0 * pairs + 150.0;
   }
   for (int j = 0; j < SceneT::num_joints; ++j) {
     const double r = SceneT::rows[j];

@@ -337,3 +337,23 @@ TEST_CASE("driven joints: the three solvers agree on a driven flexible chain") {
   // driven joint's Jacobian or rate term gives a disagreement of order one.
   CHECK(worst <= 1e-9);
 }
+
+TEST_CASE("driven joints under the values-only evaluation: evaluated in full, c_t included") {
+  // system::JointDepth::values forms only the built-in joints' values; a driven joint's rows and
+  // c_t are evaluated in full, so they equal a full evaluation's at the same state and time.
+  const auto scene = driven_pair<JointKind::prismatic>(Stroke{});
+  using SceneT = std::decay_t<decltype(scene)>;
+  const system::State<SceneT> s = test::random_state(scene, 41);
+  system::SceneData<SceneT> x(scene), fresh(scene);
+  x.time = fresh.time = 0.3;
+  REQUIRE(system::evaluate_kinematics<system::JointDepth::values>(scene, x, s.q, s.v) == Status::ok);
+  REQUIRE(system::evaluate(scene, fresh, s.q, s.v) == Status::ok);
+  CHECK(fresh.c_t.cwiseAbs().maxCoeff() > 0.0);  // the drives move: c_t is not trivially zero
+  CHECK(x.value == fresh.value);
+  CHECK(x.c_t == fresh.c_t);
+  static_for<SceneT::num_joints>([&](auto jc) {
+    constexpr int j = decltype(jc)::value;
+    CHECK(hana::at_c<j>(x.joints).Jy_i == hana::at_c<j>(fresh.joints).Jy_i);
+    CHECK(hana::at_c<j>(x.joints).Ja_j == hana::at_c<j>(fresh.joints).Ja_j);
+  });
+}

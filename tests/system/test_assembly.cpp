@@ -224,6 +224,29 @@ TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are re
   }
   for (const system::ConstraintRow& r : d.dependent) CHECK(l_s[SceneT::row_offset(r.joint) + r.row] == 0.0);
 
+  {  // The values-only evaluation (system::JointDepth::values) at another state: c as a full
+     // evaluation there gives it, the removed rows zero, and the joints' Jacobian blocks (all
+     // built-in) left as the first evaluation formed them.
+    system::SceneData<SceneT> x(scene), fresh(scene);
+    REQUIRE(system::evaluate(scene, x, s.q, s.v) == Status::ok);
+    const auto first = x.joints;
+    system::State<SceneT> moved = s;
+    Eigen::VectorXd dq(SceneT::nv);
+    for (int i = 0; i < SceneT::nv; ++i) dq[i] = 0.05 * std::sin(1.0 + 3.0 * i);
+    system::retract<SceneT>(moved.q, dq);
+    REQUIRE(system::evaluate_kinematics<system::JointDepth::values>(scene, x, moved.q, moved.v) == Status::ok);
+    REQUIRE(system::evaluate(scene, fresh, moved.q, moved.v) == Status::ok);
+    CHECK(fresh.value.cwiseAbs().maxCoeff() > 1e-3);  // moved off the manifold: the comparison can fail
+    CHECK((x.value - fresh.value).cwiseAbs().maxCoeff() <= 1e-15 * fresh.value.cwiseAbs().maxCoeff());
+    for (const system::ConstraintRow& r : d.dependent) CHECK(x.value[SceneT::row_offset(r.joint) + r.row] == 0.0);
+    static_for<SceneT::num_joints>([&](auto jc) {
+      constexpr int j = decltype(jc)::value;
+      CHECK(boost::hana::at_c<j>(x.joints).Jy_i == boost::hana::at_c<j>(first).Jy_i);
+      CHECK(boost::hana::at_c<j>(x.joints).Jy_j == boost::hana::at_c<j>(first).Jy_j);
+      CHECK(boost::hana::at_c<j>(x.joints).value == boost::hana::at_c<j>(fresh.joints).value);
+    });
+  }
+
   // The minimum-norm reactions: the same constraint forces, orthogonal to the null space of
   // Phi_q^T (an independent LU kernel), smaller than the solver's.
   const VectorX<double> l_min = system::minimum_norm_multipliers(scene, s, l_s);

@@ -9,6 +9,7 @@
 // the conventional solve with the same blocks.
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <optional>
 #include <random>
 #include <vector>
@@ -145,9 +146,11 @@ void check_full_modal_blocks(const SceneT& scene) {
   auto& [sd, sg, dd, dg, conventional] = solvers_of;
   const solvers::ShiftVector<SceneT> shift = random_shift<SceneT>(9);
   std::vector<Eigen::MatrixXd> factors(SceneT::num_bodies);
-  std::vector<Eigen::VectorXd> inverse_diagonals(SceneT::num_bodies);
-  // modal: the solvers divide by L's diagonal; kept: they multiply by the kept inverse diagonal.
-  solvers::ModalFactors<SceneT> modal, kept;
+  std::vector<Eigen::VectorXd> inverse_diagonals(SceneT::num_bodies), wrong_diagonals(SceneT::num_bodies);
+  // modal: the solvers divide by L's diagonal; kept: they multiply by the kept inverse diagonal;
+  // wrong: a kept inverse diagonal twice too large, which must move the solution (so the solvers
+  // do read the kept one).
+  solvers::ModalFactors<SceneT> modal, kept, wrong;
   std::mt19937 gen(21);
   std::normal_distribution<double> n01;
   for (int b = 0; b < SceneT::num_bodies; b += 2) {
@@ -166,7 +169,11 @@ void check_full_modal_blocks(const SceneT& scene) {
     inv = L.diagonal().cwiseInverse();
     kept.factor[static_cast<std::size_t>(b)] = L.data();
     kept.inverse_diagonal[static_cast<std::size_t>(b)] = inv.data();
+    wrong_diagonals[static_cast<std::size_t>(b)] = 2.0 * inv;
+    wrong.factor[static_cast<std::size_t>(b)] = L.data();
+    wrong.inverse_diagonal[static_cast<std::size_t>(b)] = wrong_diagonals[static_cast<std::size_t>(b)].data();
   }
+  double wrong_effect = std::numeric_limits<double>::infinity();
   double worst = 0.0, effect = 0.0;
   for (int t = 0; t < 2; ++t) {
     const system::State s = test::random_state(scene, 500 + t);
@@ -182,12 +189,15 @@ void check_full_modal_blocks(const SceneT& scene) {
                                 solve_with(dd, scene, data, &shift, m), solve_with(dg, scene, data, &shift, m)})
         worst = std::max(worst, relative_difference<SceneT>(c, ref));
     }
+    for (const Solution& c : {solve_with(sd, scene, data, &shift, &wrong), solve_with(dg, scene, data, &shift, &wrong)})
+      wrong_effect = std::min(wrong_effect, relative_difference<SceneT>(c, reference));
   }
   MESSAGE("full modal blocks: largest relative difference to the conventional solve " << worst
                                                                                         << " (the blocks move the solution by "
                                                                                         << effect << ")");
   CHECK(worst <= conventional_tol);
   CHECK(effect > 1e3 * conventional_tol);
+  CHECK(wrong_effect > 1e3 * conventional_tol);
 }
 
 }  // namespace

@@ -89,7 +89,8 @@ struct ProjectionWorkspace {
 /// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation);
 /// with held masses data.gamma is the caller's evaluation's (the kinematic evaluations here form
 /// c and Phi_q alone, system::JointDepth::jacobians; the fixed-cost correction in the caller's
-/// factorisation reads c alone before its position step, JointDepth::values).
+/// factorisation reads c alone before its position step, JointDepth::values; a failed status
+/// leaves data as the failing part left it, to be evaluated again).
 template <class SceneT, class Solver>
 Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, ProjectionWorkspace<SceneT>& ws,
                Eigen::Ref<VectorX<typename SceneT::Scalar>> q, Eigen::Ref<VectorX<typename SceneT::Scalar>> v,
