@@ -389,21 +389,18 @@ class GeneralizedAlpha {
     lambda_prev_ = saved_.lambda_prev;
   }
 
-  /// Offset of body b's full modal block in modal_storage_ (bodies with a modal stiffness effect).
-  static constexpr int modal_block_offset(int b) {
+  /// Entries before body b's in storage kept for the bodies with a modal stiffness effect: its full
+  /// modal block in modal_storage_ (nm^2 each, block), its inverse diagonal in
+  /// modal_inverse_diagonal_ (nm each).
+  static constexpr int stiffened_offset(int b, bool block) {
     int o = 0;
     for (int i = 0; i < b; ++i)
-      if (SceneT::stiffened(i)) o += SceneT::nm[i] * SceneT::nm[i];
+      if (SceneT::stiffened(i)) o += block ? SceneT::nm[i] * SceneT::nm[i] : SceneT::nm[i];
     return o;
   }
+  static constexpr int modal_block_offset(int b) { return stiffened_offset(b, true); }
+  static constexpr int modal_diagonal_offset(int b) { return stiffened_offset(b, false); }
   static constexpr int modal_storage_size = modal_block_offset(SceneT::num_bodies);
-  /// Offset of body b's inverse diagonal in modal_inverse_diagonal_.
-  static constexpr int modal_diagonal_offset(int b) {
-    int o = 0;
-    for (int i = 0; i < b; ++i)
-      if (SceneT::stiffened(i)) o += SceneT::nm[i];
-    return o;
-  }
 
   /// The full modal blocks D = I + diag(K_e) + K_G dq_dx of the stiffened bodies at the state
   /// evaluated into data, factored as L L^T for the solver; null when there are none or they are

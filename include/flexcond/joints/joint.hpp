@@ -174,9 +174,7 @@ void evaluate_kind(const Matrix3<S>& frame_i, const Matrix3<S>& frame_j, const V
     put_separation(out, 4, pi, pj, yi);
   }
 }
-}  // namespace detail
 
-namespace detail {
 /// The rows' values alone, for projections that correct positions with a factorisation they
 /// already hold (system::JointDepth::values): the expressions of evaluate_kind's values.
 template <JointKind K, class S, class SideI, class SideJ>
@@ -220,7 +218,6 @@ template <class SideI, class SideJ, class B>
 void Joint<K, BI, BJ, S>::evaluate(const SideI& si, const SideJ& sj, B& out) const noexcept {
   detail::evaluate_kind<K, S>(frame_i, frame_j, offset_i, offset_j, si, sj, out);
 }
-
 
 /// A driving schedule's value at one time: angle (rad) or stroke (m) and its first two rates.
 template <class S>

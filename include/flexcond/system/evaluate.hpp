@@ -61,14 +61,13 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
     if constexpr (Depth == JointDepth::values && builtin) {
       jb.value = joints::joint_value(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
                                      side(std::integral_constant<int, bj>{}, joint.node_j));
-      for (int r = 0; r < R; ++r)
-        if (joint.removed_rows & (1u << r)) jb.value[r] = 0;
     } else {
       joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
                              side(std::integral_constant<int, bj>{}, joint.node_j), jb, data.time);
-      if constexpr (requires { joint.removed_rows; })
-        if (joint.removed_rows) remove_rows(jb, joint.removed_rows);
     }
+    // Values alone leave the other blocks as they were, whose removed rows are zero already.
+    if constexpr (requires { joint.removed_rows; })
+      if (joint.removed_rows) remove_rows(jb, joint.removed_rows);
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
     if constexpr (Depth == JointDepth::full) data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
     if constexpr (joints::is_rheonomic<JointT>()) data.c_t.template segment<R>(SceneT::row_offset(j)) = jb.c_t;
