@@ -118,6 +118,9 @@ namespace detail {
 template <class S, int R, int NM, int NA, bool Gram>
 struct ModalRows {
   Eigen::Matrix<S, R, NM> Phi_a = Eigen::Matrix<S, R, NM>::Zero();  ///< joint rows on a, times S
+  /// T T^T with T = [M_ya_s; Phi_a_s], the condensation's products over the modes (condense_blocks).
+  static constexpr int P = NM > 0 ? 6 + R : 0;
+  Eigen::Matrix<S, P, P> products = Eigen::Matrix<S, P, P>::Zero();
 };
 /// The node-pair Gram blocks of one scaling S, and what they were formed for.
 template <class S, int NM, int P>
@@ -306,7 +309,14 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     c.condensed_mass.template bottomLeftCorner<3, 3>() -= uw.transpose();
     c.condensed_mass.template bottomRightCorner<3, 3>().noalias() -= mr.Mw_t.transpose().lazyProduct(mr.Mw_t);
   } else if constexpr (NM > 0) {  // a rigid body: M_i = M_yy (no product over an empty inner dimension)
-    c.condensed_mass.noalias() -= c.M_ya.lazyProduct(c.M_ya.transpose());
+    // Direct form: M_ya_s M_ya_s^T, Phi_a_s M_ya_s^T and N_bar are the blocks of one product T T^T
+    // over the modes, T = [M_ya_s; Phi_a_s]: its (6 + R)-row columns vectorise where the 6-, R- and
+    // 5-row operands of three separate products would not.
+    Eigen::Matrix<S, 6 + R, NM> T;
+    T.template topRows<6>() = c.M_ya;
+    T.template bottomRows<R>() = mr.Phi_a;
+    mr.products.noalias() = T.lazyProduct(T.transpose());
+    c.condensed_mass -= mr.products.template topLeftCorner<6, 6>();
   }
   c.condensed_mass_L = c.condensed_mass;
   if (!detail::cholesky_in_place<6>(c.condensed_mass_L, nullptr, c.condensed_mass_inverse_diagonal.data()))
@@ -322,7 +332,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
           mr.Ca.template middleRows<Rm>(L).lazyProduct(mr.Z.template middleRows<6>(6 * m));
     });
   } else if constexpr (NM > 0) {
-    c.Phi_bar.noalias() -= mr.Phi_a.lazyProduct(c.M_ya.transpose());
+    c.Phi_bar -= mr.products.template bottomLeftCorner<R, 6>();
   }
   c.Y = c.Phi_bar.transpose();
   if constexpr (R > 0)
@@ -340,7 +350,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
             mr.Ca.template middleRows<Rp>(Lp).lazyProduct(mr.blocks().gram.template block<6, 6>(6 * p, 6 * q));
         block.noalias() += CG.lazyProduct(mr.Ca.template middleRows<Rq>(Lq).transpose());
       } else if constexpr (NM > 0) {
-        block.noalias() += mr.Phi_a.template middleRows<Rp>(Lp).lazyProduct(mr.Phi_a.template middleRows<Rq>(Lq).transpose());
+        block += mr.products.template block<Rp, Rq>(6 + Lp, 6 + Lq);
       }
     });
   });
