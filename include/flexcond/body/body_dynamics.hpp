@@ -57,13 +57,20 @@ Eigen::Map<const Matrix3<S>> unvec3(const Eigen::MatrixBase<D>& x) noexcept {
   return Eigen::Map<const Matrix3<S>>(x.derived().data());
 }
 
-/// The columns vec(G_j) = vec(J1_j + R_j) (9 x NM), with the a-weighted sums R_j = sum_i a_i J2_ij
-/// = J2[j] a, each formed by column updates of the contiguous 9 x NM J2[j] (column_sum).
+/// The columns vec(G_j) = vec(J1_j + R_j^T) (9 x NM), with R_j = sum_i a_i Gamma_ri^T M Gamma_rj.
+/// Its transpose R_j^T = sum_i a_i J2[i].col(j), so all of them are one column sum over the
+/// whole J2 array read as 9 NM x NM (column i = vec(J2[i])): 9 NM-row columns, which vectorise
+/// where NM sums of 9-row columns would not. Every use of G reads R_j or R_j^T alike: M_ww takes
+/// sum_j a_j R_j, which is symmetric; the rate terms take G + G^T; dT/da contracts G_j with the
+/// symmetric w w^T.
 template <int NM, class S, class DA>
 Eigen::Matrix<S, 9, NM> rotary_columns(const FlexibleBodyModel<NM, S>& model, const ModalColumns<NM, S>& X,
                                        const Eigen::MatrixBase<DA>& a) noexcept {
-  Eigen::Matrix<S, 9, NM> G;
-  for (int j = 0; j < NM; ++j) G.col(j) = X.J1.col(j) + column_sum(model.J2[static_cast<std::size_t>(j)], a);
+  static_assert(sizeof(model.J2) == sizeof(S) * 9 * NM * NM, "flexcond: J2 must be stored contiguously");
+  const Eigen::Map<const Eigen::Matrix<S, 9 * NM, NM>> J2_all(model.J2[0].data());
+  const Eigen::Matrix<S, 9 * NM, 1> Rt = column_sum(J2_all, a);
+  Eigen::Matrix<S, 9, NM> G = X.J1;
+  G += Eigen::Map<const Eigen::Matrix<S, 9, NM>>(Rt.data());
   return G;
 }
 
@@ -101,7 +108,7 @@ void body_dynamics(const FlexibleBodyModel<NM, S>& model, FlexibleBodyData<NM, S
 
   // Configuration-dependent blocks in body-frame velocities [u; omega; a_dot]:
   // M_uw(a) = C0 + sum a_j C_j, M_ww(a) = J0 + sum a_j (J1_j + J1_j^T + R_j), M_wa(a) = H0 + sum a_j H_j,
-  // with G_j = J1_j + R_j (R_j = 0 at first order): M_ww = J0 + sum a_j G_j + (sum a_j J1_j)^T.
+  // with G_j = J1_j + R_j^T (R_j = 0 at first order; rotary_columns): M_ww = J0 + sum a_j G_j + (sum a_j J1_j)^T.
   Matrix3<S> M_uw = model.C0, M_ww = model.J0;
   Eigen::Matrix<S, 3, NM> M_wa = model.H0;
   // Their rates along a_dot, and dT/da with dM_ww/da_j = G_j + G_j^T.
