@@ -58,9 +58,11 @@ Eigen::Map<const Matrix3<S>> unvec3(const Eigen::MatrixBase<D>& x) noexcept {
 }
 
 /// The columns vec(G_j) = vec(J1_j + R_j^T) (9 x NM), with R_j = sum_i a_i Gamma_ri^T M Gamma_rj.
-/// Its transpose R_j^T = sum_i a_i J2[i].col(j), so all of them are one column sum over the
-/// whole J2 array read as 9 NM x NM (column i = vec(J2[i])): 9 NM-row columns, which vectorise
-/// where NM sums of 9-row columns would not. Every use of G reads R_j or R_j^T alike: M_ww takes
+/// Its transpose R_j^T = sum_i a_i J2[i].col(j), so all of them are one product of the whole J2
+/// array read as 9 NM x NM (column i = vec(J2[i])) with a: 9 NM-row columns, which vectorise where
+/// NM sums of 9-row columns would not (a coefficient-based product keeps each packet of the result
+/// in a register over the modes; a column_sum of 9 NM rows stores and reloads it once per mode
+/// with clang). Every use of G reads R_j or R_j^T alike: M_ww takes
 /// sum_j a_j R_j, which is symmetric; the rate terms take G + G^T; dT/da contracts G_j with the
 /// symmetric w w^T.
 template <int NM, class S, class DA>
@@ -68,7 +70,7 @@ Eigen::Matrix<S, 9, NM> rotary_columns(const FlexibleBodyModel<NM, S>& model, co
                                        const Eigen::MatrixBase<DA>& a) noexcept {
   static_assert(sizeof(model.J2) == sizeof(S) * 9 * NM * NM, "flexcond: J2 must be stored contiguously");
   const Eigen::Map<const Eigen::Matrix<S, 9 * NM, NM>> J2_all(model.J2[0].data());
-  const Eigen::Matrix<S, 9 * NM, 1> Rt = column_sum(J2_all, a);
+  const Eigen::Matrix<S, 9 * NM, 1> Rt = J2_all.lazyProduct(a);
   Eigen::Matrix<S, 9, NM> G = X.J1;
   G += Eigen::Map<const Eigen::Matrix<S, 9, NM>>(Rt.data());
   return G;
