@@ -10,6 +10,9 @@
 //     clang++-14 -std=c++20 -O3 -DNDEBUG -I$root/include -I$root/tests -isystem /usr/include/eigen3 \
 //       $root/bench/step_ab.cpp build/test/libflexcond_setup.a -o results/step_ab_$t; done
 //   for r in 1 2 3; do taskset -c 1 results/step_ab_old; taskset -c 1 results/step_ab_new; done
+// Give the binaries names of one length (old, new): the same binary run as results/ab_x_p1 and as
+// results/ab_x_new took 21.2 and 19.1 us a step (the path, copied onto the stack at start, moves
+// every stack address).
 // The set-up library comes from the current tree, so both trees must share the body model's layout;
 // -march=native needs the set-up library built with it too (Eigen's alignment differs:
 // build/release/libflexcond_setup.a after scripts/bench.sh). -DSTEP_AB_REAL_TIME times the real-time

@@ -356,4 +356,9 @@ TEST_CASE("driven joints under the values-only evaluation: evaluated in full, c_
     CHECK(hana::at_c<j>(x.joints).Jy_i == hana::at_c<j>(fresh.joints).Jy_i);
     CHECK(hana::at_c<j>(x.joints).Ja_j == hana::at_c<j>(fresh.joints).Ja_j);
   });
+  // With the rates: the driven rows' c_dot = Phi_q v + c_t from their full evaluation.
+  REQUIRE(system::evaluate_kinematics<system::JointDepth::values_and_rates>(scene, x, s.q, s.v) == Status::ok);
+  VectorN<double, SceneT::nc> rate;
+  system::constraint_rate(fresh, s.v, rate);
+  CHECK((x.rate - rate).cwiseAbs().maxCoeff() <= 1e-13 * std::max(1.0, rate.cwiseAbs().maxCoeff()));
 }

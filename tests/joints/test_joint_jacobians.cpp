@@ -541,29 +541,44 @@ TEST_CASE_TEMPLATE("sides without rates: the same value, Jacobians and factors, 
   MESSAGE("NM = " << NM << ": max difference with and without rates " << worst);
 }
 
-TEST_CASE_TEMPLATE("values alone: the same value as the full evaluation", T, std::integral_constant<int, 0>,
+TEST_CASE_TEMPLATE("values alone: the same value and rate as the full evaluation", T, std::integral_constant<int, 0>,
                    std::integral_constant<int, 8>) {
-  // What a position correction in a factorisation it already holds reads (joints::joint_value,
-  // system::JointDepth::values): every kind and pairing, with and without random joint frames and
-  // offsets, random node frames included (for_each_pairing). The same expressions as the full
-  // evaluation's value, so they agree to round-off (measured 0 on this machine).
+  // What a correction in a factorisation it already holds reads (joints::joint_motion,
+  // system::JointDepth::values and values_and_rates): every kind and pairing, with and without
+  // random joint frames and offsets, random node frames included (for_each_pairing). The values
+  // are the full evaluation's expressions, so they agree to round-off (measured 0 on this
+  // machine); the rates are those expressions differentiated along v, against the full
+  // evaluation's Jacobians times v: round-off of sums of some twenty terms of order one, measured
+  // 1.4e-14 at 8 modes, so 1e-13 of the largest rate (a wrong term is of order one). Sides without
+  // rates (JointDepth::values) give the same values and zero rates.
   constexpr int NM = T::value;
-  double worst = 0.0, scale = 0.0;
+  double worst_value = 0.0, worst_rate = 0.0, scale = 0.0, rate_scale = 0.0;
   for_each_geometry_pairing_kind<NM>(808 + NM, [&](auto kind, const auto& ci, const auto& cj) {
     constexpr JointKind K = decltype(kind)::value;
+    constexpr int R = joints::joint_rows(K);
     using CI = std::decay_t<decltype(ci)>;
     using CJ = std::decay_t<decltype(cj)>;
     const auto full = evaluate<K>(ci, cj);
+    const RowVector<R> full_rate = constraint_rate(full, velocity(ci), velocity(cj));
     const auto joint = make_joint<K, CI, CJ>();
-    RowVector<joints::joint_rows(K)> value;
+    joints::JointMotion<R, double> bare, moving;
     with_side<false>(ci, [&](const auto& si) {
-      with_side<false>(cj, [&](const auto& sj) { value = joints::joint_value(joint, si, sj); });
+      with_side<false>(cj, [&](const auto& sj) { bare = joints::joint_motion(joint, si, sj); });
     });
-    const double d = (value - full.value).cwiseAbs().maxCoeff();
-    CHECK(d <= 1e-15 * std::max(1.0, full.value.cwiseAbs().maxCoeff()));
-    worst = std::max(worst, d);
+    with_side<true>(ci, [&](const auto& si) {
+      with_side<true>(cj, [&](const auto& sj) { moving = joints::joint_motion(joint, si, sj); });
+    });
+    const double dv = std::max((bare.value - full.value).cwiseAbs().maxCoeff(), (moving.value - full.value).cwiseAbs().maxCoeff());
+    const double dr = (moving.rate - full_rate).cwiseAbs().maxCoeff();
+    CHECK(dv <= 1e-15 * std::max(1.0, full.value.cwiseAbs().maxCoeff()));
+    CHECK(dr <= 1e-13 * std::max(1.0, full_rate.cwiseAbs().maxCoeff()));
+    CHECK(bare.rate.isZero(0.0));
+    worst_value = std::max(worst_value, dv);
+    worst_rate = std::max(worst_rate, dr);
     scale = std::max(scale, full.value.cwiseAbs().maxCoeff());
+    rate_scale = std::max(rate_scale, full_rate.cwiseAbs().maxCoeff());
   });
-  CHECK(scale > 0.1);  // random states: far from assembled, so a wrong row would show
-  MESSAGE("NM = " << NM << ": max difference of the values alone from the full evaluation's " << worst);
+  CHECK(scale > 0.1);  // random states: far from assembled and moving, so a wrong row would show
+  CHECK(rate_scale > 0.1);
+  MESSAGE("NM = " << NM << ": max difference from the full evaluation, values " << worst_value << ", rates " << worst_rate);
 }

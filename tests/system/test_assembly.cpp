@@ -245,6 +245,20 @@ TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are re
       CHECK(boost::hana::at_c<j>(x.joints).Jy_j == boost::hana::at_c<j>(first).Jy_j);
       CHECK(boost::hana::at_c<j>(x.joints).value == boost::hana::at_c<j>(fresh.joints).value);
     });
+    // With the rates (JointDepth::values_and_rates): c_dot as Phi_q v of the full evaluation
+    // (round-off of sums of order-one terms: 1e-13 of the largest), the removed rows zero, the
+    // blocks still the first.
+    REQUIRE(system::evaluate_kinematics<system::JointDepth::values_and_rates>(scene, x, moved.q, moved.v) == Status::ok);
+    VectorN<double, SceneT::nc> rate;
+    system::constraint_rate(fresh, moved.v, rate);
+    CHECK(rate.cwiseAbs().maxCoeff() > 1e-3);
+    CHECK((x.rate - rate).cwiseAbs().maxCoeff() <= 1e-13 * rate.cwiseAbs().maxCoeff());
+    CHECK((x.value - fresh.value).cwiseAbs().maxCoeff() <= 1e-15 * fresh.value.cwiseAbs().maxCoeff());
+    for (const system::ConstraintRow& r : d.dependent) CHECK(x.rate[SceneT::row_offset(r.joint) + r.row] == 0.0);
+    static_for<SceneT::num_joints>([&](auto jc) {
+      constexpr int j = decltype(jc)::value;
+      CHECK(boost::hana::at_c<j>(x.joints).Jy_i == boost::hana::at_c<j>(first).Jy_i);
+    });
   }
 
   // The minimum-norm reactions: the same constraint forces, orthogonal to the null space of

@@ -140,6 +140,12 @@ auto joint_point(const Side& side, const Vector3<S>& offset) noexcept {
   return offset_point(side.point(), side.direction(offset));
 }
 
+/// A joint's values c and their rates c_dot = Phi_q v (a built-in joint has no c_t).
+template <int R, class S>
+struct JointMotion {
+  Eigen::Matrix<S, R, 1> value = Eigen::Matrix<S, R, 1>::Zero(), rate = Eigen::Matrix<S, R, 1>::Zero();
+};
+
 namespace detail {
 /// The rows of a joint of kind K from its frames and offsets. A free function of the kind and the
 /// side types only, not of the joint's body indices: the joints of a chain (Revolute<0, 1>,
@@ -175,38 +181,51 @@ void evaluate_kind(const Matrix3<S>& frame_i, const Matrix3<S>& frame_j, const V
   }
 }
 
-/// The rows' values alone, for projections that correct positions with a factorisation they
-/// already hold (system::JointDepth::values): the expressions of evaluate_kind's values.
+/// The rows' values and rates without their Jacobians, for projections that correct with a
+/// factorisation they already hold (system::JointDepth::values and values_and_rates): the
+/// expressions of evaluate_kind's values, each differentiated along v. Sides without rates
+/// (BodySide<NM, S, false>, the ground) give zero rates.
 template <JointKind K, class S, class SideI, class SideJ>
-Eigen::Matrix<S, joint_rows(K), 1> value_of_kind(const Matrix3<S>& frame_i, const Matrix3<S>& frame_j,
-                                                 const Vector3<S>& offset_i, const Vector3<S>& offset_j,
-                                                 const SideI& si, const SideJ& sj) noexcept {
+JointMotion<joint_rows(K), S> motion_of_kind(const Matrix3<S>& frame_i, const Matrix3<S>& frame_j,
+                                             const Vector3<S>& offset_i, const Vector3<S>& offset_j,
+                                             const SideI& si, const SideJ& sj) noexcept {
   const auto point = [](const auto& side, const Vector3<S>& offset) {
-    Vector3<S> p = side.point_value();
-    if (!offset.isZero(S(0))) p += side.direction_value(offset);
+    ValueRate<S> p = side.point_motion();
+    if (!offset.isZero(S(0))) {
+      const ValueRate<S> d = side.direction_motion(offset);
+      p.value += d.value;
+      p.rate += d.rate;
+    }
     return p;
   };
-  const auto axis_i = [&](int k) { return si.direction_value(Vector3<S>(frame_i.col(k))); };
-  const auto axis_j = [&](int k) { return sj.direction_value(Vector3<S>(frame_j.col(k))); };
-  Eigen::Matrix<S, joint_rows(K), 1> c;
+  const auto axis_i = [&](int k) { return si.direction_motion(Vector3<S>(frame_i.col(k))); };
+  const auto axis_j = [&](int k) { return sj.direction_motion(Vector3<S>(frame_j.col(k))); };
+  JointMotion<joint_rows(K), S> c;
+  const auto dot = [&](int row, const ValueRate<S>& x, const ValueRate<S>& y) {
+    c.value[row] = x.value.dot(y.value);
+    c.rate[row] = x.rate.dot(y.value) + x.value.dot(y.rate);
+  };
   if constexpr (K == JointKind::prismatic) {
-    const Vector3<S> xi = axis_i(0), yi = axis_i(1);
-    c[0] = xi.dot(axis_j(1));
-    c[1] = yi.dot(axis_j(2));
-    c[2] = axis_i(2).dot(axis_j(0));
-    const Vector3<S> d = point(sj, offset_j) - point(si, offset_i);
-    c[3] = d.dot(xi);
-    c[4] = d.dot(yi);
+    const ValueRate<S> xi = axis_i(0), yi = axis_i(1);
+    dot(0, xi, axis_j(1));
+    dot(1, yi, axis_j(2));
+    dot(2, axis_i(2), axis_j(0));
+    const ValueRate<S> pi = point(si, offset_i), pj = point(sj, offset_j);
+    const ValueRate<S> d{pj.value - pi.value, pj.rate - pi.rate};
+    dot(3, d, xi);
+    dot(4, d, yi);
   } else {
-    c.template head<3>() = point(si, offset_i) - point(sj, offset_j);
+    const ValueRate<S> pi = point(si, offset_i), pj = point(sj, offset_j);
+    c.value.template head<3>() = pi.value - pj.value;
+    c.rate.template head<3>() = pi.rate - pj.rate;
     if constexpr (K == JointKind::revolute) {
-      const Vector3<S> hi = axis_i(2);
-      c[3] = hi.dot(axis_j(0));
-      c[4] = hi.dot(axis_j(1));
+      const ValueRate<S> hi = axis_i(2);
+      dot(3, hi, axis_j(0));
+      dot(4, hi, axis_j(1));
     } else if constexpr (K == JointKind::fixed) {
-      c[3] = axis_i(0).dot(axis_j(1));
-      c[4] = axis_i(1).dot(axis_j(2));
-      c[5] = axis_i(2).dot(axis_j(0));
+      dot(3, axis_i(0), axis_j(1));
+      dot(4, axis_i(1), axis_j(2));
+      dot(5, axis_i(2), axis_j(0));
     }
   }
   return c;
@@ -310,16 +329,18 @@ struct BodySide {
   NodeDirection<NM, S> direction(const Vector3<S>& h0) const noexcept {
     return node_direction<Rates>(node, data, psi_a, psi_adot, h0);
   }
-  Vector3<S> point_value() const noexcept { return node_point_value(node, data); }
-  Vector3<S> direction_value(const Vector3<S>& h0) const noexcept { return node_direction_value(node, data, psi_a, h0); }
+  ValueRate<S> point_motion() const noexcept { return node_point_motion<Rates>(node, data); }
+  ValueRate<S> direction_motion(const Vector3<S>& h0) const noexcept {
+    return node_direction_motion<Rates>(node, data, psi_a, psi_adot, h0);
+  }
 };
 template <class S>
 struct GroundSide {
   const GroundAnchor<S>& anchor;
   NodeVector<0, S> point() const noexcept { return ground_point(anchor); }
   NodeDirection<0, S> direction(const Vector3<S>& h0) const noexcept { return ground_direction(anchor, h0); }
-  Vector3<S> point_value() const noexcept { return anchor.point; }
-  Vector3<S> direction_value(const Vector3<S>& h0) const noexcept { return anchor.frame * h0; }
+  ValueRate<S> point_motion() const noexcept { return {anchor.point, Vector3<S>::Zero()}; }
+  ValueRate<S> direction_motion(const Vector3<S>& h0) const noexcept { return {anchor.frame * h0, Vector3<S>::Zero()}; }
 };
 
 /// The built-in kinds (Joint<K, ...>), whose rows read a side's rates for gamma only, so they may
@@ -329,11 +350,13 @@ inline constexpr bool is_builtin_joint = false;
 template <JointKind K, int BI, int BJ, class S>
 inline constexpr bool is_builtin_joint<Joint<K, BI, BJ, S>> = true;
 
-/// A built-in joint's value c alone (its evaluate's value, without the Jacobians and gamma).
+/// A built-in joint's values c and rates c_dot = Phi_q v alone (its evaluate's value and Jacobians
+/// times v, without forming the Jacobians); the rates are zero for sides without rates.
 template <class J, class SideI, class SideJ>
   requires is_builtin_joint<J>
-Eigen::Matrix<typename J::Scalar, J::rows, 1> joint_value(const J& joint, const SideI& si, const SideJ& sj) noexcept {
-  return detail::value_of_kind<J::kind, typename J::Scalar>(joint.frame_i, joint.frame_j, joint.offset_i, joint.offset_j, si, sj);
+JointMotion<J::rows, typename J::Scalar> joint_motion(const J& joint, const SideI& si, const SideJ& sj) noexcept {
+  return detail::motion_of_kind<J::kind, typename J::Scalar>(joint.frame_i, joint.frame_j, joint.offset_i, joint.offset_j, si,
+                                                             sj);
 }
 
 /// What the scene and the solvers need of a joint type. Besides these members, a joint has

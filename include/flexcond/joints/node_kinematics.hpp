@@ -41,11 +41,22 @@ NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body
   return out;
 }
 
-/// The node's position alone, r_k = r + A (s_k + Phi_k a) (node_point's value).
-template <int NM, class S>
-Vector3<S> node_point_value(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d) noexcept {
+/// A side quantity's value and rate x_dot = J v without its Jacobian (a projection that corrects
+/// with a factorisation it already holds reads c and c_dot alone).
+template <class S>
+struct ValueRate {
+  Vector3<S> value = Vector3<S>::Zero(), rate = Vector3<S>::Zero();
+};
+
+/// The node's position r_k = r + A (s_k + Phi_k a) and, with Rates, its velocity (node_point's
+/// value and rate; without Rates the rate is left zero).
+template <bool Rates, int NM, class S>
+ValueRate<S> node_point_motion(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d) noexcept {
+  ValueRate<S> out;
   const Vector3<S> x = node.s + modal_product(node.Phi, d.a);
-  return d.r + d.A * x;
+  out.value = d.r + d.A * x;
+  if constexpr (Rates) out.rate = d.rdot + d.A * (d.w.cross(x) + modal_product(node.Phi, d.adot));
+  return out;
 }
 
 /// A direction fixed in a node frame, h = A h_b with h_b = (I + (Psi_k a)~) c, c = C_k h0:
@@ -99,13 +110,16 @@ NodeDirection<NM, S> node_direction(const body::AttachmentNode<NM, S>& node, con
   return out;
 }
 
-/// The direction alone, h = A (c + psi_a x c) (node_direction's value).
-template <int NM, class S>
-Vector3<S> node_direction_value(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d,
-                                const Vector3<S>& psi_a, const Vector3<S>& h0) noexcept {
+/// The direction h = A (c + psi_a x c) and, with Rates, its rate (node_direction's value and rate).
+template <bool Rates, int NM, class S>
+ValueRate<S> node_direction_motion(const body::AttachmentNode<NM, S>& node, const body::FlexibleBodyData<NM, S>& d,
+                                   const Vector3<S>& psi_a, const Vector3<S>& psi_adot, const Vector3<S>& h0) noexcept {
+  ValueRate<S> out;
   const Vector3<S> c = node.frame * h0;
   const Vector3<S> h_b = c + psi_a.cross(c);
-  return d.A * h_b;
+  out.value = d.A * h_b;
+  if constexpr (Rates) out.rate = d.A * (d.w.cross(h_b) + psi_adot.cross(c));
+  return out;
 }
 
 /// The ground as a joint side: a point and a frame fixed in the world.

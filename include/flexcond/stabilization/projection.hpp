@@ -28,6 +28,7 @@
 // factorisation's state is within a step's Newton correction of q (generalized-alpha's).
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 
 #include "flexcond/core/status.hpp"
 #include "flexcond/system/evaluate.hpp"
@@ -88,9 +89,11 @@ struct ProjectionWorkspace {
 /// max|c| into `violation`. Afterwards data holds the kinematics of the projected (q, v), and its
 /// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation);
 /// with held masses data.gamma is the caller's evaluation's (the kinematic evaluations here form
-/// c and Phi_q alone, system::JointDepth::jacobians; the fixed-cost correction in the caller's
-/// factorisation reads c alone before its position step, JointDepth::values; a failed status
-/// leaves data as the failing part left it, to be evaluated again).
+/// c and Phi_q alone, system::JointDepth::jacobians). The fixed-cost correction in the caller's
+/// factorisation reads no Jacobian: c alone before its position step (JointDepth::values), c and
+/// c_dot = data.rate before its velocity step (JointDepth::values_and_rates), so afterwards the
+/// built-in joints' Jacobian blocks in data are still the caller's evaluation's. A failed status
+/// leaves data as the failing part left it, to be evaluated again.
 template <class SceneT, class Solver>
 Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& solver, ProjectionWorkspace<SceneT>& ws,
                Eigen::Ref<VectorX<typename SceneT::Scalar>> q, Eigen::Ref<VectorX<typename SceneT::Scalar>> v,
@@ -110,12 +113,14 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       ++ws.kinematic_evaluations;  // c and Phi_q: the corrections read no gamma
       return system::evaluate_kinematics<system::JointDepth::jacobians>(scene, data, q, v);
     };
-    // c alone, where the position correction substitutes with the caller's factorisation and the
-    // Jacobian at q is not read before the next evaluation.
-    const auto evaluate_values = [&]() noexcept {
+    // c alone (or c and c_dot), where a correction substitutes with the caller's factorisation and
+    // reads no Jacobian.
+    const auto evaluate_values = [&](auto depth) noexcept {
       ++ws.kinematic_evaluations;
-      return system::evaluate_kinematics<system::JointDepth::values>(scene, data, q, v);
+      return system::evaluate_kinematics<decltype(depth)::value>(scene, data, q, v);
     };
+    using values_only = std::integral_constant<system::JointDepth, system::JointDepth::values>;
+    using values_and_rates = std::integral_constant<system::JointDepth, system::JointDepth::values_and_rates>;
     S last_step = std::numeric_limits<S>::infinity();  // largest entry of the last position correction
     // One Gauss-Newton correction of q from the c(q) and Phi_q in data, factored there unless the
     // metric is the caller's factorisation.
@@ -142,13 +147,16 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       return Status::ok;
     };
     if (opt.fixed_cost) {
-      if (const Status s = masses == ProjectionMasses::iteration_matrix ? evaluate_values() : evaluate_at(); s != Status::ok)
-        return s;
+      const bool held = masses == ProjectionMasses::iteration_matrix;
+      if (const Status s = held ? evaluate_values(values_only{}) : evaluate_at(); s != Status::ok) return s;
       if (const Status s = correct_positions(); s != Status::ok) return s;
-      if (const Status s = evaluate_at(); s != Status::ok) return s;  // c and Phi_q at the corrected q
+      // c and c_dot at the corrected q: from its Phi_q, or without it where the velocity correction
+      // substitutes with the caller's factorisation.
+      if (const Status s = held ? evaluate_values(values_and_rates{}) : evaluate_at(); s != Status::ok) return s;
       violation = data.value.cwiseAbs().maxCoeff();
       if (!(violation <= opt.max_violation)) return Status::not_converged;
-      system::constraint_rate(data, v, ws.rhs_c);
+      if (held) ws.rhs_c = data.rate;
+      else system::constraint_rate(data, v, ws.rhs_c);
       return correct_velocities(false);  // the same factorisation: Phi_q a drift correction away
     }
     for (int it = 0; it <= opt.max_iterations; ++it) {

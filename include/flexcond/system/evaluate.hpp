@@ -9,16 +9,19 @@
 
 #include "flexcond/body/body_dynamics.hpp"
 #include "flexcond/core/status.hpp"
+#include "flexcond/system/residual.hpp"
 #include "flexcond/system/scene_data.hpp"
 
 namespace flexcond::system {
 
 /// How much of the joints an evaluation forms: everything; the values and Jacobians with their
 /// factors alone (what a projection's corrections need: the built-in joints skip the rates, and
-/// data.gamma is left as it was); or the values alone (a position correction with a factorisation
+/// data.gamma is left as it was); the values alone (a position correction with a factorisation
 /// it already holds: the built-in joints' Jacobian blocks and data.gamma are left as they were,
-/// driven and user joints are evaluated in full).
-enum class JointDepth { full, jacobians, values };
+/// driven and user joints are evaluated in full); or the values and their rates
+/// c_dot = Phi_q v + c_t into data.rate (a velocity correction with a factorisation it already
+/// holds; the blocks as with values).
+enum class JointDepth { full, jacobians, values, values_and_rates };
 
 namespace detail {
 /// Zeroes the rows of a joint's blocks that its mask removes (joints::Joint::removed_rows).
@@ -39,15 +42,17 @@ void remove_rows(Blocks& jb, std::uint8_t mask) noexcept {
     }
 }
 
+/// v: the velocities, read by JointDepth::values_and_rates for the joints evaluated in full.
 template <JointDepth Depth = JointDepth::full, class SceneT>
-void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
+void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data, const typename SceneT::Scalar* v = nullptr) noexcept {
   static_for<SceneT::num_joints>([&](auto jc) {
     constexpr int j = decltype(jc)::value;
     constexpr int bi = SceneT::side_i[j], bj = SceneT::side_j[j], R = SceneT::rows[j];
     const auto& joint = hana::at_c<j>(scene.joints);
     using JointT = std::decay_t<decltype(joint)>;
     constexpr bool builtin = joints::is_builtin_joint<JointT>;
-    constexpr bool rates = Depth == JointDepth::full || !builtin;
+    constexpr bool motion = (Depth == JointDepth::values || Depth == JointDepth::values_and_rates) && builtin;
+    constexpr bool rates = Depth == JointDepth::full || Depth == JointDepth::values_and_rates || !builtin;
     auto& jb = hana::at_c<j>(data.joints);
     auto side = [&](auto bc, int node) {
       constexpr int b = decltype(bc)::value;
@@ -58,16 +63,29 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data) noexcept {
         return joints::BodySide<SceneT::nm[b], typename SceneT::Scalar, rates>{model.nodes[node], hana::at_c<b>(data.bodies)};
       }
     };
-    if constexpr (Depth == JointDepth::values && builtin) {
-      jb.value = joints::joint_value(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
-                                     side(std::integral_constant<int, bj>{}, joint.node_j));
+    auto rate = data.rate.template segment<R>(SceneT::row_offset(j));
+    if constexpr (motion) {
+      const joints::JointMotion<R, typename SceneT::Scalar> m = joints::joint_motion(
+          joint, side(std::integral_constant<int, bi>{}, joint.node_i), side(std::integral_constant<int, bj>{}, joint.node_j));
+      jb.value = m.value;
+      if constexpr (Depth == JointDepth::values_and_rates) rate = m.rate;
     } else {
       joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
                              side(std::integral_constant<int, bj>{}, joint.node_j), jb, data.time);
+      if constexpr (Depth == JointDepth::values_and_rates) {  // Phi_q v + c_t from the blocks
+        rate = jb.c_t;
+        if constexpr (bi >= 0) add_side_rate(jb.Jy_i, jb.Ja_i, v + SceneT::v_offset(bi), rate.data());
+        if constexpr (bj >= 0) add_side_rate(jb.Jy_j, jb.Ja_j, v + SceneT::v_offset(bj), rate.data());
+      }
     }
     // Values alone leave the other blocks as they were, whose removed rows are zero already.
     if constexpr (requires { joint.removed_rows; })
-      if (joint.removed_rows) remove_rows(jb, joint.removed_rows);
+      if (joint.removed_rows) {
+        remove_rows(jb, joint.removed_rows);
+        if constexpr (Depth == JointDepth::values_and_rates)
+          for (int r = 0; r < R; ++r)
+            if (joint.removed_rows & (1u << r)) rate[r] = 0;
+      }
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
     if constexpr (Depth == JointDepth::full) data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
     if constexpr (joints::is_rheonomic<JointT>()) data.c_t.template segment<R>(SceneT::row_offset(j)) = jb.c_t;
@@ -124,7 +142,8 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
 }
 
 /// Depth = JointDepth::jacobians: c, Phi_q and c_t without gamma (data.gamma left as it was);
-/// JointDepth::values: c alone for the built-in joints (JointDepth above).
+/// JointDepth::values: c alone for the built-in joints; values_and_rates: c and data.rate
+/// (JointDepth above).
 template <JointDepth Depth = JointDepth::full, class SceneT>
 Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
                            const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
@@ -135,7 +154,7 @@ Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const E
     body::body_kinematics(hana::at_c<b>(data.bodies), body::ConstSegment<7 + NM, S>(q.data() + SceneT::q_offset(b)),
                           body::ConstSegment<6 + NM, S>(v.data() + SceneT::v_offset(b)));
   });
-  detail::evaluate_joints<Depth>(scene, data);
+  detail::evaluate_joints<Depth>(scene, data, v.data());
   return Status::ok;
 }
 

@@ -28,6 +28,8 @@ struct SceneData<Scene<hana::tuple<B...>, hana::tuple<J...>, hana::tuple<E...>>>
   ConstraintVector value = ConstraintVector::Zero();   ///< c(q)
   ConstraintVector gamma = ConstraintVector::Zero();   ///< Phi_q v_dot = gamma
   ConstraintVector c_t = ConstraintVector::Zero();     ///< dc/dt at fixed q (driven joints; else zero)
+  /// c_dot = Phi_q v + c_t, written by evaluate_kinematics<JointDepth::values_and_rates> alone.
+  ConstraintVector rate = ConstraintVector::Zero();
   ConstraintVector lambda = ConstraintVector::Zero();  ///< multipliers of the last solve
   VelocityVector v_dot = VelocityVector::Zero();       ///< accelerations of the last solve
 
