@@ -118,9 +118,6 @@ namespace detail {
 template <class S, int R, int NM, int NA, bool Gram>
 struct ModalRows {
   Eigen::Matrix<S, R, NM> Phi_a = Eigen::Matrix<S, R, NM>::Zero();  ///< joint rows on a, times S
-  /// T T^T with T = [M_ya_s; Phi_a_s], the condensation's products over the modes (condense_blocks).
-  static constexpr int P = NM > 0 ? 6 + R : 0;
-  Eigen::Matrix<S, P, P> products = Eigen::Matrix<S, P, P>::Zero();
 };
 /// The node-pair Gram blocks of one scaling S, and what they were formed for.
 template <class S, int NM, int P>
@@ -299,6 +296,11 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
   // Per-body blocks are small and fixed: coefficient-based products (lazyProduct) and unrolled
   // substitutions, never Eigen's blocked kernels for large or dynamic operands.
   c.condensed_mass = d.M_yy;
+  // Direct form: M_ya_s M_ya_s^T, Phi_a_s M_ya_s^T and N_bar are the blocks of one product T T^T
+  // over the modes, T = [M_ya_s; Phi_a_s]: its (6 + R)-row columns vectorise where the 6-, R- and
+  // 5-row operands of three separate products would not.
+  constexpr int P = Gram || NM == 0 ? 0 : 6 + R;
+  [[maybe_unused]] Eigen::Matrix<S, P, P> products;
   if constexpr (Gram) {
     // M_ya_s = [A M_ua S; M_wa S]: the translational block from the constant M_ua S^2 M_ua^T.
     const Eigen::Matrix<S, NM, 3> Mu_t = c.M_ya.template topRows<3>().transpose();
@@ -309,14 +311,11 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     c.condensed_mass.template bottomLeftCorner<3, 3>() -= uw.transpose();
     c.condensed_mass.template bottomRightCorner<3, 3>().noalias() -= mr.Mw_t.transpose().lazyProduct(mr.Mw_t);
   } else if constexpr (NM > 0) {  // a rigid body: M_i = M_yy (no product over an empty inner dimension)
-    // Direct form: M_ya_s M_ya_s^T, Phi_a_s M_ya_s^T and N_bar are the blocks of one product T T^T
-    // over the modes, T = [M_ya_s; Phi_a_s]: its (6 + R)-row columns vectorise where the 6-, R- and
-    // 5-row operands of three separate products would not.
-    Eigen::Matrix<S, 6 + R, NM> T;
+    Eigen::Matrix<S, P, NM> T;
     T.template topRows<6>() = c.M_ya;
     T.template bottomRows<R>() = mr.Phi_a;
-    mr.products.noalias() = T.lazyProduct(T.transpose());
-    c.condensed_mass -= mr.products.template topLeftCorner<6, 6>();
+    products.noalias() = T.lazyProduct(T.transpose());
+    c.condensed_mass -= products.template topLeftCorner<6, 6>();
   }
   c.condensed_mass_L = c.condensed_mass;
   if (!detail::cholesky_in_place<6>(c.condensed_mass_L, nullptr, c.condensed_mass_inverse_diagonal.data()))
@@ -332,7 +331,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
           mr.Ca.template middleRows<Rm>(L).lazyProduct(mr.Z.template middleRows<6>(6 * m));
     });
   } else if constexpr (NM > 0) {
-    c.Phi_bar -= mr.products.template bottomLeftCorner<R, 6>();
+    c.Phi_bar -= products.template bottomLeftCorner<R, 6>();
   }
   c.Y = c.Phi_bar.transpose();
   if constexpr (R > 0)
@@ -350,7 +349,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
             mr.Ca.template middleRows<Rp>(Lp).lazyProduct(mr.blocks().gram.template block<6, 6>(6 * p, 6 * q));
         block.noalias() += CG.lazyProduct(mr.Ca.template middleRows<Rq>(Lq).transpose());
       } else if constexpr (NM > 0) {
-        block += mr.products.template block<Rp, Rq>(6 + Lp, 6 + Lq);
+        block += products.template block<Rp, Rq>(6 + Lp, 6 + Lq);
       }
     });
   });
