@@ -41,8 +41,9 @@ struct ModalColumns {
   }
 };
 
-/// sum_j x_j X.col(j) as column updates (contiguous, so they vectorise; Eigen's fixed-size X x
-/// forms each entry as a strided dot product instead).
+/// sum_j x_j X.col(j) as column updates (contiguous, so they vectorise). Eigen's fixed-size X x
+/// forms each entry as a strided dot product instead where the rows do not fill whole packets (9
+/// here); with rows in whole packets (9 NM in rotary_columns) its product vectorises too.
 template <class DX, class Dx>
 Eigen::Matrix<typename DX::Scalar, DX::RowsAtCompileTime, 1> column_sum(const Eigen::MatrixBase<DX>& X,
                                                                         const Eigen::MatrixBase<Dx>& x) noexcept {

@@ -49,9 +49,9 @@ struct FlexibleBodyModel {
   Matrix3<S> J0 = Matrix3<S>::Zero();            ///< Gamma_r0^T M Gamma_r0
   std::array<Matrix3<S>, NM> J1{};               ///< Gamma_r0^T M Gamma_rj
   /// J2[j].col(i) = vec(Gamma_ri^T M Gamma_rj) (column-major 3 x 3), so the a-weighted sum
-  /// R_j = sum_i a_i Gamma_ri^T M Gamma_rj is J2[j] a (body::rotary_columns forms each by column
-  /// updates of the contiguous 9 x NM J2[j]). Gamma_rj^T M Gamma_ri is its transpose, so the
-  /// (i, j) and (j, i) invariants share one column.
+  /// R_j = sum_i a_i Gamma_ri^T M Gamma_rj is J2[j] a. Gamma_rj^T M Gamma_ri is its transpose, so
+  /// the (i, j) and (j, i) invariants share one column, and sum_i a_i J2[i].col(j) = vec(R_j^T):
+  /// body::rotary_columns forms all of them as one product of the whole (contiguous) array with a.
   std::array<Eigen::Matrix<S, 9, NM>, NM> J2{};
   CouplingRows H0 = CouplingRows::Zero();        ///< Gamma_r0^T M Phi
   std::array<CouplingRows, NM> H{};              ///< Gamma_rj^T M Phi

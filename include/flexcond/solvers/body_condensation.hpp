@@ -26,7 +26,9 @@ namespace flexcond::solvers {
 
 /// How a body's constraint rows on its modes enter the condensation.
 ///  direct:    Phi_a S (R x NM) is formed from the joint blocks, and N_bar = Phi_a_s Phi_a_s^T,
-///             Phi_a_s M_ya_s^T are products over the modes: O(R^2 NM + 6 R NM).
+///             Phi_a_s M_ya_s^T and M_ya_s M_ya_s^T are the blocks of one product over the modes,
+///             T T^T with T = [M_ya_s; Phi_a_s]: O((6 + R)^2 NM), its blocks above the
+///             diagonal formed and not read.
 ///  gram:      the joint rows are factored through the mode rows of their nodes, Ja = Ca [Phi_k; Psi_k]
 ///             (joints/joint.hpp), so with G = N N^T, N the stacked [Phi_k; Psi_k] S of the attached
 ///             nodes, N_bar = Ca G Ca^T costs the same at any NM; G (and N M_ua^T) change only with S,

@@ -3,7 +3,8 @@
 // on Eq. 1 with zero forces (mass-weighted):
 //   M delta + Phi_q^T mu = 0,  Phi_q delta = -c   =>   delta = -M^-1 Phi_q^T S^-1 c,
 // Gauss-Newton on the positions, then one linear step on the velocities (c_dot = Phi_q v -> 0).
-// Each correction needs c(q) and Phi_q at the current iterate and a mass metric. With
+// Each correction needs c(q) and Phi_q at the current iterate and a mass metric (or, substituted
+// with a factorisation it already holds, c and c_dot alone: the fixed cost below). With
 // ProjectionMasses::fresh the masses are re-evaluated at every iterate (full evaluations); with
 // ProjectionMasses::held the mass blocks already in `data` (the caller's last full evaluation, at a
 // state within its own tolerance of q) weight every correction and only the kinematics are
@@ -86,7 +87,8 @@ struct ProjectionWorkspace {
 /// Projects q (positions, Gauss-Newton) then v (velocity, one linear step) in place, each with a
 /// mass-weighted factorisation at the current iterate (iteration_matrix: the solver's last
 /// factorisation, which the caller must not have replaced). Writes the remaining position violation
-/// max|c| into `violation`. Afterwards data holds the kinematics of the projected (q, v), and its
+/// max|c| into `violation`. Afterwards data holds the kinematics of the projected (q, v) (but for
+/// the Jacobian blocks of the fixed-cost correction in Newton's metric, below), and its
 /// masses and forces too when `masses` is fresh (with held: those of the caller's evaluation);
 /// with held masses data.gamma is the caller's evaluation's (the kinematic evaluations here form
 /// c and Phi_q alone, system::JointDepth::jacobians). The fixed-cost correction in the caller's
@@ -147,15 +149,15 @@ Status project(const SceneT& scene, system::SceneData<SceneT>& data, Solver& sol
       return Status::ok;
     };
     if (opt.fixed_cost) {
-      const bool held = masses == ProjectionMasses::iteration_matrix;
-      if (const Status s = held ? evaluate_values(values_only{}) : evaluate_at(); s != Status::ok) return s;
+      const bool newton_metric = masses == ProjectionMasses::iteration_matrix;
+      if (const Status s = newton_metric ? evaluate_values(values_only{}) : evaluate_at(); s != Status::ok) return s;
       if (const Status s = correct_positions(); s != Status::ok) return s;
       // c and c_dot at the corrected q: from its Phi_q, or without it where the velocity correction
       // substitutes with the caller's factorisation.
-      if (const Status s = held ? evaluate_values(values_and_rates{}) : evaluate_at(); s != Status::ok) return s;
+      if (const Status s = newton_metric ? evaluate_values(values_and_rates{}) : evaluate_at(); s != Status::ok) return s;
       violation = data.value.cwiseAbs().maxCoeff();
       if (!(violation <= opt.max_violation)) return Status::not_converged;
-      if (held) ws.rhs_c = data.rate;
+      if (newton_metric) ws.rhs_c = data.rate;
       else system::constraint_rate(data, v, ws.rhs_c);
       return correct_velocities(false);  // the same factorisation: Phi_q a drift correction away
     }

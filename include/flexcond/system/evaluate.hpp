@@ -3,7 +3,7 @@
 // the scene's effects), every joint's value, Jacobian blocks and gamma (kept per joint; the
 // solvers gather the rows of each body at compile-time offsets), and the global c and gamma.
 // evaluate_kinematics() is the cheap part alone (frames, modal coordinates, joints), for
-// projections that need c(q) and Phi_q but no masses or forces.
+// projections that need c(q) and Phi_q (or c and c_dot alone, JointDepth) but no masses or forces.
 #include <boost/hana/tuple.hpp>
 #include <type_traits>
 
