@@ -119,7 +119,8 @@ flexcond_test_group(tests_system TESTS
   test_redesign_guards system/test_redesign_guards.cpp
   test_assembly system/test_assembly.cpp                     # a consistent state from a rough pose
   test_bad_input system/test_bad_input.cpp                   # bad input named (docs/errors.md)
-  test_shared_model system/test_shared_model.cpp)           # links that share one model
+  test_shared_model system/test_shared_model.cpp            # links that share one model
+  test_step_kernels system/test_step_kernels.cpp)           # per-step kernels against the library forms
 
 # The integrators and the hard cases.
 flexcond_test_group(tests_integrators TESTS

@@ -33,6 +33,28 @@ constexpr S tolerance_for(double tol, double ulps) noexcept {
   return static_cast<S>(tol > floor ? tol : floor);
 }
 
+/// Whether every coefficient of x is finite. Eigen's allFinite() tests the coefficients one by
+/// one, with a branch after each (a scalar loop); here x * 0 is 0 where x is finite and NaN where
+/// it is infinite or NaN, and one vectorised sum carries any NaN to its end.
+template <class Derived>
+bool all_finite(const Eigen::DenseBase<Derived>& x) noexcept {
+#ifdef __FAST_MATH__  // x * 0 may fold to 0: keep Eigen's test
+  return x.allFinite();
+#else
+  using S = typename Derived::Scalar;
+  return (x.derived().array() * S(0)).sum() == S(0);
+#endif
+}
+
+/// Whether a and b of one size hold the same finite values: |a - b| sums to 0 exactly then (and
+/// to NaN where an entry is not finite), one vectorised reduction where Eigen's a == b tests the
+/// coefficients one by one.
+template <class DA, class DB>
+bool same_values(const Eigen::DenseBase<DA>& a, const Eigen::DenseBase<DB>& b) noexcept {
+  using S = typename DA::Scalar;
+  return (a.derived().array() - b.derived().array()).abs().sum() == S(0);
+}
+
 /// Skew-symmetric cross-product matrix: skew(a) * b == a.cross(b).
 template <class Derived>
 Matrix3<typename Derived::Scalar> skew(const Eigen::MatrixBase<Derived>& a) noexcept {

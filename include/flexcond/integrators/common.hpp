@@ -82,7 +82,7 @@ class LaggedLoadIteration<SceneT, true> {
       if (const Status s = solver.substitute(scene, df_, zero_rows_, dv_dot_, dlambda_); s != Status::ok) return s;
       data.v_dot += dv_dot_;
       data.lambda += dlambda_;
-      if (!data.v_dot.allFinite() || !data.lambda.allFinite()) return Status::non_finite;
+      if (!all_finite(data.v_dot) || !all_finite(data.lambda)) return Status::non_finite;
       // Change relative to the solution; with the measured rate theta, the changes still to
       // come sum to theta / (1 - theta) of this one.
       const Scalar change = std::max(relative(dv_dot_, data.v_dot), relative(dlambda_, data.lambda));
@@ -151,7 +151,7 @@ Status finish_step(const SceneT& scene, system::SceneData<SceneT>& data, Solver&
     rep.factorizations += ws.factorizations;
     if (s != Status::ok) return s;
   }
-  if (!q_new.allFinite() || !v_new.allFinite()) return Status::non_finite;
+  if (!all_finite(q_new) || !all_finite(v_new)) return Status::non_finite;
   return Status::ok;
 }
 
@@ -171,7 +171,7 @@ struct BasicAssemblyCheck {
 template <class SceneT>
 class LastState {
  public:
-  bool holds(const system::State<SceneT>& s) const noexcept { return valid_ && s.t == t_ && s.q == q_ && s.v == v_; }
+  bool holds(const system::State<SceneT>& s) const noexcept { return valid_ && s.t == t_ && same_values(s.q, q_) && same_values(s.v, v_); }
   void keep(const system::State<SceneT>& s) noexcept {
     t_ = s.t;
     q_ = s.q;
@@ -247,7 +247,7 @@ constexpr bool valid_step_size(Scalar h) noexcept {
 template <class StateT>
 Status check_step_input(const StateT& state, typename StateT::Scalar h) noexcept {
   if (!valid_step_size(h)) return Status::invalid_step;
-  if (!state.q.allFinite() || !state.v.allFinite()) return Status::non_finite;
+  if (!all_finite(state.q) || !all_finite(state.v)) return Status::non_finite;
   return Status::ok;
 }
 

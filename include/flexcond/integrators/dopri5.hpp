@@ -100,7 +100,7 @@ class DormandPrince45 {
       sum += (ev_[i] / sc) * (ev_[i] / sc);
     }
     err = std::sqrt(sum / static_cast<Scalar>(eq_.size() + ev_.size()));
-    if (!std::isfinite(err) || !q_new_.allFinite() || !v_new_.allFinite()) return Status::non_finite;
+    if (!std::isfinite(err) || !all_finite(q_new_) || !all_finite(v_new_)) return Status::non_finite;
     return Status::ok;
   }
 
@@ -120,7 +120,7 @@ template <class SceneT, class Solver>
 auto DormandPrince45<SceneT, Solver>::step(const SceneT& scene, system::SceneData<SceneT>& data, State& state,
                                            Scalar h) noexcept -> Report {
   Report rep;
-  if (!state.q.allFinite() || !state.v.allFinite()) {  // no step size can fix the input
+  if (!all_finite(state.q) || !all_finite(state.v)) {  // no step size can fix the input
     rep.status = Status::non_finite;
     return rep;
   }

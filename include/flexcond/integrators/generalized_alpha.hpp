@@ -247,7 +247,7 @@ class GeneralizedAlpha {
   /// a successful attempt produced, with h / 2^k > 0).
   Report attempt(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
     Report rep;
-    const bool same_state = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
+    const bool same_state = started_ && state.t == t_last_ && same_values(state.q, q_last_) && same_values(state.v, v_last_);
     if (!same_state) {  // consistent start: x_dd_0 from the equations, a_0 = x_dd_0
       started_ = false;  // x_dd_, acc_ belong to no committed state until this step succeeds
       ++rep.evaluations;
@@ -324,7 +324,7 @@ class GeneralizedAlpha {
                   (theta < Scalar(0.5) && theta / (Scalar(1) - theta) * rep.correction <= Scalar(1));
       previous = rep.correction;
     }
-    const bool finite = x_k_.allFinite() && lambda_k_.allFinite();
+    const bool finite = all_finite(x_k_) && all_finite(lambda_k_);
     if (fixed) converged = finite;  // the scheme's step, whatever the remainder
     if (!converged && !(opt_.accept_iteration_limit && finite)) {
       rep.status = finite ? Status::not_converged : Status::non_finite;
@@ -335,7 +335,7 @@ class GeneralizedAlpha {
     if ((rep.status = finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project, opt_.projection, rep,
                                   opt_.projection_masses)) != Status::ok)
       return rep;
-    if (!q_new_.allFinite() || !v_new_.allFinite()) {
+    if (!all_finite(q_new_) || !all_finite(v_new_)) {
       rep.status = Status::non_finite;
       return rep;
     }
@@ -478,7 +478,7 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
                                             Scalar h) noexcept -> Report {
   Report rep;
   if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
-  const bool continues = started_ && state.t == t_last_ && state.q == q_last_ && state.v == v_last_;
+  const bool continues = started_ && state.t == t_last_ && same_values(state.q, q_last_) && same_values(state.v, v_last_);
   int checked = 0;
   Scalar violation = Scalar(0);
   if (!continues &&

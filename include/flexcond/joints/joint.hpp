@@ -190,13 +190,8 @@ JointMotion<joint_rows(K), S> motion_of_kind(const Matrix3<S>& frame_i, const Ma
                                              const Vector3<S>& offset_i, const Vector3<S>& offset_j,
                                              const SideI& si, const SideJ& sj) noexcept {
   const auto point = [](const auto& side, const Vector3<S>& offset) {
-    ValueRate<S> p = side.point_motion();
-    if (!offset.isZero(S(0))) {
-      const ValueRate<S> d = side.direction_motion(offset);
-      p.value += d.value;
-      p.rate += d.rate;
-    }
-    return p;
+    if (offset.isZero(S(0))) return side.point_motion();
+    return side.point_motion() + side.direction_motion(offset);
   };
   const auto axis_i = [&](int k) { return si.direction_motion(Vector3<S>(frame_i.col(k))); };
   const auto axis_j = [&](int k) { return sj.direction_motion(Vector3<S>(frame_j.col(k))); };
@@ -211,13 +206,13 @@ JointMotion<joint_rows(K), S> motion_of_kind(const Matrix3<S>& frame_i, const Ma
     dot(1, yi, axis_j(2));
     dot(2, axis_i(2), axis_j(0));
     const ValueRate<S> pi = point(si, offset_i), pj = point(sj, offset_j);
-    const ValueRate<S> d{pj.value - pi.value, pj.rate - pi.rate};
+    const ValueRate<S> d = pj - pi;
     dot(3, d, xi);
     dot(4, d, yi);
   } else {
-    const ValueRate<S> pi = point(si, offset_i), pj = point(sj, offset_j);
-    c.value.template head<3>() = pi.value - pj.value;
-    c.rate.template head<3>() = pi.rate - pj.rate;
+    const ValueRate<S> d = point(si, offset_i) - point(sj, offset_j);
+    c.value.template head<3>() = d.value;
+    c.rate.template head<3>() = d.rate;
     if constexpr (K == JointKind::revolute) {
       const ValueRate<S> hi = axis_i(2);
       dot(3, hi, axis_j(0));

@@ -46,6 +46,8 @@ NodeVector<NM, S> node_point(const body::AttachmentNode<NM, S>& node, const body
 template <class S>
 struct ValueRate {
   Vector3<S> value = Vector3<S>::Zero(), rate = Vector3<S>::Zero();
+  friend ValueRate operator+(const ValueRate& x, const ValueRate& y) noexcept { return {x.value + y.value, x.rate + y.rate}; }
+  friend ValueRate operator-(const ValueRate& x, const ValueRate& y) noexcept { return {x.value - y.value, x.rate - y.rate}; }
 };
 
 /// The node's position r_k = r + A (s_k + Phi_k a) and, with Rates, its velocity (node_point's

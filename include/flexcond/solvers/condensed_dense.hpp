@@ -83,7 +83,7 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
       detail::subtract_rows<typename std::decay_t<decltype(c)>::Attachments>(rhs_, bordered_rows<b>, c.rhs);
     });
     solution_.noalias() = lu_.solve(rhs_);
-    if (!solution_.allFinite()) return Status::non_finite;
+    if (!all_finite(solution_)) return Status::non_finite;
     lambda = solution_.template tail<nc>();
     static_for<N>([&](auto bc) {
       constexpr int b = decltype(bc)::value;

@@ -79,14 +79,14 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       });
     });
     schur_.solve(lambda);
-    if (!lambda.allFinite()) return Status::non_finite;
+    if (!all_finite(lambda)) return Status::non_finite;
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       gather_multipliers<b, SceneT>(c, lambda);
       recover_body(c, x.data() + SceneT::v_offset(b));  // alpha_i, then Eq. 2
     });
-    if (!x.allFinite()) return Status::non_finite;
+    if (!all_finite(x)) return Status::non_finite;
     return Status::ok;
   }
 

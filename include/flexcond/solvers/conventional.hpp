@@ -80,7 +80,7 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
     rhs_.template head<nv>() = rhs_v;
     rhs_.template tail<nc>() = rhs_c;
     solution_.noalias() = lu_.solve(rhs_);
-    if (!solution_.allFinite()) return Status::non_finite;
+    if (!all_finite(solution_)) return Status::non_finite;
     x = solution_.template head<nv>();
     lambda = solution_.template tail<nc>();
     return Status::ok;

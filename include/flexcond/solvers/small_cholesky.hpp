@@ -30,21 +30,32 @@ bool cholesky_in_place(Blk&& A, int* failed_row = nullptr, ScalarOf<Blk>* invers
   using S = ScalarOf<Blk>;
   S dmax = S(0);
   for (int j = 0; j < R; ++j) dmax = std::max(dmax, S(std::abs(A(j, j))));
+  // First A = U D U^T (U unit lower), whose pivots wait for one division each, not for a square
+  // root and a division: below the diagonal A keeps w_ij = u_ij d_j, u holds u_ij.
+  S u[R][R];
+  S inv_d[R];
   for (int j = 0; j < R; ++j) {
     S d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    for (int k = 0; k < j; ++k) d -= A(j, k) * u[j][k];
     if (!(d > relative_pivot_tolerance<S> * dmax)) {
       if (failed_row) *failed_row = j;
       return false;
     }
-    const S l = std::sqrt(d), inv = S(1) / l;
-    A(j, j) = l;
-    if (inverse_diagonal) inverse_diagonal[j] = inv;
+    A(j, j) = d;
+    inv_d[j] = S(1) / d;
     for (int i = j + 1; i < R; ++i) {
       S s = A(i, j);
-      for (int k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
-      A(i, j) = s * inv;
+      for (int k = 0; k < j; ++k) s -= A(i, k) * u[j][k];
+      A(i, j) = s;
+      u[i][j] = s * inv_d[j];
     }
+  }
+  // Then L = U D^1/2: L_ij = w_ij / sqrt(d_j), the square roots independent of each other.
+  for (int j = 0; j < R; ++j) {
+    const S l = std::sqrt(A(j, j)), inv = l * inv_d[j];
+    A(j, j) = l;
+    if (inverse_diagonal) inverse_diagonal[j] = inv;
+    for (int i = j + 1; i < R; ++i) A(i, j) *= inv;
   }
   return true;
 }

@@ -24,11 +24,13 @@ namespace flexcond::system {
 enum class JointDepth { full, jacobians, values, values_and_rates };
 
 namespace detail {
-/// Zeroes the rows of a joint's blocks that its mask removes (joints::Joint::removed_rows).
-template <class Blocks>
-void remove_rows(Blocks& jb, std::uint8_t mask) noexcept {
+/// Zeroes the rows of a joint's blocks that its mask removes (joints::Joint::removed_rows), and
+/// of its rates c_dot where given.
+template <class Blocks, class S>
+void remove_rows(Blocks& jb, std::uint8_t mask, S* rate) noexcept {
   for (int r = 0; r < static_cast<int>(jb.value.size()); ++r)
     if (mask & (1u << r)) {
+      if (rate) rate[r] = 0;
       jb.value[r] = 0;
       jb.gamma[r] = 0;
       jb.c_t[r] = 0;
@@ -72,23 +74,17 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data, const typenam
     } else {
       joints::evaluate_joint(joint, side(std::integral_constant<int, bi>{}, joint.node_i),
                              side(std::integral_constant<int, bj>{}, joint.node_j), jb, data.time);
-      if constexpr (Depth == JointDepth::values_and_rates) {  // Phi_q v + c_t from the blocks
-        rate = jb.c_t;
-        if constexpr (bi >= 0) add_side_rate(jb.Jy_i, jb.Ja_i, v + SceneT::v_offset(bi), rate.data());
-        if constexpr (bj >= 0) add_side_rate(jb.Jy_j, jb.Ja_j, v + SceneT::v_offset(bj), rate.data());
-      }
     }
     // Values alone leave the other blocks as they were, whose removed rows are zero already.
     if constexpr (requires { joint.removed_rows; })
-      if (joint.removed_rows) {
-        remove_rows(jb, joint.removed_rows);
-        if constexpr (Depth == JointDepth::values_and_rates)
-          for (int r = 0; r < R; ++r)
-            if (joint.removed_rows & (1u << r)) rate[r] = 0;
-      }
+      if (joint.removed_rows)
+        remove_rows(jb, joint.removed_rows,
+                    motion && Depth == JointDepth::values_and_rates ? rate.data() : static_cast<typename SceneT::Scalar*>(nullptr));
     data.value.template segment<R>(SceneT::row_offset(j)) = jb.value;
     if constexpr (Depth == JointDepth::full) data.gamma.template segment<R>(SceneT::row_offset(j)) = jb.gamma;
     if constexpr (joints::is_rheonomic<JointT>()) data.c_t.template segment<R>(SceneT::row_offset(j)) = jb.c_t;
+    // A joint evaluated in full: Phi_q v + c_t from its blocks (removed rows zero in both).
+    if constexpr (Depth == JointDepth::values_and_rates && !motion) joint_rate<j>(data, v, rate.data());
   });
 }
 }  // namespace detail
@@ -96,7 +92,7 @@ void evaluate_joints(const SceneT& scene, SceneData<SceneT>& data, const typenam
 template <class SceneT>
 Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
                 const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
-  if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
+  if (!all_finite(q) || !all_finite(v)) return Status::non_finite;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value;
     constexpr int nq_b = 7 + SceneT::nm[b], nv_b = 6 + SceneT::nm[b];
@@ -147,7 +143,7 @@ Status evaluate(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<c
 template <JointDepth Depth = JointDepth::full, class SceneT>
 Status evaluate_kinematics(const SceneT& scene, SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& q,
                            const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v) noexcept {
-  if (!q.allFinite() || !v.allFinite()) return Status::non_finite;
+  if (!all_finite(q) || !all_finite(v)) return Status::non_finite;
   static_for<SceneT::num_bodies>([&](auto bc) {
     constexpr int b = decltype(bc)::value, NM = SceneT::nm[b];
     using S = typename SceneT::Scalar;

@@ -78,7 +78,7 @@ class MinimumNormReactions {
     for (Eigen::Index k = 0; k < m; ++k) reflect(k);
     y_.tail(nc - rank_).setZero();
     for (Eigen::Index k = m - 1; k >= 0; --k) reflect(k);
-    if (!y_.allFinite()) return Status::non_finite;
+    if (!all_finite(y_)) return Status::non_finite;
     lambda_ = y_;
     return Status::ok;
   }

@@ -37,6 +37,18 @@ void add_side_rate(const Eigen::Matrix<S, R, 6>& Jy, const Eigen::Matrix<S, R, N
   if constexpr (NM > 0) cb.noalias() += Ja * vb.template tail<NM>();
 }
 
+/// c_dot of joint J, Phi_q,J v + c_t,J, from its evaluated blocks (v: all velocities).
+template <int J, class SceneT>
+void joint_rate(const SceneData<SceneT>& data, const typename SceneT::Scalar* v, typename SceneT::Scalar* c_dot) noexcept {
+  constexpr int bi = SceneT::side_i[J], bj = SceneT::side_j[J], R = SceneT::rows[J];
+  const auto& jb = hana::at_c<J>(data.joints);
+  Eigen::Map<VectorN<typename SceneT::Scalar, R>> cb(c_dot);
+  if constexpr (SceneT::rheonomic) cb = data.c_t.template segment<R>(SceneT::row_offset(J));
+  else cb.setZero();
+  if constexpr (bi >= 0) add_side_rate(jb.Jy_i, jb.Ja_i, v + SceneT::v_offset(bi), c_dot);
+  if constexpr (bj >= 0) add_side_rate(jb.Jy_j, jb.Ja_j, v + SceneT::v_offset(bj), c_dot);
+}
+
 /// One body's rows of r_v = f - M x (M_aa = I); x and r_v: the body's 6 + NM entries.
 template <int NM, class S>
 void body_residual(const body::FlexibleBodyData<NM, S>& d, const S* x, S* r_v) noexcept {
@@ -70,10 +82,9 @@ void side_residual(const Eigen::Matrix<S, R, 6>& Jy, const Eigen::Matrix<S, R, N
 template <class SceneT>
 void constraint_rate(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& v,
                      Eigen::Ref<VectorX<typename SceneT::Scalar>> c_dot) noexcept {
-  if constexpr (SceneT::rheonomic) c_dot = data.c_t;
-  else c_dot.setZero();
-  detail::for_each_joint_side(data, [&](auto, auto gc, const auto& Jy, const auto& Ja, auto oc, auto) {
-    detail::add_side_rate(Jy, Ja, v.data() + decltype(oc)::value, c_dot.data() + decltype(gc)::value);
+  static_for<SceneT::num_joints>([&](auto jc) {
+    constexpr int j = decltype(jc)::value;
+    detail::joint_rate<j>(data, v.data(), c_dot.data() + SceneT::row_offset(j));
   });
 }
 

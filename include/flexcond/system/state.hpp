@@ -78,13 +78,36 @@ void body_retract(S* q, const S* delta) noexcept {
   const Eigen::Map<const VectorN<S, 6 + NM>> db(delta);
   qb.template head<3>() += db.template head<3>();
   const Vector3<S> dpi = db.template segment<3>(3);
-  const S angle = dpi.norm();
+  const S angle2 = dpi.squaredNorm();
   Quaternion<S> dq = Quaternion<S>::Identity();
-  if (angle > S(0)) dq = Quaternion<S>(AngleAxis<S>(angle, dpi / angle));
-  else if (!(angle == S(0))) dq.coeffs().setConstant(angle);  // NaN stays NaN
-  const Quaternion<S> p = (Quaternion<S>(qb[3], qb[4], qb[5], qb[6]) * dq).normalized();
-  qb[3] = p.w();
-  qb.template segment<3>(4) = p.vec();
+  if (angle2 < S(0.04)) {
+    // exp(dpi / 2) = [cos(t/2); sin(t/2)/t dpi], t = |dpi| < 0.2, as series in y = t^2/4 to y^5:
+    // the first term left out is below y^6/12! < 3e-21 (no square root, division or libm call).
+    const S y = S(0.25) * angle2;
+    dq.w() = S(1) + y * (S(-1) / 2 + y * (S(1) / 24 + y * (S(-1) / 720 + y * (S(1) / 40320 + y * (S(-1) / 3628800)))));
+    const S half_sinc =
+        S(0.5) * (S(1) + y * (S(-1) / 6 + y * (S(1) / 120 + y * (S(-1) / 5040 + y * (S(1) / 362880 + y * (S(-1) / 39916800))))));
+    dq.vec() = half_sinc * dpi;
+  } else {
+    const S angle = std::sqrt(angle2);
+    if (angle > S(0)) dq = Quaternion<S>(AngleAxis<S>(angle, dpi / angle));
+    else dq.coeffs().setConstant(angle);  // NaN stays NaN
+  }
+  // p = q dq written out in scalars (Eigen's product stores two halves and reloads them whole).
+  const S w = qb[3], x = qb[4], y = qb[5], z = qb[6];
+  const S a = dq.w(), b = dq.x(), c = dq.y(), d = dq.z();
+  S pw = w * a - x * b - y * c - z * d;
+  S px = w * b + x * a + y * d - z * c;
+  S py = w * c - x * d + y * a + z * b;
+  S pz = w * d + x * c - y * b + z * a;
+  // Back to unit norm: 1 / sqrt(1 + e) = 1 - e / 2 to below 4e-17 where |e| < 1e-8 (the drift of
+  // products of unit factors), the square root and division elsewhere.
+  const S n2 = pw * pw + px * px + py * py + pz * pz, e = n2 - S(1);
+  const S scale = std::abs(e) < S(1e-8) ? S(1) - S(0.5) * e : (n2 > S(0) ? S(1) / std::sqrt(n2) : S(1));
+  qb[3] = pw * scale;
+  qb[4] = px * scale;
+  qb[5] = py * scale;
+  qb[6] = pz * scale;
   qb.template tail<NM>() += db.template tail<NM>();
 }
 }  // namespace detail
