@@ -13,6 +13,9 @@
 //
 // --default-steps: the default configuration on the pendulum is slow past the whip (substeps in
 // most steps), so it runs fewer steps. Pin it to one core (taskset -c 1) on a quiet machine.
+// The rows "one step repeated" are the machine's own spread: the real-time schemes' step at
+// t = 1 s of the -30 degree release, repeated from the same integrator, data and state (restored
+// before each step, untimed), so every timed step does the same work on the same data.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -39,10 +42,10 @@ struct Stats {
 
 void print(const char* scene, const char* config, const Stats& s) {
   if (s.us.empty()) {  // stopped in its first step: no times to quote
-    std::printf("%-24s %-10s       0 steps  stopped: %s\n", scene, config, std::string(to_string(s.status)).c_str());
+    std::printf("%-36s %-10s       0 steps  stopped: %s\n", scene, config, std::string(to_string(s.status)).c_str());
     return;
   }
-  std::printf("%-24s %-10s %7zu steps  median %7.1f  p99 %7.1f  p99.9 %7.1f  worst %8.1f us  iterations %.2f "
+  std::printf("%-36s %-10s %7zu steps  median %7.1f  p99 %7.1f  p99.9 %7.1f  worst %8.1f us  iterations %.2f "
               "(most %d, evaluations most %d)  capped %ld  substeps %ld%s%s\n",
               scene, config, s.us.size(), output::quantile(s.us, 0.5), output::quantile(s.us, 0.99),
               output::quantile(s.us, 0.999), output::quantile(s.us, 1.0), s.us.empty() ? 0.0 : double(s.iterations) / static_cast<double>(s.us.size()),
@@ -97,6 +100,28 @@ bool timed_step(Integrator& ga, const SceneT& scene, system::SceneData<SceneT>& 
   s.most_evaluations = std::max(s.most_evaluations, rep.evaluations);
   return true;
 }
+/// The step at t = 1 s repeated `steps` times from one saved integrator, data and state.
+template <class SceneT>
+Stats repeated_step(const SceneT& scene, const typename integrators::GeneralizedAlpha<SceneT>::Options& opt,
+                    system::State<SceneT> s, long steps) {
+  using GA = integrators::GeneralizedAlpha<SceneT>;
+  GA ga(scene, opt);
+  system::SceneData<SceneT> data(scene);
+  Stats st;
+  for (int k = 0; k < 1000; ++k)
+    if (ga.step(scene, data, s, 1e-3).status != Status::ok) return st;
+  const GA ga0 = ga;
+  const system::SceneData<SceneT> data0 = data;
+  const system::State<SceneT> s0 = s;
+  st.us.reserve(static_cast<std::size_t>(steps));
+  for (long k = 0; k < steps; ++k) {
+    ga = ga0;
+    data = data0;
+    s = s0;
+    if (!timed_step(ga, scene, data, s, st)) break;
+  }
+  return st;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,6 +158,10 @@ int main(int argc, char** argv) {
       print(angle < 0 ? "pendulum -30 deg" : "pendulum horizontal", name(config), st);
     }
   }
+
+  for (const Config config : {Config::scheme, Config::scheme_one})
+    print("pendulum -30 deg, one step repeated", name(config),
+          repeated_step(chain, options<Chain>(config, cap), scenes::chain_initial_state(chain, 1.0, -std::numbers::pi / 6), steps));
 
   const scenes::ClosedLoopArm arm = scenes::make_closed_loop_arm();
   scenes::ArmController c;

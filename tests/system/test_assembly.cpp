@@ -5,6 +5,8 @@
 // refused with the state untouched.
 #include <doctest/doctest.h>
 
+#include <Eigen/SVD>
+#include <cfloat>
 #include <cstring>
 #include <random>
 
@@ -348,4 +350,77 @@ TEST_CASE("dependent rows: the rigid planar four-bar in 3D runs once they are re
   const system::DependentRows fd = system::dependent_rows(flexible, f);
   CHECK(fd.rank == 20);
   CHECK(fd.dependent.empty());
+}
+
+TEST_CASE("the iteration right-hand side is the residual plus W times the iterate, and solves to the same iterate") {
+  // With W = [M + diag(shift), Phi_q^T; Phi_q, -E] factored at this evaluation (E: the removed
+  // rows' unit pivots), x_k + W^-1 r(x_k, lambda_k) = W^-1 (f + shift x_k, gamma - E lambda_k)
+  // (system::iteration_rhs). Checked against W assembled (solvers::assemble_augmented): the
+  // right-hand side equals r + W z_k to the round-off of the product, and the two solves agree to
+  // what the condition number of W lets them.
+  const auto check = [](const auto& scene, const auto& s, bool removed) {
+    using SceneT = std::decay_t<decltype(scene)>;
+    constexpr int nv = SceneT::nv, nc = SceneT::nc;
+    system::SceneData<SceneT> data(scene);
+    REQUIRE(system::evaluate(scene, data, s.q, s.v) == Status::ok);
+    solvers::ShiftVector<SceneT> shift = solvers::ShiftVector<SceneT>::Zero();
+    static_for<SceneT::num_bodies>([&](auto bc) {
+      constexpr int b = decltype(bc)::value;
+      for (int i = 0; i < SceneT::nm[b]; ++i) shift[SceneT::v_offset(b) + 6 + i] = 0.3 + 0.7 * i;
+    });
+    solvers::CondensedStructured<SceneT> solver(scene);
+    REQUIRE(solver.factor(scene, data, &shift) == Status::ok);
+    VectorX<double> x_k(nv), l_k(nc), r_v(nv), r_c(nc), f_v(nv), f_c(nc);
+    for (int i = 0; i < nv; ++i) x_k[i] = 3.0 * std::sin(0.7 * i + 0.2);
+    for (int i = 0; i < nc; ++i) l_k[i] = 40.0 * std::cos(1.3 * i);  // the removed rows' too
+    system::dynamic_residual(data, x_k, l_k, r_v, r_c);
+    system::iteration_rhs(data, shift, x_k, f_v, f_c);
+    int rows = 0;
+    solvers::for_each_removed_row(scene, [&](int g, auto, int) {
+      f_c[g] -= l_k[g];
+      ++rows;
+    });
+    CHECK(rows == (removed ? 3 : 0));
+    MatrixX<double> W(nv + nc, nv + nc);
+    solvers::assemble_augmented(data, &shift, W);
+    solvers::for_each_removed_row(scene, [&](int g, auto, int) { W(nv + g, nv + g) = -1.0; });
+    VectorX<double> z_k(nv + nc), r(nv + nc), b(nv + nc);
+    z_k << x_k, l_k;
+    r << r_v, r_c;
+    b << f_v, f_c;
+    const VectorX<double> Wz = W * z_k;
+    // The product's round-off: a few eps of |W| |z_k| row by row.
+    const double scale = (W.cwiseAbs() * z_k.cwiseAbs()).maxCoeff();
+    CHECK((r + Wz - b).cwiseAbs().maxCoeff() <= 1e-14 * scale);
+    // Both solves with the structured factorisation.
+    VectorX<double> dx(nv), dl(nc), x2(nv), l2(nc);
+    REQUIRE(solver.substitute(scene, r_v, r_c, dx, dl) == Status::ok);
+    REQUIRE(solver.substitute(scene, f_v, f_c, x2, l2) == Status::ok);
+    VectorX<double> z1(nv + nc), z2(nv + nc);
+    z1 << x_k + dx, l_k + dl;
+    z2 << x2, l2;
+    CHECK(dx.norm() > 1e-2 * z1.norm());  // a correction of size: the comparison can fail
+    const Eigen::JacobiSVD<MatrixX<double>> svd(W);
+    const double cond = svd.singularValues()(0) / svd.singularValues()(nv + nc - 1);
+    const double gap = (z2 - z1).norm() / z1.norm();
+    MESSAGE("iterates apart " << gap << " relative; cond(W) " << cond);
+    // Both solves are backward stable, and r = f - M x_k - Phi^T lambda_k carries the rounding of
+    // terms of the size of |W| |z_k|: forward errors of cond(W) eps |z_k| times a norm-wise
+    // constant (measured 1.1e-12 and 5e-13 at cond(W) 127 and 202; 100 allowed for the constant).
+    CHECK(gap <= 100.0 * cond * DBL_EPSILON * z_k.norm() / z1.norm());
+  };
+  {
+    const auto scene = scenes::make_pendulum_chain<3, 4>(scenes::make_link<4>({}));
+    system::State s = scenes::chain_initial_state(scene);
+    for (int i = 0; i < scene.nv; ++i) s.v[i] = 0.5 * std::cos(0.3 * i);
+    check(scene, s, false);
+  }
+  {
+    auto scene = test::planar_four_bar(scenes::make_link<0>({}), Vector3d(0.0, -9.81, -4.0));
+    using SceneT = std::decay_t<decltype(scene)>;
+    system::State<SceneT> s = test::four_bar_square(scene, 0.5);
+    REQUIRE(system::assemble(scene, s).status == Status::ok);
+    REQUIRE(system::remove_dependent_rows(scene, system::dependent_rows(scene, s)) == 3);
+    check(scene, s, true);
+  }
 }

@@ -305,12 +305,23 @@ class GeneralizedAlpha {
       data.lambda = lambda_k_;
       if ((rep.status = system::evaluate(scene, data, q_new_, v_new_)) != Status::ok) return rep;
       stabilization::apply_baumgarte(data, v_new_, opt_.baumgarte, c_dot_);
+      bool fresh_diagonal = false;  // W factored at this evaluation, with the diagonal modal shift alone
       if (it == 1 || opt_.newton_matrix == NewtonMatrix::per_iteration) {
         ++rep.factorizations;
-        if ((rep.status = solver_.factor(scene, data, &k_e_, modal_blocks(scene, data, dq_dx))) != Status::ok) return rep;
+        const solvers::ModalFactors<SceneT>* full = modal_blocks(scene, data, dq_dx);
+        if ((rep.status = solver_.factor(scene, data, &k_e_, full)) != Status::ok) return rep;
+        fresh_diagonal = full == nullptr;
       }
-      system::dynamic_residual(data, x_k_, lambda_k_, r_v_, r_c_);
-      if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
+      if (fresh_diagonal) {  // the iterate from W^-1 (f + K_e x_k, gamma - E lambda_k), then its correction
+        system::iteration_rhs(data, k_e_, x_k_, r_v_, r_c_);
+        solvers::for_each_removed_row(scene, [&](int g, auto, int) { r_c_[g] -= lambda_k_[g]; });
+        if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
+        dx_ -= x_k_;
+        dlambda_ -= lambda_k_;
+      } else {
+        system::dynamic_residual(data, x_k_, lambda_k_, r_v_, r_c_);
+        if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
+      }
       x_k_ += dx_;
       lambda_k_ += dlambda_;
       rep.correction = Scalar(0);
