@@ -5,7 +5,8 @@
 // solve with generalized-alpha's modal shift, one residual -- and whole steps of the real-time
 // scheme (GeneralizedAlpha::real_time()) and of the default generalized-alpha, continuing from that
 // state. The sum the real-time scheme's counts predict (2 evaluations, 2 kinematic evaluations,
-// 2 factorisations, 4 substitutions, 2 residuals; one iteration, real_time(1): 1, 2, 2, 3, 1) is
+// 2 factorisations, 4 substitutions and 1 residual: the first iteration solves for the iterate from
+// system::iteration_rhs, without one; one iteration, real_time(1): 1, 2, 2, 3, 0) is
 // printed next to its measured step: what is left is the integrator's own vector work. 10 links x 8
 // and 16 modes.
 //
@@ -70,8 +71,8 @@ void parts() {
   const double ga_step = median_us([&] { ga->step(*scene, *data, s, 1e-3); });
   std::printf("10 x %2d: evaluate %6.2f  kinematics %5.2f  factor %5.2f  substitute %5.2f  residual %5.2f | real-time step "
               "%6.2f (parts %6.2f) | one iteration %6.2f (parts %6.2f) | generalized-alpha step %6.2f us\n",
-              NM, ev, kin, fa, su, res, rt_step, 2 * ev + 2 * kin + 2 * fa + 4 * su + 2 * res, rt1_step,
-              ev + 2 * kin + 2 * fa + 3 * su + res, ga_step);
+              NM, ev, kin, fa, su, res, rt_step, 2 * ev + 2 * kin + 2 * fa + 4 * su + res, rt1_step,
+              ev + 2 * kin + 2 * fa + 3 * su, ga_step);
 }
 
 /// The per-run workspace of an N-link chain's step (its SceneData and GeneralizedAlpha, the

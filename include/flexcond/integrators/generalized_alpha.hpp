@@ -315,12 +315,13 @@ class GeneralizedAlpha {
       if (fresh_diagonal) {  // the iterate from W^-1 (f + K_e x_k, gamma - E lambda_k), then its correction
         system::iteration_rhs(data, k_e_, x_k_, r_v_, r_c_);
         solvers::for_each_removed_row(scene, [&](int g, auto, int) { r_c_[g] -= lambda_k_[g]; });
-        if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
-        dx_ -= x_k_;
-        dlambda_ -= lambda_k_;
       } else {
         system::dynamic_residual(data, x_k_, lambda_k_, r_v_, r_c_);
-        if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
+      }
+      if ((rep.status = solver_.substitute(scene, r_v_, r_c_, dx_, dlambda_)) != Status::ok) return rep;
+      if (fresh_diagonal) {  // the iterate, as its correction
+        dx_ -= x_k_;
+        dlambda_ -= lambda_k_;
       }
       x_k_ += dx_;
       lambda_k_ += dlambda_;
