@@ -47,7 +47,7 @@ double tip_error_when_run(const StudyPoint& p) {
 TEST_CASE("advisor: the pick meets the tip budget when run, and no cheaper point of the study does") {
   REQUIRE(reference().ok());
   // 1e-4 m is met by one mode (the GA time error at 1 ms is 7e-5 m), 1e-5 m needs eight modes and
-  // a small step (the study's pick: RK4 at 0.2 ms), 1e-6 m sixteen: three different picks.
+  // a small step (the study's pick: GA-RT1 at 0.1 ms), 1e-6 m sixteen: three different picks.
   for (const double budget : {1e-4, 1e-5, 1e-6}) {
     CAPTURE(budget);
     const std::optional<StudyPoint> pick = advise(measured(), "single", Output::tip_position, budget);
