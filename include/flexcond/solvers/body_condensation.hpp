@@ -39,8 +39,9 @@ namespace flexcond::solvers {
 ///             more than the products they replace).
 enum class CondensationForm { direct, gram, automatic };
 
-/// Mode count from which `automatic` takes the Gram form: the crossover of the two forms in
-/// bench_growth (BM_StructuredSolveForm, ten links; docs/performance.md).
+/// Mode count from which `automatic` takes the Gram form, set near the two forms' crossover in
+/// BM_StructuredSolveForm (ten links; docs/performance.md has the measurement, which puts the
+/// crossover between 16 and 32 modes on the development machine).
 inline constexpr int gram_min_modes = 16;
 
 /// Whether a body with nm modes and `attached` joints takes the Gram form under F.
