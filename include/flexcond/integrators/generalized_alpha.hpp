@@ -345,12 +345,8 @@ class GeneralizedAlpha {
     position_and_velocity(state, dq_dx, dv_dx);
     // data holds the last Newton evaluation: the masses a held projection weights with.
     if ((rep.status = finish_step(scene, data, solver_, projection_, q_new_, v_new_, opt_.project, opt_.projection, rep,
-                                  opt_.projection_masses)) != Status::ok)
+                                  opt_.projection_masses)) != Status::ok)  // non_finite too
       return rep;
-    if (!all_finite(q_new_) || !all_finite(v_new_)) {
-      rep.status = Status::non_finite;
-      return rep;
-    }
     // Commit: pseudo-acceleration recurrence, then the state.
     acc_ = (alpha_f_ * x_dd_ - alpha_m_ * acc_ + (Scalar(1) - alpha_f_) * x_k_) / (Scalar(1) - alpha_m_);
     x_dd_prev_ = x_dd_;
