@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <type_traits>
 
 #include "flexcond/core/precompiled_kernels.hpp"
@@ -169,17 +170,11 @@ struct CondensationBlocks {
   const Scalar* modal_L = nullptr;
   const Scalar* modal_inverse_diagonal = nullptr;  ///< 1 / L(j, j), or null (then the substitutions divide)
   Eigen::Matrix<Scalar, 6, NM> M_ya = Eigen::Matrix<Scalar, 6, NM>::Zero();   ///< M_ya S
-  Eigen::Matrix<Scalar, R, 6> Phi_y = Eigen::Matrix<Scalar, R, 6>::Zero();    ///< joint rows on y
   detail::ModalRows<Scalar, R, NM, NA, gram> modal_rows;                        ///< joint rows on a (form)
-  Matrix6<Scalar> condensed_mass = Matrix6<Scalar>::Zero();                        ///< M_i
-  Matrix6<Scalar> condensed_mass_L = Matrix6<Scalar>::Identity();                  ///< its Cholesky factor (lower)
+  Matrix6<Scalar> condensed_mass_L = Matrix6<Scalar>::Identity();                  ///< Cholesky factor (lower) of M_i
   Vector6<Scalar> condensed_mass_inverse_diagonal = Vector6<Scalar>::Ones();       ///< 1 / diag(condensed_mass_L)
-  Eigen::Matrix<Scalar, R, 6> Phi_bar = Eigen::Matrix<Scalar, R, 6>::Zero();
   /// Y = L_i^-1 Phi_bar^T with M_i = L_i L_i^T, so Phi_bar M_i^-1 Phi_bar^T = Y^T Y.
   Eigen::Matrix<Scalar, 6, R> Y = Eigen::Matrix<Scalar, 6, R>::Zero();
-  /// Y^T Y + N_bar with N_bar = Phi_a_s Phi_a_s^T, its attachment blocks (p, q) with p >= q only
-  /// (what the block Cholesky reads; the blocks above stay zero).
-  Eigen::Matrix<Scalar, R, R> local_schur = Eigen::Matrix<Scalar, R, R>::Zero();
   // Substitution scratch.
   Vector6<Scalar> f = Vector6<Scalar>::Zero();            ///< f_i
   Vector6<Scalar> g = Vector6<Scalar>::Zero();            ///< L_i^-1 f_i
@@ -188,6 +183,23 @@ struct CondensationBlocks {
   RowVector lambda = RowVector::Zero();     ///< multipliers of the attached rows
   Vector6<Scalar> alpha = Vector6<Scalar>::Zero();        ///< [r_ddot; omega_dot']
 };
+
+/// What one body's factorisation forms and its solver reads right after, into the Schur
+/// complement or the bordered matrix. No substitution reads them, so they live on the factor's
+/// stack, not in the per-body blocks: the step's workspace is smaller by their size per body
+/// (2 kB of a chain link's 4.3), which is what a long chain's cache holds.
+template <class S, int NM, class Rows>
+struct CondensationProducts {
+  Eigen::Matrix<S, Rows::total, 6> Phi_y;  ///< joint rows on y
+  Matrix6<S> condensed_mass;               ///< M_i
+  Eigen::Matrix<S, Rows::total, 6> Phi_bar;
+  /// Y^T Y + N_bar with N_bar = Phi_a_s Phi_a_s^T, its attachment blocks (p, q) with p >= q only
+  /// (what the solvers read; the blocks above are not formed).
+  Eigen::Matrix<S, Rows::total, Rows::total> local_schur;
+};
+/// The factorisation products of a body's condensation blocks C.
+template <class C>
+using ProductsOf = CondensationProducts<typename C::Scalar, C::NM, typename C::Attachments>;
 
 /// Condensed blocks of body B of a scene: R = rows of the joints acting on it, NM its modes.
 template <class SceneT, int B, CondensationForm F = CondensationForm::automatic>
@@ -203,6 +215,30 @@ struct BodyCondensations<SceneT, F, std::integer_sequence<int, B...>> {
 template <class SceneT, CondensationForm F = CondensationForm::automatic>
 using BodyCondensationTuple =
     typename BodyCondensations<SceneT, F, std::make_integer_sequence<int, SceneT::num_bodies>>::type;
+
+/// Storage of one body's factorisation products at a time (CondensationProducts), sized for the
+/// scene's largest: the solvers form a body's products and read them before the next body's.
+template <class SceneT, CondensationForm F = CondensationForm::automatic>
+class ProductsStorage {
+  template <int B>
+  using Products = ProductsOf<BodyCondensation<SceneT, B, F>>;
+  template <int... B>
+  static constexpr std::size_t largest(std::integer_sequence<int, B...>) {
+    std::size_t m = 1;
+    ((m = sizeof(Products<B>) > m ? sizeof(Products<B>) : m), ...);
+    return m;
+  }
+
+ public:
+  /// Body B's products, their coefficients not set (condense_body sets every one it reads).
+  template <int B>
+  Products<B>& start() noexcept {
+    return *::new (static_cast<void*>(bytes_)) Products<B>;
+  }
+
+ private:
+  alignas(64) unsigned char bytes_[largest(std::make_integer_sequence<int, SceneT::num_bodies>{})];
+};
 
 /// Calls f(j_constant, local_offset_constant, is_side_i) for every joint acting on body B.
 template <class SceneT, int B, class F>
@@ -266,15 +302,15 @@ void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource
 }
 }  // namespace detail
 
-/// Forms the condensed blocks from the gathered joint rows (c.Phi_y, and Phi_a or Ca) and the
-/// body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null;
+/// Forms the condensed blocks c and the factorisation products w from the gathered joint rows
+/// (w.Phi_y, and Phi_a or Ca) and the body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null;
 /// modal_L: the lower factor of a full modal block D = L L^T in place of I + diag(shift), or
 /// null, with its inverse diagonal modal_inverse_diagonal (or null: divide). singular_matrix if
 /// M_i is not positive definite.
 template <class S, int NM, class Rows, bool Gram>
-Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::FlexibleBodyData<NM, S>& d,
-                       const S* modal_shift, const S* modal_L, const S* modal_inverse_diagonal,
-                       const GramSource<S, NM, Rows::count>& src) noexcept {
+Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, CondensationProducts<S, NM, Rows>& w,
+                       const body::FlexibleBodyData<NM, S>& d, const S* modal_shift, const S* modal_L,
+                       const S* modal_inverse_diagonal, const GramSource<S, NM, Rows::count>& src) noexcept {
   constexpr int R = Rows::total;
   auto& mr = c.modal_rows;
   c.modal_L = NM > 0 ? modal_L : nullptr;
@@ -298,7 +334,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
   if constexpr (Gram) detail::form_gram_blocks(c, src);
   // Per-body blocks are small and fixed: coefficient-based products (lazyProduct) and unrolled
   // substitutions, never Eigen's blocked kernels for large or dynamic operands.
-  c.condensed_mass = d.M_yy;
+  w.condensed_mass = d.M_yy;
   // Direct form: M_ya_s M_ya_s^T, Phi_a_s M_ya_s^T and N_bar are the blocks of one product T T^T
   // over the modes, T = [M_ya_s; Phi_a_s]: its (6 + R)-row columns vectorise where the 6-, R- and
   // 5-row operands of three separate products would not.
@@ -309,34 +345,34 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     const Eigen::Matrix<S, NM, 3> Mu_t = c.M_ya.template topRows<3>().transpose();
     mr.Mw_t = c.M_ya.template bottomRows<3>().transpose();
     const Matrix3<S> uw = Mu_t.transpose().lazyProduct(mr.Mw_t);
-    c.condensed_mass.template topLeftCorner<3, 3>().noalias() -= d.A * mr.blocks().mass_uu * d.A.transpose();
-    c.condensed_mass.template topRightCorner<3, 3>() -= uw;
-    c.condensed_mass.template bottomLeftCorner<3, 3>() -= uw.transpose();
-    c.condensed_mass.template bottomRightCorner<3, 3>().noalias() -= mr.Mw_t.transpose().lazyProduct(mr.Mw_t);
+    w.condensed_mass.template topLeftCorner<3, 3>().noalias() -= d.A * mr.blocks().mass_uu * d.A.transpose();
+    w.condensed_mass.template topRightCorner<3, 3>() -= uw;
+    w.condensed_mass.template bottomLeftCorner<3, 3>() -= uw.transpose();
+    w.condensed_mass.template bottomRightCorner<3, 3>().noalias() -= mr.Mw_t.transpose().lazyProduct(mr.Mw_t);
   } else if constexpr (NM > 0) {  // a rigid body: M_i = M_yy (no product over an empty inner dimension)
     Eigen::Matrix<S, P, NM> T;
     T.template topRows<6>() = c.M_ya;
     T.template bottomRows<R>() = mr.Phi_a;
     products.noalias() = T.lazyProduct(T.transpose());
-    c.condensed_mass -= products.template topLeftCorner<6, 6>();
+    w.condensed_mass -= products.template topLeftCorner<6, 6>();
   }
-  c.condensed_mass_L = c.condensed_mass;
+  c.condensed_mass_L = w.condensed_mass;
   if (!detail::cholesky_in_place<6>(c.condensed_mass_L, nullptr, c.condensed_mass_inverse_diagonal.data()))
     return Status::singular_matrix;
-  c.Phi_bar = c.Phi_y;
+  w.Phi_bar = w.Phi_y;
   if constexpr (Gram) {
     // Phi_a_s M_ya_s^T = Ca (N M_ya_s^T), N M_ya_s^T = [N (M_ua S)^T A^T, N (M_wa S)^T].
     mr.Z.template leftCols<3>().noalias() = mr.blocks().gram_u * d.A.transpose();
     mr.Z.template rightCols<3>().noalias() = mr.blocks().modes_t.transpose().lazyProduct(mr.Mw_t);
     static_for<Rows::count>([&](auto mc) {
       constexpr int m = decltype(mc)::value, L = Rows::offset(m), Rm = Rows::rows[m];
-      c.Phi_bar.template middleRows<Rm>(L).noalias() -=
+      w.Phi_bar.template middleRows<Rm>(L).noalias() -=
           mr.Ca.template middleRows<Rm>(L).lazyProduct(mr.Z.template middleRows<6>(6 * m));
     });
   } else if constexpr (NM > 0) {
-    c.Phi_bar -= products.template bottomLeftCorner<R, 6>();
+    w.Phi_bar -= products.template bottomLeftCorner<R, 6>();
   }
-  c.Y = c.Phi_bar.transpose();
+  c.Y = w.Phi_bar.transpose();
   if constexpr (R > 0)
     for (int k = 0; k < R; ++k) detail::forward_substitute<6>(c.condensed_mass_L, c.condensed_mass_inverse_diagonal, c.Y.col(k));
   // The local Schur blocks (p, q), p >= q: Y_p^T Y_q + N_bar (p, q), with N_bar (p, q) the Gram
@@ -345,7 +381,7 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
     constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
     static_for<p + 1>([&](auto qc) {
       constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
-      auto block = c.local_schur.template block<Rp, Rq>(Lp, Lq);
+      auto block = w.local_schur.template block<Rp, Rq>(Lp, Lq);
       block.noalias() = c.Y.template middleCols<Rp>(Lp).transpose().lazyProduct(c.Y.template middleCols<Rq>(Lq));
       if constexpr (Gram) {
         const Eigen::Matrix<S, Rp, 6> CG =
@@ -359,10 +395,11 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, const body::Fle
   return Status::ok;
 }
 
-/// Gathers body B's joint rows from the evaluated joint blocks into c and forms its condensed
-/// blocks (condense_blocks). singular_matrix if M_i is not positive definite.
+/// Gathers body B's joint rows from the evaluated joint blocks into c and w and forms its
+/// condensed blocks and factorisation products (condense_blocks). singular_matrix if M_i is not
+/// positive definite.
 template <int B, class SceneT, class Blocks>
-Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data, Blocks& c,
+Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data, Blocks& c, ProductsOf<Blocks>& w,
                      const ShiftVector<SceneT>* shift, const ModalFactors<SceneT>* modal = nullptr) noexcept {
   using S = typename SceneT::Scalar;
   constexpr int NM = SceneT::nm[B];
@@ -378,18 +415,18 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
     const int node = decltype(is_i)::value ? joint.node_i : joint.node_j;
     src.nodes[static_cast<std::size_t>(attachment_index<SceneT>(j, B))] = &model.nodes[static_cast<std::size_t>(node)];
     if constexpr (decltype(is_i)::value) {
-      c.Phi_y.template middleRows<R>(L) = jb.Jy_i;
+      w.Phi_y.template middleRows<R>(L) = jb.Jy_i;
       if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_i;
       else if constexpr (NM > 0) mr.Phi_a.template middleRows<R>(L) = jb.Ja_i;  // no rows of R x 0
     } else {
-      c.Phi_y.template middleRows<R>(L) = jb.Jy_j;
+      w.Phi_y.template middleRows<R>(L) = jb.Jy_j;
       if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_j;
       else if constexpr (NM > 0) mr.Phi_a.template middleRows<R>(L) = jb.Ja_j;  // no rows of R x 0
     }
   });
   src.M_ua = &model.M_ua;
   src.scene = scene.instance_id.value();
-  return condense_blocks(c, system::hana::at_c<B>(data.bodies), shift ? shift->data() + SceneT::v_offset(B) + 6 : nullptr,
+  return condense_blocks(c, w, system::hana::at_c<B>(data.bodies), shift ? shift->data() + SceneT::v_offset(B) + 6 : nullptr,
                          modal ? modal->factor[B] : nullptr, modal ? modal->inverse_diagonal[B] : nullptr, src);
 }
 
@@ -485,8 +522,9 @@ void gather_multipliers(Blocks& c, const Eigen::Ref<const VectorX<typename Scene
 // The condensation of one body shape (scalar, modes, attachment pattern R..., form G).
 #define FLEXCOND_CONDENSATION_KERNELS(NM, S, G, ...)                                                                 \
   FLEXCOND_KERNEL_LINKAGE template Status condense_blocks<S, NM, AttachedRows<__VA_ARGS__>, G>(                      \
-      CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const body::FlexibleBodyData<NM, S>&, const S*,     \
-      const S*, const S*, const GramSource<S, NM, AttachedRows<__VA_ARGS__>::count>&) noexcept;                     \
+      CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, CondensationProducts<S, NM, AttachedRows<__VA_ARGS__>>&, \
+      const body::FlexibleBodyData<NM, S>&, const S*, const S*, const S*,                                           \
+      const GramSource<S, NM, AttachedRows<__VA_ARGS__>::count>&) noexcept;                                         \
   FLEXCOND_KERNEL_LINKAGE template void condense_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                           \
       CondensationBlocks<S, NM, AttachedRows<__VA_ARGS__>, G>&, const S*) noexcept;                                 \
   FLEXCOND_KERNEL_LINKAGE template void add_modal_rhs<S, NM, AttachedRows<__VA_ARGS__>, G>(                          \

@@ -15,16 +15,17 @@ namespace detail {
 /// in the bordered system) and its transpose, -N_bar_i between the attached rows, taken from the
 /// local Schur blocks as N_bar (p, q) = local_schur (p, q) - Y_p^T Y_q (p >= q; above by symmetry).
 template <class S, int NM, class Rows, bool Gram, std::size_t K>
-void put_condensed_blocks(MatrixX<S>& m, int o, const std::array<int, K>& g, const CondensationBlocks<S, NM, Rows, Gram>& c) noexcept {
-  m.template block<6, 6>(o, o) = c.condensed_mass;
+void put_condensed_blocks(MatrixX<S>& m, int o, const std::array<int, K>& g, const CondensationBlocks<S, NM, Rows, Gram>& c,
+                          const CondensationProducts<S, NM, Rows>& w) noexcept {
+  m.template block<6, 6>(o, o) = w.condensed_mass;
   static_for<Rows::count>([&](auto pc) {
     constexpr int p = decltype(pc)::value, Lp = Rows::offset(p), Rp = Rows::rows[p];
     const int gp = g[p];
-    m.template block<Rp, 6>(gp, o) = c.Phi_bar.template middleRows<Rp>(Lp);
-    m.template block<6, Rp>(o, gp) = c.Phi_bar.template middleRows<Rp>(Lp).transpose();
+    m.template block<Rp, 6>(gp, o) = w.Phi_bar.template middleRows<Rp>(Lp);
+    m.template block<6, Rp>(o, gp) = w.Phi_bar.template middleRows<Rp>(Lp).transpose();
     static_for<p + 1>([&](auto qc) {
       constexpr int q = decltype(qc)::value, Lq = Rows::offset(q), Rq = Rows::rows[q];
-      Eigen::Matrix<S, Rp, Rq> n_bar = c.local_schur.template block<Rp, Rq>(Lp, Lq);
+      Eigen::Matrix<S, Rp, Rq> n_bar = w.local_schur.template block<Rp, Rq>(Lp, Lq);
       n_bar.noalias() -= c.Y.template middleCols<Rp>(Lp).transpose().lazyProduct(c.Y.template middleCols<Rq>(Lq));
       m.template block<Rp, Rq>(gp, g[q]) -= n_bar;
       if constexpr (q < p) m.template block<Rq, Rp>(g[q], gp) -= n_bar.transpose();
@@ -60,8 +61,9 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body<b>(scene, data, c, shift, modal)) != Status::ok) return;
-      detail::put_condensed_blocks(matrix_, 6 * b, bordered_rows<b>, c);
+      auto& w = products_.template start<b>();
+      if ((status = condense_body<b>(scene, data, c, w, shift, modal)) != Status::ok) return;
+      detail::put_condensed_blocks(matrix_, 6 * b, bordered_rows<b>, c, w);
     });
     if (status != Status::ok) return status;
     for_each_removed_row(scene, [&](int g, auto, int) { matrix_(6 * N + g, 6 * N + g) = Scalar(-1); });
@@ -106,6 +108,7 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
   }();
 
   BodyCondensationTuple<SceneT, F> bodies_;
+  ProductsStorage<SceneT, F> products_;
   MatrixX<Scalar> matrix_;  // 6N + nc: dense by design, allocated once here
   VectorX<Scalar> rhs_, solution_;
   Eigen::PartialPivLU<MatrixX<Scalar>> lu_;

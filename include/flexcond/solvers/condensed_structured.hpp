@@ -26,7 +26,8 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       constexpr int b = decltype(bc)::value;
       auto& c = system::hana::at_c<b>(bodies_);
       if (status != Status::ok) return;
-      if ((status = condense_body<b>(scene, data, c, shift, modal)) != Status::ok) {
+      auto& w = products_.template start<b>();
+      if ((status = condense_body<b>(scene, data, c, w, shift, modal)) != Status::ok) {
         failure_.body = b;
         return;
       }
@@ -34,7 +35,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
         constexpr int p = decltype(pc)::value, Lp = decltype(lp)::value, Rp = SceneT::rows[p];
         for_each_attached<SceneT, b>([&](auto qc, auto lq, auto) {
           constexpr int q = decltype(qc)::value, Lq = decltype(lq)::value, Rq = SceneT::rows[q];
-          if constexpr (p >= q) schur_.template add<p, q>(c.local_schur.template block<Rp, Rq>(Lp, Lq));
+          if constexpr (p >= q) schur_.template add<p, q>(w.local_schur.template block<Rp, Rq>(Lp, Lq));
         });
       });
     });
@@ -94,6 +95,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
 
  private:
   BodyCondensationTuple<SceneT, F> bodies_;
+  ProductsStorage<SceneT, F> products_;
   BlockCholesky<SceneT> schur_;
   FactorFailure failure_;
 };
