@@ -54,11 +54,11 @@ auto universal_chain() {
                             hana::make_tuple(effects::Gravity{Vector3d(0.0, -9.81, -4.0)}));
 }
 using Chain = decltype(universal_chain());
-// With 16 modes per link the condensed solvers' automatic form is the Gram form on every body.
+// 16 modes per link, the condensed solvers in the Gram form on every body.
 using Chain16 = decltype(universal_chain<16>());
-static_assert(solvers::uses_gram<Chain16, 0, solvers::CondensationForm::automatic> &&
-              solvers::uses_gram<Chain16, 1, solvers::CondensationForm::automatic> &&
-              solvers::uses_gram<Chain16, 2, solvers::CondensationForm::automatic>);
+constexpr solvers::CondensationForm gram = solvers::CondensationForm::gram;
+static_assert(solvers::uses_gram<Chain16, 0, gram> && solvers::uses_gram<Chain16, 1, gram> &&
+              solvers::uses_gram<Chain16, 2, gram>);
 static_assert(!solvers::uses_gram<Chain, 1, solvers::CondensationForm::automatic>);
 
 template <class SceneT>
@@ -72,11 +72,11 @@ system::State<SceneT> straight(const SceneT& scene) {
 /// held through the solves alone (a wrong row would drift at once), so its largest violation must
 /// stay below USER_VIOLATION_TOL; returns the largest difference of the final q between solvers
 /// and the first solver's final q.
-template <class SceneT>
+template <solvers::CondensationForm F = solvers::CondensationForm::automatic, class SceneT>
 std::pair<double, Eigen::VectorXd> ga_runs_agree(const SceneT& scene, int steps, const std::string& label) {
   Eigen::VectorXd q_end[3];
   int k = 0;
-  test::for_each_solver<SceneT>([&](auto solver_type) {
+  test::for_each_solver<SceneT, F>([&](auto solver_type) {
     using Solver = typename decltype(solver_type)::type;
     system::SceneData<SceneT> data(scene);
     system::State<SceneT> s = straight(scene);
@@ -143,9 +143,9 @@ TEST_CASE("user joint through the Gram form: 16 modes per link, against the conv
   const Chain16 scene = universal_chain<16>();
   double worst = 0.0;
   for (unsigned seed = 1; seed <= 5; ++seed)
-    worst = std::max(worst, test::solver_disagreement(scene, test::random_state(scene, seed)));
+    worst = std::max(worst, test::solver_disagreement<gram>(scene, test::random_state(scene, seed)));
   MESSAGE("user joint chain, 16 modes (Gram form): largest relative solver disagreement " << worst);
   CHECK(worst <= 1e-10);  // as the 4-mode chain above and test_solvers_agree
-  const double d = ga_runs_agree(scene, 200, "16 modes").first;
+  const double d = ga_runs_agree<gram>(scene, 200, "16 modes").first;
   CHECK(d <= 1e-8);  // the trajectory agreement of the 4-mode chain
 }

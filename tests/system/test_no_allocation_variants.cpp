@@ -26,10 +26,9 @@ TEST_CASE("no allocation, malloc level, NDEBUG: Gram form of the condensation (1
   constexpr int NM = 16;
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
-  static_assert(solvers::uses_gram<SceneT, 0, solvers::CondensationForm::automatic>);
   const auto s0 = moving_chain(scene);
   // RK4 and Dormand-Prince below the explicit limit of the 16-mode link (about 3e-5 s).
-  check_all_integrators<solvers::CondensedStructured<SceneT>>(scene, s0, 1e-5);
+  check_all_integrators<solvers::CondensedStructured<SceneT, solvers::CondensationForm::gram>>(scene, s0, 1e-5);
 }
 
 namespace {

@@ -14,8 +14,8 @@
 #define FLEXCOND_FOR_EACH_KERNEL_DOUBLE_1(X) X(0, double) X(1, double) X(2, double) X(4, double)
 #define FLEXCOND_FOR_EACH_KERNEL_DOUBLE_2(X) X(8, double) X(16, double) X(32, double)
 #define FLEXCOND_FOR_EACH_KERNEL_FLOAT(X) X(0, float) X(4, float) X(8, float) X(16, float)
-/// The mode counts whose Gram-form condensation is precompiled: those from which the automatic
-/// form takes it (solvers::gram_min_modes).
+/// The mode counts whose Gram-form condensation is precompiled: 32, where the automatic form takes
+/// it (from solvers::gram_min_modes on), and 16, where a scene may ask for it (CondensationForm::gram).
 #define FLEXCOND_FOR_EACH_GRAM_KERNEL_DOUBLE(X) X(16, double) X(32, double)
 #define FLEXCOND_FOR_EACH_GRAM_KERNEL_FLOAT(X) X(16, float)
 /// X(NM, S, R) for the row counts of the built-in joints (spherical 3, revolute and prismatic 5,

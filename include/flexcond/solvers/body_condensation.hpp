@@ -40,10 +40,10 @@ namespace flexcond::solvers {
 ///             more than the products they replace).
 enum class CondensationForm { direct, gram, automatic };
 
-/// Mode count from which `automatic` takes the Gram form, set near the two forms' crossover in
-/// BM_StructuredSolveForm (ten links; docs/performance.md has the measurement, which puts the
-/// crossover between 16 and 32 modes on the development machine).
-inline constexpr int gram_min_modes = 16;
+/// Mode count from which `automatic` takes the Gram form: the two forms' crossover in the ten-link
+/// real-time step, between 16 modes (direct 5 % faster) and 20 (Gram 3 % faster) on the
+/// development machine (docs/performance.md).
+inline constexpr int gram_min_modes = 18;
 
 /// Whether a body with nm modes and `attached` joints takes the Gram form under F.
 constexpr bool takes_gram(int nm, int attached, CondensationForm F) {
