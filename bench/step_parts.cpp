@@ -8,7 +8,8 @@
 // 2 factorisations, 4 substitutions and 1 residual: the first iteration solves for the iterate from
 // system::iteration_rhs, without one; one iteration, real_time(1): 1, 2, 2, 3, 0) is
 // printed next to its measured step: what is left is the integrator's own vector work. 10 links x 8
-// and 16 modes.
+// and 16 modes; then the same at 8 modes for 20, 40, 80 and 200 links, per link (the growth with the
+// chain, docs/performance.md).
 //
 //   taskset -c 1 build/release/bench/step_parts
 //
@@ -38,11 +39,17 @@ double median_us(F&& f) {
   return rounds[3];
 }
 
-template <int NM>
-void parts() {
-  using SceneT = scenes::PendulumChain<10, NM>;
+struct Parts {
+  double ev, kin, fa, su, res, rt_step, rt1_step, ga_step;
+  double rt_sum() const { return 2 * ev + 2 * kin + 2 * fa + 4 * su + res; }
+  double rt1_sum() const { return ev + 2 * kin + 2 * fa + 3 * su; }
+};
+
+template <int N, int NM>
+Parts parts() {
+  using SceneT = scenes::PendulumChain<N, NM>;
   using GA = integrators::GeneralizedAlpha<SceneT>;
-  const auto scene = std::make_unique<const SceneT>(scenes::make_pendulum_chain<10, NM>(scenes::default_link<NM>()));
+  const auto scene = std::make_unique<const SceneT>(scenes::make_pendulum_chain<N, NM>(scenes::default_link<NM>()));
   auto data = std::make_unique<system::SceneData<SceneT>>(*scene);
   system::State<SceneT> s = scenes::chain_initial_state(*scene);
   auto rt = std::make_unique<GA>(*scene, GA::real_time());
@@ -69,10 +76,25 @@ void parts() {
   auto ga = std::make_unique<GA>(*scene);
   ga->step(*scene, *data, s, 1e-3);
   const double ga_step = median_us([&] { ga->step(*scene, *data, s, 1e-3); });
+  return {ev, kin, fa, su, res, rt_step, rt1_step, ga_step};
+}
+
+template <int NM>
+void ten_links() {
+  const Parts p = parts<10, NM>();
   std::printf("10 x %2d: evaluate %6.2f  kinematics %5.2f  factor %5.2f  substitute %5.2f  residual %5.2f | real-time step "
               "%6.2f (parts %6.2f) | one iteration %6.2f (parts %6.2f) | generalized-alpha step %6.2f us\n",
-              NM, ev, kin, fa, su, res, rt_step, 2 * ev + 2 * kin + 2 * fa + 4 * su + res, rt1_step,
-              ev + 2 * kin + 2 * fa + 3 * su, ga_step);
+              NM, p.ev, p.kin, p.fa, p.su, p.res, p.rt_step, p.rt_sum(), p.rt1_step, p.rt1_sum(), p.ga_step);
+}
+
+template <int N>
+void per_link() {
+  const Parts p = parts<N, 8>();
+  const double n = N;
+  std::printf("%3d x 8, per link: evaluate %5.3f  kinematics %5.3f  factor %5.3f  substitute %5.3f  residual %5.3f | "
+              "real-time step %5.3f (parts %5.3f) | one iteration %5.3f | generalized-alpha step %5.3f us\n",
+              N, p.ev / n, p.kin / n, p.fa / n, p.su / n, p.res / n, p.rt_step / n, p.rt_sum() / n, p.rt1_step / n,
+              p.ga_step / n);
 }
 
 /// The per-run workspace of an N-link chain's step (its SceneData and GeneralizedAlpha, the
@@ -86,8 +108,14 @@ double workspace_kB() {
 
 int main() {
   std::printf("ten-link pendulum at t = 0.3 s of the horizontal release, one core; medians in microseconds\n");
-  parts<8>();
-  parts<16>();
+  ten_links<8>();
+  ten_links<16>();
+  std::printf("growth with the chain, 8 modes, each figure divided by the link count\n");
+  per_link<10>();
+  per_link<20>();
+  per_link<40>();
+  per_link<80>();
+  per_link<200>();
   std::printf("workspace of the 8-mode chain's step (SceneData + GeneralizedAlpha): 10 links %.0f kB, 200 links %.0f kB\n",
               workspace_kB<10>(), workspace_kB<200>());
   return 0;
