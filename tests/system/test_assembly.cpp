@@ -374,16 +374,15 @@ TEST_CASE("the iteration right-hand side is the residual plus W times the iterat
     for (int i = 0; i < nv; ++i) x_k[i] = 3.0 * std::sin(0.7 * i + 0.2);
     for (int i = 0; i < nc; ++i) l_k[i] = 40.0 * std::cos(1.3 * i);  // the removed rows' too
     system::dynamic_residual(data, x_k, l_k, r_v, r_c);
-    system::iteration_rhs(data, shift, x_k, f_v, f_c);
+    system::iteration_rhs(scene, data, shift, x_k, l_k, f_v, f_c);
+    MatrixX<double> W(nv + nc, nv + nc);
+    solvers::assemble_augmented(data, &shift, W);
     int rows = 0;
-    solvers::for_each_removed_row(scene, [&](int g, auto, int) {
-      f_c[g] -= l_k[g];
+    system::for_each_removed_row(scene, [&](int g, auto, int) {
+      W(nv + g, nv + g) = -1.0;
       ++rows;
     });
     CHECK(rows == (removed ? 3 : 0));
-    MatrixX<double> W(nv + nc, nv + nc);
-    solvers::assemble_augmented(data, &shift, W);
-    solvers::for_each_removed_row(scene, [&](int g, auto, int) { W(nv + g, nv + g) = -1.0; });
     VectorX<double> z_k(nv + nc), r(nv + nc), b(nv + nc);
     z_k << x_k, l_k;
     r << r_v, r_c;

@@ -172,6 +172,8 @@ template <class SceneT>
 class LastState {
  public:
   bool holds(const system::State<SceneT>& s) const noexcept { return valid_ && s.t == t_ && same_values(s.q, q_) && same_values(s.v, v_); }
+  /// Whether a state is kept (what holds() compares with).
+  bool valid() const noexcept { return valid_; }
   void keep(const system::State<SceneT>& s) noexcept {
     t_ = s.t;
     q_ = s.q;

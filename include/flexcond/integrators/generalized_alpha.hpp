@@ -236,7 +236,7 @@ class GeneralizedAlpha {
 
   /// Forget the accelerations carried between steps; the next step restarts from a solve at
   /// its state. Done automatically when the state passed in is not the one this object left.
-  void reset() noexcept { started_ = false; }
+  void reset() noexcept { last_.forget(); }
 
   /// Advances state by h (in substeps if Newton needs them, Options::max_halvings). `data` is
   /// scratch, as for RK4::step(). On failure state is untouched.
@@ -244,12 +244,12 @@ class GeneralizedAlpha {
 
  private:
   /// One step of h without substeps; step() has checked state and h (substeps start from a state
-  /// a successful attempt produced, with h / 2^k > 0).
-  Report attempt(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h) noexcept {
+  /// a successful attempt produced, with h / 2^k > 0). same_state: last_ holds state (step()
+  /// compares once; a substep's start is last_'s whenever last_ is valid).
+  Report attempt(const SceneT& scene, system::SceneData<SceneT>& data, State& state, Scalar h, bool same_state) noexcept {
     Report rep;
-    const bool same_state = started_ && state.t == t_last_ && same_values(state.q, q_last_) && same_values(state.v, v_last_);
     if (!same_state) {  // consistent start: x_dd_0 from the equations, a_0 = x_dd_0
-      started_ = false;  // x_dd_, acc_ belong to no committed state until this step succeeds
+      last_.forget();  // x_dd_, acc_ belong to no committed state until this step succeeds
       ++rep.evaluations;
       ++rep.factorizations;
       if ((rep.status = accelerations(scene, data, solver_, state.t, state.q, state.v, opt_.baumgarte, c_dot_, lagged_)) != Status::ok)
@@ -313,8 +313,7 @@ class GeneralizedAlpha {
         fresh_diagonal = full == nullptr;
       }
       if (fresh_diagonal) {  // the iterate from W^-1 (f + K_e x_k, gamma - E lambda_k), then its correction
-        system::iteration_rhs(data, k_e_, x_k_, r_v_, r_c_);
-        solvers::for_each_removed_row(scene, [&](int g, auto, int) { r_c_[g] -= lambda_k_[g]; });
+        system::iteration_rhs(scene, data, k_e_, x_k_, lambda_k_, r_v_, r_c_);
       } else {
         system::dynamic_residual(data, x_k_, lambda_k_, r_v_, r_c_);
       }
@@ -357,10 +356,7 @@ class GeneralizedAlpha {
     state.q = q_new_;
     state.v = v_new_;
     state.t += h;
-    q_last_ = state.q;
-    v_last_ = state.v;
-    t_last_ = state.t;
-    started_ = true;
+    last_.keep(state);
     if (!converged) rep.status = Status::iteration_limit;
     return rep;
   }
@@ -375,21 +371,15 @@ class GeneralizedAlpha {
  private:
   // What a step carries to the next; substeps that fail part-way are undone with these.
   struct Carried {
-    bool started = false;
-    Scalar t = Scalar(0);
-    PositionVector q = PositionVector::Zero();
-    VelocityVector v = VelocityVector::Zero(), x_dd = VelocityVector::Zero(), acc = VelocityVector::Zero(),
-                   x_dd_prev = VelocityVector::Zero();
+    LastState<SceneT> last;
+    VelocityVector x_dd = VelocityVector::Zero(), acc = VelocityVector::Zero(), x_dd_prev = VelocityVector::Zero();
     ConstraintVector lambda = ConstraintVector::Zero(), lambda_prev = ConstraintVector::Zero();
   };
   void save_carried() noexcept {
-    saved_ = {started_, t_last_, q_last_, v_last_, x_dd_, acc_, x_dd_prev_, lambda_last_, lambda_prev_};
+    saved_ = {last_, x_dd_, acc_, x_dd_prev_, lambda_last_, lambda_prev_};
   }
   void restore_carried() noexcept {
-    started_ = saved_.started;
-    t_last_ = saved_.t;
-    q_last_ = saved_.q;
-    v_last_ = saved_.v;
+    last_ = saved_.last;
     x_dd_ = saved_.x_dd;
     acc_ = saved_.acc;
     x_dd_prev_ = saved_.x_dd_prev;
@@ -460,10 +450,9 @@ class GeneralizedAlpha {
   Carried saved_;
   State trial_ = State{};
   Scalar alpha_m_ = Scalar(0), alpha_f_ = Scalar(0), gamma_ = Scalar(0), beta_ = Scalar(0);
-  bool started_ = false;
-  Scalar t_last_ = Scalar(0);
-  PositionVector q_new_ = PositionVector::Zero(), q_last_ = PositionVector::Zero();
-  VelocityVector v_new_ = VelocityVector::Zero(), v_last_ = VelocityVector::Zero(), x_dd_ = VelocityVector::Zero(),
+  LastState<SceneT> last_;  ///< the state the last step left, which x_dd_, acc_ and lambda_last_ belong to
+  PositionVector q_new_ = PositionVector::Zero();
+  VelocityVector v_new_ = VelocityVector::Zero(), x_dd_ = VelocityVector::Zero(),
                  acc_ = VelocityVector::Zero(), x_k_ = VelocityVector::Zero(), dx_ = VelocityVector::Zero(),
                  incr_ = VelocityVector::Zero(), v_base_ = VelocityVector::Zero(), stiff_ = VelocityVector::Zero(),
                  damp_ = VelocityVector::Zero(), k_e_ = VelocityVector::Zero(), r_v_ = VelocityVector::Zero(),
@@ -486,7 +475,7 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
                                             Scalar h) noexcept -> Report {
   Report rep;
   if ((rep.status = check_step_input(state, h)) != Status::ok) return rep;
-  const bool continues = started_ && state.t == t_last_ && same_values(state.q, q_last_) && same_values(state.v, v_last_);
+  const bool continues = last_.holds(state);
   int checked = 0;
   Scalar violation = Scalar(0);
   if (!continues &&
@@ -495,7 +484,7 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
     rep.constraint_violation = violation;
     return rep;
   }
-  rep = attempt(scene, data, state, h);
+  rep = attempt(scene, data, state, h, continues);
   rep.kinematic_evaluations += checked;
   // Newton failing to converge, or diverging to non-finite values from a finite state, is what
   // a smaller step can cure; a singular matrix is not.
@@ -508,7 +497,8 @@ auto GeneralizedAlpha<SceneT, Solver>::step(const SceneT& scene, system::SceneDa
     Status st = Status::ok;
     bool capped = false;  // a substep finished at its iteration cap (accept_iteration_limit)
     for (int i = 0; i < n && st == Status::ok; ++i) {
-      const Report sub = attempt(scene, data, trial_, h / Scalar(n));
+      // Restored, last_ holds trial_ (the step's start) where it is valid; after a substep, always.
+      const Report sub = attempt(scene, data, trial_, h / Scalar(n), last_.valid());
       st = sub.status;
       if (st == Status::iteration_limit) {
         capped = true;

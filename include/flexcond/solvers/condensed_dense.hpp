@@ -66,7 +66,7 @@ class CondensedDense : public SolverBase<SceneT, CondensedDense<SceneT, F>> {
       detail::put_condensed_blocks(matrix_, 6 * b, bordered_rows<b>, c, w);
     });
     if (status != Status::ok) return status;
-    for_each_removed_row(scene, [&](int g, auto, int) { matrix_(6 * N + g, 6 * N + g) = Scalar(-1); });
+    system::for_each_removed_row(scene, [&](int g, auto, int) { matrix_(6 * N + g, 6 * N + g) = Scalar(-1); });
     lu_.compute(matrix_);
     return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;
   }

@@ -40,7 +40,7 @@ class CondensedStructured : public SolverBase<SceneT, CondensedStructured<SceneT
       });
     });
     if (status != Status::ok) return status;
-    for_each_removed_row(scene, [&](int, auto jc, int r) {
+    system::for_each_removed_row(scene, [&](int, auto jc, int r) {
       constexpr int j = decltype(jc)::value, R = SceneT::rows[j];
       Eigen::Matrix<typename SceneT::Scalar, R, R> unit = Eigen::Matrix<typename SceneT::Scalar, R, R>::Zero();
       unit(r, r) = 1;

@@ -69,7 +69,7 @@ class Conventional : public SolverBase<SceneT, Conventional<SceneT>> {
   Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr, const ModalFactors<SceneT>* modal = nullptr) noexcept {
     assemble_augmented(data, shift, matrix_, modal);
-    for_each_removed_row(scene, [&](int g, auto, int) { matrix_(nv + g, nv + g) = Scalar(-1); });
+    system::for_each_removed_row(scene, [&](int g, auto, int) { matrix_(nv + g, nv + g) = Scalar(-1); });
     lu_.compute(matrix_);
     return detail::lu_is_regular(lu_) ? Status::ok : Status::singular_matrix;
   }

@@ -50,7 +50,7 @@ class ConventionalSparse : public SolverBase<SceneT, ConventionalSparse<SceneT>>
   Status factor(const SceneT& scene, const system::SceneData<SceneT>& data,
                 const ShiftVector<SceneT>* shift = nullptr, const ModalFactors<SceneT>* modal = nullptr) noexcept {
     matrix_.coeffs().setZero();
-    for_each_removed_row(scene, [&](int g, auto, int) { matrix_.coeffRef(nv + g, nv + g) = Scalar(-1); });
+    system::for_each_removed_row(scene, [&](int g, auto, int) { matrix_.coeffRef(nv + g, nv + g) = Scalar(-1); });
     static_for<SceneT::num_bodies>([&](auto bc) {
       constexpr int b = decltype(bc)::value, NM = SceneT::nm[b], o = SceneT::v_offset(b);
       const auto& d = system::hana::at_c<b>(data.bodies);

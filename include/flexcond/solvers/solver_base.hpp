@@ -55,21 +55,6 @@ void gather_forces(const system::SceneData<SceneT>& data, Eigen::Ref<VectorX<typ
   });
 }
 
-/// f(global row, joint index (an integral constant), row r) for every removed row of the scene's
-/// joints (joints::Joint::removed_rows): the solvers give each a unit pivot, so its multiplier is
-/// zero (its Jacobian row and right-hand side are zero after the evaluation).
-template <class SceneT, class F>
-void for_each_removed_row(const SceneT& scene, F&& f) noexcept {
-  static_for<SceneT::num_joints>([&](auto jc) {
-    constexpr int j = decltype(jc)::value;
-    const auto& joint = system::hana::at_c<j>(scene.joints);
-    if constexpr (requires { joint.removed_rows; })
-      if (joint.removed_rows)
-        for (int r = 0; r < SceneT::rows[j]; ++r)
-          if (joint.removed_rows & (1u << r)) f(SceneT::row_offset(j) + r, jc, r);
-  });
-}
-
 /// Where a factorisation failed (singular_matrix): the body whose condensed mass is not positive
 /// definite, or the joint (scene index) and its row that depends on the rows before it; -1 where
 /// not known. The structured solver (the default) fills it; the others leave it unknown.

@@ -106,13 +106,15 @@ void dynamic_residual(const SceneData<SceneT>& data, const Eigen::Ref<const Vect
 
 /// The right-hand side whose solution with an iteration matrix factored at this evaluation is the
 /// Newton iterate itself, not its correction: with W = [M + diag(shift), Phi_q^T; Phi_q, -E] (E:
-/// the unit pivots of removed rows, solvers::for_each_removed_row) and the residual r at (x, lambda),
+/// the unit pivots of removed rows, for_each_removed_row) and the residual r at (x, lambda),
 /// x + W^-1 r = W^-1 (r + W (x, lambda)) = W^-1 (f + shift x, gamma - E lambda). That replaces the
 /// residual's products with the mass and Jacobian blocks by one product with the shift (zero on
-/// the reference coordinates). The removed rows' -E lambda is the caller's (their gamma is 0).
+/// the reference coordinates); a removed row's gamma is zero, its entry -lambda.
 template <class SceneT>
-void iteration_rhs(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& shift,
-                   const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& x, Eigen::Ref<VectorX<typename SceneT::Scalar>> r_v,
+void iteration_rhs(const SceneT& scene, const SceneData<SceneT>& data,
+                   const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& shift,
+                   const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& x,
+                   const Eigen::Ref<const VectorX<typename SceneT::Scalar>>& lambda, Eigen::Ref<VectorX<typename SceneT::Scalar>> r_v,
                    Eigen::Ref<VectorX<typename SceneT::Scalar>> r_c) noexcept {
   r_v = shift.cwiseProduct(x);
   static_for<SceneT::num_bodies>([&](auto bc) {
@@ -122,6 +124,7 @@ void iteration_rhs(const SceneData<SceneT>& data, const Eigen::Ref<const VectorX
     if constexpr (NM > 0) r_v.template segment<NM>(o + 6) += d.f_a;
   });
   r_c = data.gamma;
+  for_each_removed_row(scene, [&](int g, auto, int) { r_c[g] -= lambda[g]; });
 }
 
 #if FLEXCOND_KERNELS_DOUBLE(FLEXCOND_KERNEL_LAYER_SCENE) || FLEXCOND_KERNELS_FLOAT(FLEXCOND_KERNEL_LAYER_SCENE)

@@ -189,4 +189,20 @@ auto make_scene(BodiesT bodies, JointsT joints, EffectsT effects) {
   return Scene<BodiesT, JointsT, EffectsT>(std::move(bodies), std::move(joints), std::move(effects));
 }
 
+/// f(global row, joint index (an integral constant), row r) for every removed row of the scene's
+/// joints (joints::Joint::removed_rows, set by remove_dependent_rows): the solvers give each a unit
+/// pivot, so its multiplier is zero (its Jacobian row and right-hand side are zero after the
+/// evaluation).
+template <class SceneT, class F>
+void for_each_removed_row(const SceneT& scene, F&& f) noexcept {
+  static_for<SceneT::num_joints>([&](auto jc) {
+    constexpr int j = decltype(jc)::value;
+    const auto& joint = hana::at_c<j>(scene.joints);
+    if constexpr (requires { joint.removed_rows; })
+      if (joint.removed_rows)
+        for (int r = 0; r < SceneT::rows[j]; ++r)
+          if (joint.removed_rows & (1u << r)) f(SceneT::row_offset(j) + r, jc, r);
+  });
+}
+
 }  // namespace flexcond::system
