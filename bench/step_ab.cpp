@@ -20,7 +20,9 @@
 // -DSTEP_AB_PROJECTION=iteration_matrix (or fresh, held, held_once) sets Options::projection_masses,
 // -DSTEP_AB_NEWTON_MATRIX=per_iteration Options::newton_matrix, -DSTEP_AB_ITERATIONS=k the real-time
 // scheme's iterations (GeneralizedAlpha::real_time(k)), -DSTEP_AB_RHO=r Options::rho_inf,
-// -DSTEP_AB_EXTRAPOLATE=0 the constant-acceleration predictor. A run that fails prints where.
+// -DSTEP_AB_EXTRAPOLATE=0 the constant-acceleration predictor, -DSTEP_AB_NM=m the links' mode count
+// (default 8; the tip error stays against the 8-mode chain's reference), -DSTEP_AB_FORM=direct (or gram) the
+// condensed solver's form (CondensationForm; else automatic). A run that fails prints where.
 #include <algorithm>
 #include <chrono>
 #include <string>
@@ -33,10 +35,18 @@
 #include "support/pendulum_tip.hpp"
 using namespace flexcond;
 int main() {
+#ifdef STEP_AB_NM
+  constexpr int NM = STEP_AB_NM;
+#else
   constexpr int NM = 8;
+#endif
   const auto scene = scenes::make_pendulum_chain<10, NM>(scenes::make_link<NM>({}));
   using SceneT = std::decay_t<decltype(scene)>;
+#ifdef STEP_AB_FORM
+  using GA = integrators::GeneralizedAlpha<SceneT, solvers::CondensedStructured<SceneT, solvers::CondensationForm::STEP_AB_FORM>>;
+#else
   using GA = integrators::GeneralizedAlpha<SceneT>;
+#endif
   namespace ref = test::pendulum_tip_reference;
   std::vector<double> us;
   double err = 0; long fa = 0, kin = 0, ev = 0;

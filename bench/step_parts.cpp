@@ -8,8 +8,8 @@
 // 2 factorisations, 4 substitutions and 1 residual: the first iteration solves for the iterate from
 // system::iteration_rhs, without one; one iteration, real_time(1): 1, 2, 2, 3, 0) is
 // printed next to its measured step: what is left is the integrator's own vector work. 10 links x 8
-// and 16 modes; then the same at 8 modes for 20, 40, 80 and 200 links, per link (the growth with the
-// chain, docs/performance.md).
+// and 16 modes; then the same at 8 modes for 10, 20, 40, 80 and 200 links, per link (the growth with
+// the chain, docs/performance.md), and the step's workspace at those lengths.
 //
 //   taskset -c 1 build/release/bench/step_parts
 //
@@ -91,10 +91,10 @@ template <int N>
 void per_link() {
   const Parts p = parts<N, 8>();
   const double n = N;
+  // Generalized-alpha's iterations vary with the motion the rounds cover: its step is left out here.
   std::printf("%3d x 8, per link: evaluate %5.3f  kinematics %5.3f  factor %5.3f  substitute %5.3f  residual %5.3f | "
-              "real-time step %5.3f (parts %5.3f) | one iteration %5.3f | generalized-alpha step %5.3f us\n",
-              N, p.ev / n, p.kin / n, p.fa / n, p.su / n, p.res / n, p.rt_step / n, p.rt_sum() / n, p.rt1_step / n,
-              p.ga_step / n);
+              "real-time step %5.3f (parts %5.3f) | one iteration %5.3f us\n",
+              N, p.ev / n, p.kin / n, p.fa / n, p.su / n, p.res / n, p.rt_step / n, p.rt_sum() / n, p.rt1_step / n);
 }
 
 /// The per-run workspace of an N-link chain's step (its SceneData and GeneralizedAlpha, the
@@ -116,7 +116,8 @@ int main() {
   per_link<40>();
   per_link<80>();
   per_link<200>();
-  std::printf("workspace of the 8-mode chain's step (SceneData + GeneralizedAlpha): 10 links %.0f kB, 200 links %.0f kB\n",
-              workspace_kB<10>(), workspace_kB<200>());
+  std::printf("workspace of the 8-mode chain's step (SceneData + GeneralizedAlpha): 10 links %.0f kB, 40 links %.0f kB, "
+              "80 links %.0f kB, 200 links %.0f kB\n",
+              workspace_kB<10>(), workspace_kB<40>(), workspace_kB<80>(), workspace_kB<200>());
   return 0;
 }

@@ -3,7 +3,7 @@
 // identical links. Each body keeps its own state and workspace (system::SceneData); only the
 // immutable model is shared, so a scene of N such links holds one copy of the invariants instead
 // of N (12 kB at 8 modes, 0.3 MB at 64): memory an embedded target does not have, and cache the
-// step does not walk through (measured: 3-5 % off the real-time step at 10 and 200 links,
+// step does not walk through (measured: 2-4 % off the real-time step at 10 links, 7-8 % at 200,
 // docs/performance.md). A scene's bodies are FlexibleBodyModel values, SharedModel handles, or both;
 // the run-time wing reads either through body::model_of.
 #include <concepts>

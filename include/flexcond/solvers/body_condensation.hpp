@@ -41,7 +41,7 @@ namespace flexcond::solvers {
 enum class CondensationForm { direct, gram, automatic };
 
 /// Mode count from which `automatic` takes the Gram form: the two forms' crossover in the ten-link
-/// real-time step, between 16 modes (direct 5 % faster) and 20 (Gram 3 % faster) on the
+/// real-time step, between 16 modes (direct 4 % faster) and 20 (Gram 4 % faster) on the
 /// development machine (docs/performance.md).
 inline constexpr int gram_min_modes = 18;
 
@@ -185,9 +185,9 @@ struct CondensationBlocks {
 };
 
 /// What one body's factorisation forms and its solver reads right after, into the Schur
-/// complement or the bordered matrix. No substitution reads them, so they live on the factor's
-/// stack, not in the per-body blocks: the step's workspace is smaller by their size per body
-/// (2 kB of a chain link's 4.3), which is what a long chain's cache holds.
+/// complement or the bordered matrix. No substitution reads them, so the solver holds one body's
+/// at a time (ProductsStorage), not one per body in the per-body blocks: the step's workspace is
+/// smaller by their size per body (2 kB of a chain link's 4.3).
 template <class S, int NM, class Rows>
 struct CondensationProducts {
   Eigen::Matrix<S, Rows::total, 6> Phi_y;  ///< joint rows on y
