@@ -45,7 +45,8 @@ struct Parts {
   double rt1_sum() const { return ev + 2 * kin + 2 * fa + 3 * su; }
 };
 
-template <int N, int NM>
+/// generalized_alpha: also the default generalized-alpha step (ga_step, else 0).
+template <int N, int NM, bool generalized_alpha = true>
 Parts parts() {
   using SceneT = scenes::PendulumChain<N, NM>;
   using GA = integrators::GeneralizedAlpha<SceneT>;
@@ -72,10 +73,13 @@ Parts parts() {
   auto rt1 = std::make_unique<GA>(*scene, GA::real_time(1));
   rt1->step(*scene, *data, s, 1e-3);
   const double rt1_step = median_us([&] { rt1->step(*scene, *data, s, 1e-3); });
-  s = s0;
-  auto ga = std::make_unique<GA>(*scene);
-  ga->step(*scene, *data, s, 1e-3);
-  const double ga_step = median_us([&] { ga->step(*scene, *data, s, 1e-3); });
+  double ga_step = 0;
+  if constexpr (generalized_alpha) {
+    s = s0;
+    auto ga = std::make_unique<GA>(*scene);
+    ga->step(*scene, *data, s, 1e-3);
+    ga_step = median_us([&] { ga->step(*scene, *data, s, 1e-3); });
+  }
   return {ev, kin, fa, su, res, rt_step, rt1_step, ga_step};
 }
 
@@ -89,9 +93,9 @@ void ten_links() {
 
 template <int N>
 void per_link() {
-  const Parts p = parts<N, 8>();
-  const double n = N;
   // Generalized-alpha's iterations vary with the motion the rounds cover: its step is left out here.
+  const Parts p = parts<N, 8, false>();
+  const double n = N;
   std::printf("%3d x 8, per link: evaluate %5.3f  kinematics %5.3f  factor %5.3f  substitute %5.3f  residual %5.3f | "
               "real-time step %5.3f (parts %5.3f) | one iteration %5.3f us\n",
               N, p.ev / n, p.kin / n, p.fa / n, p.su / n, p.res / n, p.rt_step / n, p.rt_sum() / n, p.rt1_step / n);

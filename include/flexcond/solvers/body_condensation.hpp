@@ -190,8 +190,9 @@ struct CondensationBlocks {
 /// smaller by their size per body (2 kB of a chain link's 4.3).
 template <class S, int NM, class Rows>
 struct CondensationProducts {
-  Eigen::Matrix<S, Rows::total, 6> Phi_y;  ///< joint rows on y
-  Matrix6<S> condensed_mass;               ///< M_i
+  Matrix6<S> condensed_mass;  ///< M_i
+  /// The joint rows on y (Phi_y) as condense_body gathers them, Phi_bar = Phi_y - Phi_a_s M_ya_s^T
+  /// in place once condense_blocks has run.
   Eigen::Matrix<S, Rows::total, 6> Phi_bar;
   /// Y^T Y + N_bar with N_bar = Phi_a_s Phi_a_s^T, its attachment blocks (p, q) with p >= q only
   /// (what the solvers read; the blocks above are not formed).
@@ -303,7 +304,7 @@ void form_gram_blocks(CondensationBlocks<S, NM, Rows, true>& c, const GramSource
 }  // namespace detail
 
 /// Forms the condensed blocks c and the factorisation products w from the gathered joint rows
-/// (w.Phi_y, and Phi_a or Ca) and the body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null;
+/// (Phi_y in w.Phi_bar, and Phi_a or Ca) and the body's evaluated mass blocks d; modal_shift: NM entries of the modal shift, or null;
 /// modal_L: the lower factor of a full modal block D = L L^T in place of I + diag(shift), or
 /// null, with its inverse diagonal modal_inverse_diagonal (or null: divide). singular_matrix if
 /// M_i is not positive definite.
@@ -359,7 +360,6 @@ Status condense_blocks(CondensationBlocks<S, NM, Rows, Gram>& c, CondensationPro
   c.condensed_mass_L = w.condensed_mass;
   if (!detail::cholesky_in_place<6>(c.condensed_mass_L, nullptr, c.condensed_mass_inverse_diagonal.data()))
     return Status::singular_matrix;
-  w.Phi_bar = w.Phi_y;
   if constexpr (Gram) {
     // Phi_a_s M_ya_s^T = Ca (N M_ya_s^T), N M_ya_s^T = [N (M_ua S)^T A^T, N (M_wa S)^T].
     mr.Z.template leftCols<3>().noalias() = mr.blocks().gram_u * d.A.transpose();
@@ -415,11 +415,11 @@ Status condense_body(const SceneT& scene, const system::SceneData<SceneT>& data,
     const int node = decltype(is_i)::value ? joint.node_i : joint.node_j;
     src.nodes[static_cast<std::size_t>(attachment_index<SceneT>(j, B))] = &model.nodes[static_cast<std::size_t>(node)];
     if constexpr (decltype(is_i)::value) {
-      w.Phi_y.template middleRows<R>(L) = jb.Jy_i;
+      w.Phi_bar.template middleRows<R>(L) = jb.Jy_i;
       if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_i;
       else if constexpr (NM > 0) mr.Phi_a.template middleRows<R>(L) = jb.Ja_i;  // no rows of R x 0
     } else {
-      w.Phi_y.template middleRows<R>(L) = jb.Jy_j;
+      w.Phi_bar.template middleRows<R>(L) = jb.Jy_j;
       if constexpr (Blocks::gram) mr.Ca.template middleRows<R>(L) = jb.Ca_j;
       else if constexpr (NM > 0) mr.Phi_a.template middleRows<R>(L) = jb.Ja_j;  // no rows of R x 0
     }
